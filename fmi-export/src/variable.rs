@@ -1,0 +1,222 @@
+//! What a component declares about each of its variables: name, type, causality, variability, unit,
+//! description, output dependencies, and how to read and write it.
+//!
+//! Value references are not written by hand: the export layer numbers the variables in declaration
+//! order (0, 1, 2, ...), unique across all types. Start values are read from a freshly constructed
+//! instance, so the `start` in modelDescription.xml is by construction the value the FMU starts with.
+
+use model_description::{Causality, Initial, Variability};
+
+/// Reads a variable from the model.
+pub type Getter<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
+/// Writes a variable into the model.
+pub type Setter<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
+
+/// The type of a variable and its accessors. A `None` setter makes the variable read-only.
+pub enum Access<M> {
+    Real {
+        get: Getter<M, f64>,
+        set: Option<Setter<M, f64>>,
+    },
+    Integer {
+        get: Getter<M, i32>,
+        set: Option<Setter<M, i32>>,
+    },
+    Boolean {
+        get: Getter<M, bool>,
+        set: Option<Setter<M, bool>>,
+    },
+    String {
+        get: Getter<M, String>,
+        set: Option<Setter<M, String>>,
+    },
+}
+
+/// One scalar variable of a component.
+pub struct Variable<M> {
+    pub name: String,
+    pub description: Option<String>,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None`: the standard's default for (causality, variability).
+    pub initial: Option<Initial>,
+    /// Unit name for Real variables (e.g. "m/s"); declared in UnitDefinitions automatically.
+    pub unit: Option<String>,
+    /// Display unit (e.g. "deg" for a variable in "rad").
+    pub display_unit: Option<String>,
+    /// Inclusive bounds for Real values; a set outside them is refused with fmi2Error.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// For outputs: the names of the inputs it depends on directly (feedthrough) within one
+    /// communication point. `None` = depends on all inputs; `Some(vec![])` = on none.
+    pub depends_on: Option<Vec<String>>,
+    pub access: Access<M>,
+}
+
+impl<M: 'static> Variable<M> {
+    fn new(name: impl Into<String>, access: Access<M>) -> Self {
+        Variable {
+            name: name.into(),
+            description: None,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            depends_on: None,
+            access,
+        }
+    }
+
+    /// A Real variable read through `get`.
+    pub fn real(name: impl Into<String>, get: impl Fn(&M) -> f64 + Send + Sync + 'static) -> Self {
+        Self::new(
+            name,
+            Access::Real {
+                get: Box::new(get),
+                set: None,
+            },
+        )
+    }
+
+    pub fn integer(name: impl Into<String>, get: impl Fn(&M) -> i32 + Send + Sync + 'static) -> Self {
+        let mut v = Self::new(
+            name,
+            Access::Integer {
+                get: Box::new(get),
+                set: None,
+            },
+        );
+        v.variability = Variability::Discrete;
+        v
+    }
+
+    pub fn boolean(
+        name: impl Into<String>,
+        get: impl Fn(&M) -> bool + Send + Sync + 'static,
+    ) -> Self {
+        let mut v = Self::new(
+            name,
+            Access::Boolean {
+                get: Box::new(get),
+                set: None,
+            },
+        );
+        v.variability = Variability::Discrete;
+        v
+    }
+
+    pub fn string(
+        name: impl Into<String>,
+        get: impl Fn(&M) -> String + Send + Sync + 'static,
+    ) -> Self {
+        let mut v = Self::new(
+            name,
+            Access::String {
+                get: Box::new(get),
+                set: None,
+            },
+        );
+        v.variability = Variability::Discrete;
+        v
+    }
+
+    /// Makes the variable writable for a Real variable.
+    pub fn set_real(mut self, set: impl Fn(&mut M, f64) + Send + Sync + 'static) -> Self {
+        if let Access::Real { set: s, .. } = &mut self.access {
+            *s = Some(Box::new(set));
+        }
+        self
+    }
+
+    pub fn set_integer(mut self, set: impl Fn(&mut M, i32) + Send + Sync + 'static) -> Self {
+        if let Access::Integer { set: s, .. } = &mut self.access {
+            *s = Some(Box::new(set));
+        }
+        self
+    }
+
+    pub fn set_boolean(mut self, set: impl Fn(&mut M, bool) + Send + Sync + 'static) -> Self {
+        if let Access::Boolean { set: s, .. } = &mut self.access {
+            *s = Some(Box::new(set));
+        }
+        self
+    }
+
+    pub fn set_string(mut self, set: impl Fn(&mut M, String) + Send + Sync + 'static) -> Self {
+        if let Access::String { set: s, .. } = &mut self.access {
+            *s = Some(Box::new(set));
+        }
+        self
+    }
+
+    pub fn describe(mut self, text: impl Into<String>) -> Self {
+        self.description = Some(text.into());
+        self
+    }
+
+    pub fn unit(mut self, unit: impl Into<String>) -> Self {
+        self.unit = Some(unit.into());
+        self
+    }
+
+    pub fn display_unit(mut self, unit: impl Into<String>) -> Self {
+        self.display_unit = Some(unit.into());
+        self
+    }
+
+    pub fn bounds(mut self, min: Option<f64>, max: Option<f64>) -> Self {
+        self.min = min;
+        self.max = max;
+        self
+    }
+
+    /// causality = parameter with the given variability (fixed or tunable); initial = exact.
+    pub fn parameter(mut self, variability: Variability) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = variability;
+        self
+    }
+
+    /// causality = input. Reals are continuous, other types discrete.
+    pub fn input(mut self) -> Self {
+        self.causality = Causality::Input;
+        self
+    }
+
+    /// causality = output, depending directly on the named inputs (`&[]`: on none).
+    pub fn output(mut self, depends_on: &[&str]) -> Self {
+        self.causality = Causality::Output;
+        self.depends_on = Some(depends_on.iter().map(|s| (*s).to_string()).collect());
+        self
+    }
+
+    /// causality = output whose direct dependencies are not stated (depends on all inputs).
+    pub fn output_depending_on_all(mut self) -> Self {
+        self.causality = Causality::Output;
+        self.depends_on = None;
+        self
+    }
+
+    pub fn variability(mut self, variability: Variability) -> Self {
+        self.variability = variability;
+        self
+    }
+
+    pub fn initial(mut self, initial: Initial) -> Self {
+        self.initial = Some(initial);
+        self
+    }
+
+    /// Whether an importer may write this variable at all (in some state).
+    pub fn is_settable(&self) -> bool {
+        match &self.access {
+            Access::Real { set, .. } => set.is_some(),
+            Access::Integer { set, .. } => set.is_some(),
+            Access::Boolean { set, .. } => set.is_some(),
+            Access::String { set, .. } => set.is_some(),
+        }
+    }
+}

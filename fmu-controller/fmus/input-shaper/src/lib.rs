@@ -1,0 +1,1 @@
+// fmi_export::export_fmu!(fmu_controller::input_shaper::InputShaperFmu);

@@ -1,0 +1,1 @@
+//! The shared controller component library (paper Sections 3-4, Appendices A-B).

@@ -1,0 +1,1 @@
+//! The controller <-> plant interface (see docs/interface.md).
