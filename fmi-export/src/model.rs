@@ -34,7 +34,20 @@ pub struct Context<'a> {
     pub(crate) logger: &'a dyn Fn(LogLevel, &str),
 }
 
-impl Context<'_> {
+impl<'a> Context<'a> {
+    /// A context for driving a [`Model`] directly (tests, benchmarks, composite models).
+    pub fn new(
+        instance_name: &'a str,
+        resources: Option<PathBuf>,
+        logger: &'a dyn Fn(LogLevel, &str),
+    ) -> Self {
+        Context {
+            instance_name,
+            resources,
+            logger,
+        }
+    }
+
     /// Sends a message to the importer's logger (category chosen from the level).
     pub fn log(&self, level: LogLevel, message: &str) {
         (self.logger)(level, message);
