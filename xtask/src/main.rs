@@ -1,1 +1,47 @@
-fn main() {}
+//! Project tasks, run as `cargo xtask <task>`:
+//!
+//! - `dist`: build every FMU crate (a workspace package with `[package.metadata.fmu]`) in release mode and
+//!   write `dist/<modelName>.fmu`, with the modelDescription.xml the built library serves itself.
+//! - `test [--fast]`: the one command that runs every test on a fresh machine (Python venv with pinned
+//!   fmpy/libcosimpy/pythonfmu, dist, third-party FMUs, `cargo test --workspace`, pytest).
+//! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
+
+mod archive;
+mod demo;
+mod describe;
+mod dist;
+mod docs_html;
+mod process;
+mod python;
+mod test_all;
+mod workspace;
+
+use std::process::ExitCode;
+
+/// Every task fails with a message for the user; the error type only has to print.
+pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
+
+const USAGE: &str = "usage: cargo xtask <dist | test [--fast] | demo>";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let outcome = match args.as_slice() {
+        ["dist"] => workspace::Workspace::load().and_then(|ws| dist::dist(&ws).map(drop)),
+        ["test"] => test_all::test_all(false),
+        ["test", "--fast"] => test_all::test_all(true),
+        ["demo"] => demo::demo(),
+        ["-h" | "--help" | "help"] => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => Err(USAGE.into()),
+    };
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,110 @@
+"""Simulate FMUs with the two outside importers, fmpy and libcosim (libcosimpy).
+
+Used by the pytest suite (test_validate.py) and by ``cargo xtask demo``, which runs it as a script:
+
+    python tests/python/simulate.py --stop 10 --out results dist/*.fmu
+
+writes ``results/<modelName>_fmpy.csv`` and ``results/<modelName>_libcosim.csv`` (time first, then every
+output; FMI Cross-Check style: comma separated, quoted header) and prints one summary line per run.
+"""
+
+import argparse
+import csv
+import math
+import os
+import sys
+
+import fmpy
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimObserver import CosimObserver
+from libcosimpy.CosimSlave import CosimLocalSlave
+
+NANOSECONDS = 1_000_000_000
+
+
+def outputs(md):
+    """The Real, Integer and Boolean outputs of a model description, in description order."""
+    return [v for v in md.modelVariables
+            if v.causality == "output" and v.type in ("Real", "Integer", "Boolean")]
+
+
+def step_size(md):
+    """The fixed communication step of the FMU's DefaultExperiment, s."""
+    de = md.defaultExperiment
+    if de is None or de.stepSize is None:
+        raise ValueError(f"{md.modelName}: no DefaultExperiment stepSize")
+    return float(de.stepSize)
+
+
+def run_fmpy(fmu, stop_time):
+    """Simulate with fmpy's fixed-step Co-Simulation master; returns (names, rows)."""
+    md = fmpy.read_model_description(fmu)
+    h = step_size(md)
+    names = [v.name for v in outputs(md)]
+    result = fmpy.simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=stop_time, step_size=h,
+                               output_interval=h, output=names)
+    rows = [[float(r["time"])] + [float(r[n]) for n in names] for r in result]
+    return names, rows
+
+
+def run_libcosim(fmu, stop_time, instance_name="model"):
+    """Simulate with libcosim's fixed-step master, one step at a time; returns (names, rows)."""
+    md = fmpy.read_model_description(fmu)
+    h_ns = round(step_size(md) * NANOSECONDS)
+    execution = CosimExecution.from_step_size(step_size=h_ns)
+    slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name=instance_name)
+    index = execution.add_local_slave(slave)
+    if index < 0:
+        raise RuntimeError(f"libcosim refused {fmu}")
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    outs = outputs(md)
+    rows = []
+    steps = round(stop_time * NANOSECONDS / h_ns)
+    for _ in range(steps):
+        if not execution.step():
+            raise RuntimeError(f"libcosim failed to step {fmu} at t = {execution.status().current_time} ns")
+        t = execution.status().current_time / NANOSECONDS
+        rows.append([t] + read_values(observer, index, outs))
+    return [v.name for v in outs], rows
+
+
+def read_values(observer, index, variables):
+    """The last values of `variables` as floats, read through libcosim's last-value observer."""
+    readers = {"Real": observer.last_real_values, "Integer": observer.last_integer_values,
+               "Boolean": observer.last_boolean_values}
+    return [float(readers[v.type](index, [v.valueReference])[0]) for v in variables]
+
+
+def write_csv(path, names, rows):
+    with open(path, "w", newline="") as f:
+        writer = csv.writer(f, quoting=csv.QUOTE_NONNUMERIC)
+        writer.writerow(["time"] + names)
+        writer.writerows(rows)
+
+
+def summary(model, tool, names, rows, path):
+    last = rows[-1] if rows else [math.nan]
+    finals = ", ".join(f"{n}={x:.6g}" for n, x in zip(names[:4], last[1:5]))
+    more = f", ... ({len(names)} outputs)" if len(names) > 4 else ""
+    return f"{model} [{tool}]: t_end={last[0]:g} s, {len(rows)} rows, {finals}{more} -> {path}"
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--stop", type=float, default=10.0, help="stop time, s")
+    parser.add_argument("--out", default="results", help="directory for the CSV files")
+    parser.add_argument("fmus", nargs="+")
+    args = parser.parse_args(argv)
+    os.makedirs(args.out, exist_ok=True)
+    for fmu in args.fmus:
+        model = fmpy.read_model_description(fmu).modelName
+        for tool, simulate in (("fmpy", run_fmpy), ("libcosim", run_libcosim)):
+            names, rows = simulate(fmu, args.stop)
+            path = os.path.join(args.out, f"{model}_{tool}.csv")
+            write_csv(path, names, rows)
+            print(summary(model, tool, names, rows, path), flush=True)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,0 +1,115 @@
+//! `cargo xtask dist`: build every FMU crate in release mode and package `dist/<modelName>.fmu`.
+//!
+//! One FMU archive holds `modelDescription.xml` (served by the built library itself, see
+//! [`crate::describe`]), `binaries/linux64/<modelIdentifier>.so`, `resources/` (the crate's resources
+//! directory, or an empty directory entry) and `documentation/index.html`.
+
+use std::path::{Path, PathBuf};
+
+use model_description::ModelDescription;
+
+use crate::archive::Entries;
+use crate::process::{cargo, run};
+use crate::workspace::{FmuCrate, Workspace};
+use crate::{describe, docs_html, Result};
+
+/// Builds and packages every FMU of the workspace; returns the archives written.
+pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
+    if ws.fmus.is_empty() {
+        return Err("no FMU crates: no workspace package has a [package.metadata.fmu] table".into());
+    }
+    let mut build = cargo();
+    build.current_dir(&ws.root).args(["build", "--release"]);
+    for fmu in &ws.fmus {
+        build.args(["-p", &fmu.package]);
+    }
+    run(&mut build)?;
+    let dist_dir = ws.dist_dir();
+    std::fs::create_dir_all(&dist_dir)?;
+    let mut written = Vec::new();
+    for fmu in &ws.fmus {
+        let library = ws.release_library(fmu);
+        let (md, bytes) = package(fmu, &library).map_err(|e| format!("{}: {e}", fmu.package))?;
+        let path = dist_dir.join(format!("{}.fmu", md.model_name));
+        if written.contains(&path) {
+            return Err(format!("two FMU crates have the modelName {}", md.model_name).into());
+        }
+        std::fs::write(&path, &bytes)?;
+        println!(
+            "{} ({} variables, {} bytes) from {}",
+            path.display(),
+            md.model_variables.len(),
+            bytes.len(),
+            fmu.package
+        );
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// The checked description and the archive bytes of one built FMU library.
+pub fn package(fmu: &FmuCrate, library: &Path) -> Result<(ModelDescription, Vec<u8>)> {
+    let xml = describe::model_description_xml(library)?;
+    let md = checked_description(&xml)?;
+    let identifier = &md
+        .co_simulation
+        .as_ref()
+        .ok_or("the description has no <CoSimulation> element")?
+        .common
+        .model_identifier;
+    let mut entries = Entries::default();
+    entries.file("modelDescription.xml", xml.clone().into_bytes());
+    entries.file(&format!("binaries/linux64/{identifier}.so"), std::fs::read(library)?);
+    match &fmu.resources {
+        Some(dir) => entries.tree("resources", dir)?,
+        None => entries.dir("resources"),
+    }
+    entries.file("documentation/index.html", docs_html::index_html(&md).into_bytes());
+    Ok((md, entries.to_zip()?))
+}
+
+/// Parses and validates the XML; every problem the validator finds is an error.
+pub fn checked_description(xml: &str) -> Result<ModelDescription> {
+    let md = model_description::from_str(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
+    let problems = model_description::validate(&md);
+    if !problems.is_empty() {
+        let list: Vec<String> = problems.iter().map(|p| format!("  - {}", p.message)).collect();
+        return Err(format!("modelDescription.xml has {} problem(s):\n{}", problems.len(), list.join("\n")).into());
+    }
+    let identifier = md.co_simulation.as_ref().map(|cs| cs.common.model_identifier.as_str());
+    match identifier {
+        Some(id) if is_identifier(id) => {}
+        _ => return Err(format!("modelIdentifier {identifier:?} is not a C identifier").into()),
+    }
+    if md.model_name.is_empty() || md.model_name.contains(['/', '\\']) || md.model_name.starts_with('.') {
+        return Err(format!("modelName {:?} cannot name a file in dist/", md.model_name).into());
+    }
+    Ok(md)
+}
+
+/// `modelIdentifier` names the shared library and prefixes C symbols: it must be a C identifier.
+fn is_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn identifiers() {
+        assert!(is_identifier("InputShaper"));
+        assert!(is_identifier("_a1"));
+        assert!(!is_identifier("1a"));
+        assert!(!is_identifier("a-b"));
+        assert!(!is_identifier(""));
+    }
+
+    #[test]
+    fn a_description_that_does_not_parse_is_an_error() {
+        assert!(checked_description("<fmiModelDescription").is_err());
+    }
+}
