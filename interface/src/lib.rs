@@ -1,1 +1,22 @@
-//! The controller <-> plant interface (see docs/interface.md).
+//! The controller <-> plant interface of the aerial cooperative transportation system (ACTS) of
+//! Masone & Stegagno (JIRS 2021): one source for the controller FMU, the plant FMU and the SSP wiring.
+//!
+//! - [`M`]: the number of quadrotors of this build (`ACTS_QUADROTORS`, default 8, 6..=12).
+//! - [`geometry`]: nominal physical parameters (paper Section 5) and the default cable formation.
+//! - [`signals`]: FMI structured variable names with units and frames of every exchanged signal.
+//! - [`scenario`]: the obstacle scenario file format (JSON) and its parser.
+//!
+//! Conventions (see docs/interface.md): world frame F_W with z up and gravity along -z; payload frame
+//! F_P at the payload's centre of mass; quadrotor body frames north-west-up (x forward, y left, z up,
+//! thrust along +z); quaternions ordered (w, x, y, z), rotating body coordinates into world
+//! coordinates; roll-pitch-yaw angles (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi).
+
+include!(concat!(env!("OUT_DIR"), "/quadrotors.rs"));
+
+pub mod geometry;
+pub mod scenario;
+pub mod signals;
+
+pub use geometry::Geometry;
+pub use scenario::{Obstacle, Scenario, ScenarioError, Start};
+pub use signals::Signal;
