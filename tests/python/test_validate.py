@@ -1,0 +1,67 @@
+"""Every FMU of dist/ as the outside tools see it: fmpy validates and simulates it, libcosim (FMI
+Library's strict parser) loads and simulates it, both for 10 s at the FMU's own DefaultExperiment step."""
+
+import math
+
+import fmpy
+import fmpy.validation
+import pytest
+
+import simulate
+from conftest import dist_fmus
+
+STOP_TIME = 10.0  # s
+FMUS = dist_fmus()
+
+
+@pytest.fixture(params=FMUS, ids=[f.stem for f in FMUS])
+def fmu(request):
+    return str(request.param)
+
+
+def test_fmpy_validate_reports_no_problem(fmu):
+    problems = fmpy.validation.validate_fmu(fmu)
+    assert problems == [], "\n".join(problems)
+
+
+def test_fmpy_simulates_10_s(fmu):
+    names, rows = simulate.run_fmpy(fmu, STOP_TIME)
+    assert names, "the FMU has no output to watch"
+    md = fmpy.read_model_description(fmu)
+    h = simulate.step_size(md)
+    assert rows[0][0] == pytest.approx(0.0)
+    assert rows[-1][0] == pytest.approx(STOP_TIME, abs=1e-9)
+    assert len(rows) == round(STOP_TIME / h) + 1
+    assert all(math.isfinite(x) for row in rows for x in row)
+
+
+def test_libcosim_simulates_10_s_and_reads_an_output(fmu):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    md = fmpy.read_model_description(fmu)
+    h_ns = round(simulate.step_size(md) * simulate.NANOSECONDS)
+    execution = CosimExecution.from_step_size(step_size=h_ns)
+    slave = CosimLocalSlave(fmu_path=fmu, instance_name="under_test")
+    index = execution.add_local_slave(slave)
+    assert index >= 0, "libcosim refused the FMU"
+    observer = CosimObserver.create_last_value()
+    assert execution.add_observer(observer)
+    assert execution.simulate_until(target_time=round(STOP_TIME * simulate.NANOSECONDS)) is True
+    assert execution.status().current_time == round(STOP_TIME * simulate.NANOSECONDS)
+    outputs = simulate.outputs(md)
+    assert outputs, "the FMU has no output to read"
+    values = simulate.read_values(observer, index, outputs)
+    assert all(math.isfinite(x) for x in values), values
+
+
+def test_fmpy_and_libcosim_agree(fmu):
+    """Two independent masters, same FMU, same step, no inputs: the same trajectory."""
+    names_f, rows_f = simulate.run_fmpy(fmu, 1.0)
+    names_c, rows_c = simulate.run_libcosim(fmu, 1.0)
+    assert names_f == names_c
+    # fmpy records t = 0 too; libcosim's rows start after the first step.
+    assert len(rows_f) == len(rows_c) + 1
+    for a, b in zip(rows_f[1:], rows_c):
+        assert a == pytest.approx(b, rel=1e-12, abs=1e-12)
