@@ -1,11 +1,25 @@
 //! One FMI 2.0 Co-Simulation export layer for every FMU of this project.
 //!
 //! A component implements [`Model`]; one line, `fmi_export::export_fmu!(MyModel);`, in a `cdylib` crate
-//! exports every FMI 2.0 CS function (including the ones FMI Library insists on) with the state
-//! machine, argument checks, logging and panic catching of this crate. [`describe::model_description`]
-//! generates modelDescription.xml from the same declarations the ABI serves.
+//! exports every FMI 2.0 CS function (including the ones FMI Library insists on:
+//! fmi2SetRealInputDerivatives, fmi2GetRealOutputDerivatives, fmi2CancelStep, fmi2Get*Status) with the
+//! state machine ([`state`]), argument checks, logging and panic catching of this crate.
+//! [`describe::model_description`] generates modelDescription.xml from the same declarations the ABI
+//! serves.
+//!
+//! The split follows the Reference FMUs: this crate is their `fmi2Functions.c`, a component is their
+//! `model.c`.
 
+pub mod abi;
+pub mod describe;
+mod export;
+pub mod ffi;
+mod fmu_state;
+mod instance;
 pub mod model;
+pub mod resources;
+pub mod state;
+pub mod units;
 pub mod variable;
 
 pub use model::{Context, LogLevel, Model, ModelInfo, StepOutcome};

@@ -81,7 +81,10 @@ impl<M: 'static> Variable<M> {
         )
     }
 
-    pub fn integer(name: impl Into<String>, get: impl Fn(&M) -> i32 + Send + Sync + 'static) -> Self {
+    pub fn integer(
+        name: impl Into<String>,
+        get: impl Fn(&M) -> i32 + Send + Sync + 'static,
+    ) -> Self {
         let mut v = Self::new(
             name,
             Access::Integer {

@@ -1,0 +1,576 @@
+//! One FMU instance: the state machine, value-reference checks and logging around a [`Model`].
+//!
+//! Everything here is safe Rust on slices; [`crate::abi`] turns C pointers into these calls.
+
+use std::ffi::{c_char, CString};
+use std::path::PathBuf;
+
+use model_description::{Causality, Initial, Variability};
+
+use crate::describe;
+use crate::ffi::{Fmi2CallbackFunctions, Fmi2Status};
+use crate::model::{Context, LogLevel, Model, StepOutcome};
+use crate::state::{Mode, Modes};
+use crate::variable::{Access, Variable};
+
+/// Marks a live instance, so that a stale or foreign pointer is refused instead of used.
+pub(crate) const MAGIC: u64 = 0x4143_5453_464d_4932; // "ACTSFMI2"
+const FREED: u64 = 0xdead_dead_dead_dead;
+
+/// Which log categories the importer enabled with fmi2SetDebugLogging (index into LOG_CATEGORIES).
+#[derive(Clone, Copy)]
+struct Categories(u8);
+
+/// Logging back to the importer: its callback, its environment pointer and our instance name.
+pub(crate) struct Logger {
+    callbacks: Fmi2CallbackFunctions,
+    instance_name: CString,
+    logging_on: bool,
+    categories: Categories,
+}
+
+impl Logger {
+    pub(crate) fn new(args: &Instantiation<'_>) -> Logger {
+        Logger {
+            callbacks: args.callbacks,
+            instance_name: CString::new(args.name.replace('\0', " ")).unwrap_or_default(),
+            logging_on: args.logging_on,
+            categories: Categories(u8::MAX),
+        }
+    }
+
+    fn category_index(name: &str) -> Option<usize> {
+        describe::LOG_CATEGORIES
+            .iter()
+            .position(|(n, _)| *n == name)
+    }
+
+    fn enabled(&self, category: &str) -> bool {
+        self.logging_on
+            && Self::category_index(category).is_some_and(|i| self.categories.0 & (1 << i) != 0)
+    }
+
+    /// Errors, discards and warnings always reach the importer; other categories only when enabled.
+    pub(crate) fn log(&self, status: Fmi2Status, category: &str, message: &str) {
+        let always = matches!(
+            status,
+            Fmi2Status::Warning | Fmi2Status::Discard | Fmi2Status::Error | Fmi2Status::Fatal
+        );
+        if !(always || self.enabled(category)) {
+            return;
+        }
+        let Some(logger) = self.callbacks.logger else {
+            return;
+        };
+        let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+        let category = CString::new(category).unwrap_or_default();
+        // SAFETY: the importer's logger is variadic; "%s" makes it read exactly one C string,
+        // and every pointer passed lives until the call returns.
+        unsafe {
+            logger(
+                self.callbacks.component_environment,
+                self.instance_name.as_ptr(),
+                status as std::ffi::c_int,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+
+    fn model_log(&self, level: LogLevel, message: &str) {
+        match level {
+            LogLevel::Info => self.log(Fmi2Status::Ok, "logEvents", message),
+            LogLevel::Warning => self.log(Fmi2Status::Warning, "logStatusWarning", message),
+            LogLevel::Error => self.log(Fmi2Status::Error, "logStatusError", message),
+        }
+    }
+}
+
+/// The part of an instance's state that lives in the export layer (saved with FMU states).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Clock {
+    pub mode: Mode,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// The current communication point: where the next doStep must start, in s.
+    pub time: f64,
+    /// Set when doStep returned fmi2Discard because the model ended (fmi2Terminated status).
+    pub terminated: bool,
+    /// fmi2LastSuccessfulTime, in s.
+    pub last_successful_time: f64,
+}
+
+pub struct Instance<M: Model> {
+    pub(crate) magic: u64,
+    pub(crate) logger: Logger,
+    vars: Vec<Variable<M>>,
+    pub(crate) guid: String,
+    resources: Option<PathBuf>,
+    pub(crate) model: M,
+    pub(crate) clock: Clock,
+    /// Inputs or parameters changed since outputs were last computed.
+    pub(crate) dirty: bool,
+    /// Strings handed out by the last fmi2GetString (valid until the next call).
+    strings: Vec<CString>,
+}
+
+pub(crate) type Result<T> = std::result::Result<T, String>;
+
+/// What instantiation needs besides the model type.
+pub(crate) struct Instantiation<'a> {
+    pub name: &'a str,
+    pub guid: &'a str,
+    pub resources: Option<PathBuf>,
+    pub callbacks: Fmi2CallbackFunctions,
+    pub logging_on: bool,
+}
+
+impl<M: Model> Instance<M> {
+    /// Builds an instance, or returns the message explaining why not (logged by the caller).
+    pub(crate) fn new(args: Instantiation<'_>) -> std::result::Result<Self, (Logger, String)> {
+        let logger = Logger::new(&args);
+        let vars = M::variables();
+        let built = {
+            let log = |level: LogLevel, msg: &str| logger.model_log(level, msg);
+            let ctx = Context::new(args.name, args.resources.clone(), &log);
+            M::new(&ctx).and_then(|model| Ok((describe::describe(&model, &vars)?, model)))
+        };
+        let (md, model) = match built {
+            Ok(x) => x,
+            Err(e) => return Err((logger, format!("fmi2Instantiate: {e}"))),
+        };
+        if md.guid != args.guid {
+            let msg = format!(
+                "fmi2Instantiate: GUID '{}' does not match this FMU's GUID '{}'",
+                args.guid, md.guid
+            );
+            return Err((logger, msg));
+        }
+        let start = M::info().default_start_time;
+        Ok(Instance {
+            magic: MAGIC,
+            logger,
+            vars,
+            guid: md.guid,
+            resources: args.resources,
+            model,
+            clock: Clock {
+                mode: Mode::Instantiated,
+                start_time: start,
+                stop_time: None,
+                time: start,
+                terminated: false,
+                last_successful_time: start,
+            },
+            dirty: true,
+            strings: Vec::new(),
+        })
+    }
+
+    pub(crate) fn mark_freed(&mut self) {
+        self.magic = FREED;
+    }
+
+    pub(crate) fn log_error(&self, message: &str) {
+        self.logger
+            .log(Fmi2Status::Error, "logStatusError", message);
+    }
+
+    pub(crate) fn log_call(&self, message: &str) {
+        self.logger.log(Fmi2Status::Ok, "logCalls", message);
+    }
+
+    /// Refuses a call made in a state where `function` is not allowed.
+    pub(crate) fn check_mode(&self, function: &str, allowed: Modes) -> Result<()> {
+        if allowed.contains(self.clock.mode) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{function}: Illegal call sequence: not allowed in state {:?}",
+                self.clock.mode
+            ))
+        }
+    }
+
+    /// Runs `f` with a [`Context`] borrowing this instance's logger, and the model mutably.
+    fn with_model<T>(&mut self, f: impl FnOnce(&mut M, &Context) -> T) -> T {
+        let logger = &self.logger;
+        let log = |level: LogLevel, msg: &str| logger.model_log(level, msg);
+        let name = logger.instance_name.to_str().unwrap_or_default();
+        let ctx = Context::new(name, self.resources.clone(), &log);
+        f(&mut self.model, &ctx)
+    }
+
+    pub(crate) fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<()> {
+        let mut mask = if categories.is_empty() { u8::MAX } else { 0 };
+        for name in categories {
+            let i = Logger::category_index(name)
+                .ok_or_else(|| format!("fmi2SetDebugLogging: unknown log category '{name}'"))?;
+            mask |= 1 << i;
+        }
+        self.logger.logging_on = on;
+        self.logger.categories = Categories(mask);
+        Ok(())
+    }
+
+    pub(crate) fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
+        if !start.is_finite() || stop.is_some_and(|s| !(s.is_finite() && s >= start)) {
+            return Err(format!(
+                "fmi2SetupExperiment: invalid times start={start} stop={stop:?}"
+            ));
+        }
+        self.clock.start_time = start;
+        self.clock.stop_time = stop;
+        self.clock.time = start;
+        self.clock.last_successful_time = start;
+        Ok(())
+    }
+
+    pub(crate) fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.clock.mode = Mode::InitializationMode;
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn exit_initialization_mode(&mut self) -> Result<()> {
+        let t0 = self.clock.start_time;
+        self.with_model(|m, ctx| m.initialize(ctx, t0).and_then(|()| m.update_outputs(t0)))
+            .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
+        self.dirty = false;
+        self.clock.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    pub(crate) fn terminate(&mut self) -> Result<()> {
+        self.clock.mode = Mode::Terminated;
+        Ok(())
+    }
+
+    /// fmi2Reset: a fresh model with start values, state Instantiated.
+    pub(crate) fn reset(&mut self) -> Result<()> {
+        let fresh = self.with_model(|_, ctx| M::new(ctx));
+        self.model = fresh.map_err(|e| format!("fmi2Reset: {e}"))?;
+        let start = M::info().default_start_time;
+        self.clock = Clock {
+            mode: Mode::Instantiated,
+            start_time: start,
+            stop_time: None,
+            time: start,
+            terminated: false,
+            last_successful_time: start,
+        };
+        self.dirty = true;
+        Ok(())
+    }
+
+    fn variable(&self, function: &str, vr: u32) -> Result<&Variable<M>> {
+        usize::try_from(vr)
+            .ok()
+            .and_then(|i| self.vars.get(i))
+            .ok_or_else(|| format!("{function}: unknown value reference {vr}"))
+    }
+
+    /// Brings outputs up to date before a get, when inputs changed since they were computed.
+    fn refresh(&mut self, function: &str) -> Result<()> {
+        let live = matches!(
+            self.clock.mode,
+            Mode::InitializationMode | Mode::StepComplete
+        );
+        if self.dirty && live {
+            let t = self.clock.time;
+            self.model
+                .update_outputs(t)
+                .map_err(|e| format!("{function}: {e}"))?;
+            self.dirty = false;
+        }
+        Ok(())
+    }
+
+    /// May the importer write `v` in the current state? (FMI 2.0, Section 4.2.4 and 2.2.7.)
+    fn check_settable(&self, function: &str, vr: u32, v: &Variable<M>) -> Result<()> {
+        let what = || format!("{function}: variable '{}' (value reference {vr})", v.name);
+        if !v.is_settable() || v.variability == Variability::Constant {
+            return Err(format!("{} cannot be set: it is {:?}", what(), v.causality));
+        }
+        match self.clock.mode {
+            Mode::Instantiated | Mode::InitializationMode => {
+                let has_start = matches!(v.causality, Causality::Input | Causality::Parameter)
+                    || (v.causality == Causality::Local
+                        && matches!(v.initial, Some(Initial::Exact | Initial::Approx)));
+                if has_start {
+                    Ok(())
+                } else {
+                    Err(format!("{} has no start value and cannot be set", what()))
+                }
+            }
+            _ => match (v.causality, v.variability) {
+                (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
+                (Causality::Parameter, _) => Err(format!(
+                    "{} is a fixed parameter and cannot be set after initialization",
+                    what()
+                )),
+                _ => Err(format!("{} can only be set before initialization", what())),
+            },
+        }
+    }
+
+    pub(crate) fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
+        self.refresh("fmi2GetReal")?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            match &self.variable("fmi2GetReal", *vr)?.access {
+                Access::Real { get, .. } => *slot = get(&self.model),
+                _ => return Err(format!("fmi2GetReal: value reference {vr} is not a Real")),
+            }
+        }
+        Ok(())
+    }
+
+    pub(crate) fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.refresh("fmi2GetInteger")?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            match &self.variable("fmi2GetInteger", *vr)?.access {
+                Access::Integer { get, .. } => *slot = get(&self.model),
+                _ => {
+                    return Err(format!(
+                        "fmi2GetInteger: value reference {vr} is not an Integer"
+                    ))
+                }
+            }
+        }
+        Ok(())
+    }
+
+    pub(crate) fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<()> {
+        self.refresh("fmi2GetBoolean")?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            match &self.variable("fmi2GetBoolean", *vr)?.access {
+                Access::Boolean { get, .. } => *slot = i32::from(get(&self.model)),
+                _ => {
+                    return Err(format!(
+                        "fmi2GetBoolean: value reference {vr} is not a Boolean"
+                    ))
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Returns pointers valid until the next fmi2GetString on this instance.
+    pub(crate) fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Result<()> {
+        self.refresh("fmi2GetString")?;
+        let mut strings = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            match &self.variable("fmi2GetString", *vr)?.access {
+                Access::String { get, .. } => strings
+                    .push(CString::new(get(&self.model).replace('\0', " ")).unwrap_or_default()),
+                _ => {
+                    return Err(format!(
+                        "fmi2GetString: value reference {vr} is not a String"
+                    ))
+                }
+            }
+        }
+        self.strings = strings;
+        for (slot, s) in out.iter_mut().zip(&self.strings) {
+            *slot = s.as_ptr();
+        }
+        Ok(())
+    }
+
+    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = self.variable("fmi2SetReal", *vr)?;
+            self.check_settable("fmi2SetReal", *vr, v)?;
+            if !matches!(v.access, Access::Real { .. }) {
+                return Err(format!("fmi2SetReal: value reference {vr} is not a Real"));
+            }
+            if !x.is_finite() {
+                return Err(format!(
+                    "fmi2SetReal: value {x} for '{}' is not finite",
+                    v.name
+                ));
+            }
+            if v.min.is_some_and(|min| *x < min) || v.max.is_some_and(|max| *x > max) {
+                return Err(format!(
+                    "fmi2SetReal: value {x} for '{}' is outside [{}, {}]",
+                    v.name,
+                    v.min.unwrap_or(f64::NEG_INFINITY),
+                    v.max.unwrap_or(f64::INFINITY)
+                ));
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            if let Some(Access::Real { set: Some(set), .. }) = usize::try_from(*vr)
+                .ok()
+                .and_then(|i| self.vars.get(i))
+                .map(|v| &v.access)
+            {
+                set(&mut self.model, *x);
+            }
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        for vr in vrs {
+            let v = self.variable("fmi2SetInteger", *vr)?;
+            self.check_settable("fmi2SetInteger", *vr, v)?;
+            if !matches!(v.access, Access::Integer { .. }) {
+                return Err(format!(
+                    "fmi2SetInteger: value reference {vr} is not an Integer"
+                ));
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            if let Some(Access::Integer { set: Some(set), .. }) = usize::try_from(*vr)
+                .ok()
+                .and_then(|i| self.vars.get(i))
+                .map(|v| &v.access)
+            {
+                set(&mut self.model, *x);
+            }
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
+        for vr in vrs {
+            let v = self.variable("fmi2SetBoolean", *vr)?;
+            self.check_settable("fmi2SetBoolean", *vr, v)?;
+            if !matches!(v.access, Access::Boolean { .. }) {
+                return Err(format!(
+                    "fmi2SetBoolean: value reference {vr} is not a Boolean"
+                ));
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            if let Some(Access::Boolean { set: Some(set), .. }) = usize::try_from(*vr)
+                .ok()
+                .and_then(|i| self.vars.get(i))
+                .map(|v| &v.access)
+            {
+                set(&mut self.model, *x != 0);
+            }
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<()> {
+        for vr in vrs {
+            let v = self.variable("fmi2SetString", *vr)?;
+            self.check_settable("fmi2SetString", *vr, v)?;
+            if !matches!(v.access, Access::String { .. }) {
+                return Err(format!(
+                    "fmi2SetString: value reference {vr} is not a String"
+                ));
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            if let Some(Access::String { set: Some(set), .. }) = usize::try_from(*vr)
+                .ok()
+                .and_then(|i| self.vars.get(i))
+                .map(|v| &v.access)
+            {
+                set(&mut self.model, x.clone());
+            }
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// fmi2DoStep from `t` over `h` (both in s).
+    pub(crate) fn do_step(
+        &mut self,
+        t: f64,
+        h: f64,
+    ) -> std::result::Result<(), (Fmi2Status, String)> {
+        let err = |m: String| (Fmi2Status::Error, m);
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(err(format!(
+                "fmi2DoStep: communicationStepSize must be > 0, got {h}"
+            )));
+        }
+        let expected = self.clock.time;
+        if !t.is_finite() || (t - expected).abs() > 1e-9 * expected.abs().max(h).max(1e-3) {
+            return Err(err(format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not match the current time {expected}"
+            )));
+        }
+        if let Some(stop) = self.clock.stop_time {
+            if t + h > stop + 1e-9 * stop.abs().max(h) {
+                return Err(err(format!(
+                    "fmi2DoStep: step to {} goes past the stop time {stop}",
+                    t + h
+                )));
+            }
+        }
+        // Adopt the importer's time: it owns the time base (t = t0 + k h), we never accumulate.
+        let outcome = self.with_model(|m, ctx| m.do_step(ctx, t, h));
+        self.dirty = false;
+        match outcome {
+            Ok(StepOutcome::Completed) => {
+                self.clock.time = t + h;
+                self.clock.last_successful_time = t + h;
+                Ok(())
+            }
+            Ok(StepOutcome::Discard(reason)) => {
+                self.clock.mode = Mode::StepFailed;
+                self.clock.last_successful_time = t;
+                Err((
+                    Fmi2Status::Discard,
+                    format!("fmi2DoStep: discarded at t={t}: {reason}"),
+                ))
+            }
+            Ok(StepOutcome::Terminate { at, reason }) => {
+                self.clock.mode = Mode::StepFailed;
+                self.clock.terminated = true;
+                self.clock.last_successful_time = at;
+                Err((
+                    Fmi2Status::Discard,
+                    format!("fmi2DoStep: the model ended at t={at}: {reason}"),
+                ))
+            }
+            Err(e) => {
+                self.clock.mode = Mode::Error;
+                Err(err(format!("fmi2DoStep: {e}")))
+            }
+        }
+    }
+
+    /// The bytes of a saved FMU state: a header (format tag, GUID, clock) and the model's own bytes.
+    pub(crate) fn save_state(&self) -> Result<Vec<u8>> {
+        if !M::CAN_SAVE_STATE {
+            return Err(
+                "fmi2GetFMUstate: this FMU cannot save its state (canGetAndSetFMUstate=false)"
+                    .into(),
+            );
+        }
+        let mut out = Vec::new();
+        crate::fmu_state::write_header(&mut out, &self.guid, &self.clock, self.dirty);
+        self.model
+            .save_state(&mut out)
+            .map_err(|e| format!("fmi2GetFMUstate: {e}"))?;
+        Ok(out)
+    }
+
+    pub(crate) fn load_state(&mut self, bytes: &[u8]) -> Result<()> {
+        if !M::CAN_SAVE_STATE {
+            return Err(
+                "fmi2SetFMUstate: this FMU cannot restore a state (canGetAndSetFMUstate=false)"
+                    .into(),
+            );
+        }
+        let (clock, dirty, body) = crate::fmu_state::read_header(bytes, &self.guid)
+            .map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+        self.model
+            .load_state(body)
+            .map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
+        self.clock = clock;
+        self.dirty = dirty;
+        Ok(())
+    }
+}

@@ -1,0 +1,571 @@
+//! Drives the export layer through its C-level functions, as an importer would, with a small model:
+//! dx/dt = k u (fixed k), y = x, z = g u (tunable g, direct feedthrough), plus one variable of each
+//! other type.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+use fmi_export::abi;
+use fmi_export::ffi::*;
+use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variability, Variable};
+
+#[derive(Clone)]
+struct Integrator {
+    k: f64,
+    g: f64,
+    u: f64,
+    x: f64,
+    z: f64,
+    steps: i32,
+    flag: bool,
+    label: String,
+}
+
+impl Model for Integrator {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "Integrator".into(),
+            model_identifier: "Integrator".into(),
+            description: "test model".into(),
+            default_start_time: 0.0,
+            default_stop_time: 1.0,
+            default_step_size: 0.1,
+            variable_step: true,
+        }
+    }
+
+    fn variables() -> Vec<Variable<Self>> {
+        vec![
+            Variable::real("k", |m: &Self| m.k)
+                .set_real(|m, v| m.k = v)
+                .parameter(Variability::Fixed)
+                .unit("1/s")
+                .bounds(Some(0.0), Some(100.0)),
+            Variable::real("g", |m: &Self| m.g)
+                .set_real(|m, v| m.g = v)
+                .parameter(Variability::Tunable),
+            Variable::real("u", |m: &Self| m.u)
+                .set_real(|m, v| m.u = v)
+                .input(),
+            Variable::real("y", |m: &Self| m.x).output(&[]),
+            Variable::real("z", |m: &Self| m.z).output(&["u"]),
+            Variable::integer("steps", |m: &Self| m.steps).output(&[]),
+            Variable::boolean("flag", |m: &Self| m.flag)
+                .set_boolean(|m, v| m.flag = v)
+                .input(),
+            Variable::string("label", |m: &Self| m.label.clone())
+                .set_string(|m, v| m.label = v)
+                .parameter(Variability::Fixed),
+        ]
+    }
+
+    fn new(_ctx: &Context) -> Result<Self, String> {
+        Ok(Integrator {
+            k: 1.0,
+            g: 2.0,
+            u: 0.0,
+            x: 0.0,
+            z: 0.0,
+            steps: 0,
+            flag: false,
+            label: "a".into(),
+        })
+    }
+
+    fn update_outputs(&mut self, _t: f64) -> Result<(), String> {
+        self.z = self.g * self.u;
+        Ok(())
+    }
+
+    fn do_step(&mut self, _ctx: &Context, t: f64, h: f64) -> Result<StepOutcome, String> {
+        if self.u > 1e6 {
+            return Err("input too large".into());
+        }
+        if self.u < -1e6 {
+            panic!("deliberate panic");
+        }
+        if self.flag && t >= 0.5 {
+            return Ok(StepOutcome::Terminate {
+                at: t,
+                reason: "flag set".into(),
+            });
+        }
+        self.x += self.k * self.u * h;
+        self.steps += 1;
+        self.update_outputs(t + h)?;
+        Ok(StepOutcome::Completed)
+    }
+
+    const CAN_SAVE_STATE: bool = true;
+
+    fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        for v in [self.k, self.g, self.u, self.x, self.z] {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out.extend_from_slice(&self.steps.to_le_bytes());
+        Ok(())
+    }
+
+    fn load_state(&mut self, b: &[u8]) -> Result<(), String> {
+        if b.len() != 44 {
+            return Err(format!("state has {} bytes, expected 44", b.len()));
+        }
+        let f = |i: usize| f64::from_le_bytes(b[i * 8..i * 8 + 8].try_into().unwrap());
+        (self.k, self.g, self.u, self.x, self.z) = (f(0), f(1), f(2), f(3), f(4));
+        self.steps = i32::from_le_bytes(b[40..44].try_into().unwrap());
+        Ok(())
+    }
+}
+
+type M = Integrator;
+
+/// Messages logged through the callback: (status, category, message).
+static LOG: Mutex<Vec<(i32, String, String)>> = Mutex::new(Vec::new());
+/// Tests share LOG, so they run one at a time.
+static SERIAL: Mutex<()> = Mutex::new(());
+
+fn serial() -> std::sync::MutexGuard<'static, ()> {
+    SERIAL.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// The logger is variadic in C; the layer always calls it as `(env, name, status, category, "%s", msg)`,
+/// so on the System V x86_64 ABI a fixed six-argument function receives exactly those arguments
+/// (defining a variadic function is not stable Rust; the Python suite tests the same through ctypes).
+unsafe extern "C" fn logger6(
+    _env: *mut c_void,
+    _name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    fmt: *const c_char,
+    msg: *const c_char,
+) {
+    assert_eq!(unsafe { CStr::from_ptr(fmt) }.to_str().unwrap(), "%s");
+    let msg = unsafe { CStr::from_ptr(msg) }
+        .to_string_lossy()
+        .into_owned();
+    let cat = unsafe { CStr::from_ptr(category) }
+        .to_string_lossy()
+        .into_owned();
+    LOG.lock().unwrap().push((status, cat, msg));
+}
+
+fn callbacks() -> Fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    // SAFETY: see logger6.
+    let logger = unsafe {
+        std::mem::transmute::<
+            Fixed,
+            unsafe extern "C" fn(
+                *mut c_void,
+                *const c_char,
+                c_int,
+                *const c_char,
+                *const c_char,
+                ...
+            ),
+        >(logger6)
+    };
+    Fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    }
+}
+
+fn guid() -> CString {
+    CString::new(fmi_export::describe::model_description::<M>().unwrap().guid).unwrap()
+}
+
+fn instantiate(name: &str) -> Fmi2Component {
+    let name = CString::new(name).unwrap();
+    let cb = callbacks();
+    unsafe {
+        abi::instantiate::<M>(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid().as_ptr(),
+            c"file:///tmp/x%20y/resources".as_ptr(),
+            &cb,
+            0,
+            0,
+            std::ptr::null(),
+        )
+    }
+}
+
+/// Clears the log, runs `f`, and returns the messages it logged.
+fn logged<T>(f: impl FnOnce() -> T) -> (T, Vec<(i32, String, String)>) {
+    LOG.lock().unwrap().clear();
+    let r = f();
+    (r, std::mem::take(&mut *LOG.lock().unwrap()))
+}
+
+fn assert_error(status: Fmi2Status, log: &[(i32, String, String)], function: &str, needle: &str) {
+    assert_eq!(status, Fmi2Status::Error, "{function}: {log:?}");
+    let (st, cat, msg) = log
+        .last()
+        .unwrap_or_else(|| panic!("{function}: nothing logged"));
+    assert_eq!(*st, Fmi2Status::Error as i32);
+    assert_eq!(cat, "logStatusError");
+    assert!(msg.contains(function), "{msg}");
+    assert!(msg.contains(needle), "'{msg}' lacks '{needle}'");
+}
+
+const K: u32 = 0;
+const G: u32 = 1;
+const U: u32 = 2;
+const Y: u32 = 3;
+const Z: u32 = 4;
+const STEPS: u32 = 5;
+const FLAG: u32 = 6;
+const LABEL: u32 = 7;
+
+unsafe fn get_real(c: Fmi2Component, vr: u32) -> f64 {
+    let mut v = f64::NAN;
+    assert_eq!(
+        unsafe { abi::get_real::<M>(c, &vr, 1, &mut v) },
+        Fmi2Status::Ok
+    );
+    v
+}
+
+unsafe fn init(c: Fmi2Component) {
+    unsafe {
+        assert_eq!(
+            abi::setup_experiment::<M>(c, 0, 0.0, 0.0, 1, 1.0),
+            Fmi2Status::Ok
+        );
+        assert_eq!(abi::enter_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(abi::exit_initialization_mode::<M>(c), Fmi2Status::Ok);
+    }
+}
+
+#[test]
+fn legal_sequence_computes_and_reports() {
+    let _serial = serial();
+    let c = instantiate("legal");
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(abi::set_real::<M>(c, &K, 1, &3.0), Fmi2Status::Ok);
+        assert_eq!(
+            abi::setup_experiment::<M>(c, 0, 0.0, 0.0, 1, 1.0),
+            Fmi2Status::Ok
+        );
+        assert_eq!(abi::enter_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(abi::set_real::<M>(c, &U, 1, &2.0), Fmi2Status::Ok);
+        // Outputs are computed on get inside Initialization Mode (libcosim relies on it).
+        assert_eq!(get_real(c, Z), 4.0);
+        assert_eq!(abi::exit_initialization_mode::<M>(c), Fmi2Status::Ok);
+        for k in 0..5 {
+            let t = f64::from(k) * 0.1;
+            assert_eq!(abi::do_step::<M>(c, t, 0.1, 1), Fmi2Status::Ok);
+        }
+        assert!((get_real(c, Y) - 3.0).abs() < 1e-12);
+        // Tunable parameter and input between steps; feedthrough output follows at once.
+        assert_eq!(abi::set_real::<M>(c, &G, 1, &5.0), Fmi2Status::Ok);
+        assert_eq!(get_real(c, Z), 10.0);
+        let mut n = 0;
+        assert_eq!(abi::get_integer::<M>(c, &STEPS, 1, &mut n), Fmi2Status::Ok);
+        assert_eq!(n, 5);
+        assert_eq!(abi::set_boolean::<M>(c, &FLAG, 1, &1), Fmi2Status::Ok);
+        let mut b = 0;
+        assert_eq!(abi::get_boolean::<M>(c, &FLAG, 1, &mut b), Fmi2Status::Ok);
+        assert_eq!(b, 1);
+        let mut s: *const c_char = std::ptr::null();
+        assert_eq!(abi::get_string::<M>(c, &LABEL, 1, &mut s), Fmi2Status::Ok);
+        assert_eq!(CStr::from_ptr(s).to_str().unwrap(), "a");
+        // The model ends itself: Discard with fmi2Terminated = true at the given time.
+        let (st, log) = logged(|| abi::do_step::<M>(c, 0.5, 0.1, 1));
+        assert_eq!(st, Fmi2Status::Discard);
+        assert!(log
+            .iter()
+            .any(|(_, cat, m)| cat == "logStatusDiscard" && m.contains("ended")));
+        let mut terminated = 0;
+        assert_eq!(
+            abi::get_boolean_status::<M>(c, FMI2_TERMINATED, &mut terminated),
+            Fmi2Status::Ok
+        );
+        assert_eq!(terminated, 1);
+        let mut last = 0.0;
+        assert_eq!(
+            abi::get_real_status::<M>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut last),
+            Fmi2Status::Ok
+        );
+        assert_eq!(last, 0.5);
+        assert_eq!(abi::terminate::<M>(c), Fmi2Status::Ok);
+        assert_eq!(abi::reset::<M>(c), Fmi2Status::Ok);
+        init(c);
+        assert_eq!(get_real(c, Y), 0.0);
+        abi::free_instance::<M>(c);
+    }
+}
+
+#[test]
+fn illegal_calls_return_error_and_say_why() {
+    let _serial = serial();
+    let c = instantiate("illegal");
+    unsafe {
+        let (st, log) = logged(|| abi::do_step::<M>(c, 0.0, 0.1, 1));
+        assert_error(st, &log, "fmi2DoStep", "Illegal call sequence");
+        let (st, log) = logged(|| abi::get_real::<M>(c, &Y, 1, std::ptr::null_mut()));
+        assert_error(st, &log, "fmi2GetReal", "Illegal call sequence");
+        let (st, log) = logged(|| abi::set_real::<M>(c, &Y, 1, &1.0));
+        assert_error(st, &log, "fmi2SetReal", "cannot be set");
+        let (st, log) = logged(|| abi::set_real::<M>(c, &99, 1, &1.0));
+        assert_error(st, &log, "fmi2SetReal", "unknown value reference 99");
+        let (st, log) = logged(|| abi::set_real::<M>(c, std::ptr::null(), 2, &1.0));
+        assert_error(st, &log, "fmi2SetReal", "vr[] is NULL");
+        let (st, log) = logged(|| abi::set_real::<M>(c, &U, 1, &f64::NAN));
+        assert_error(st, &log, "fmi2SetReal", "not finite");
+        let (st, log) = logged(|| abi::set_real::<M>(c, &K, 1, &1000.0));
+        assert_error(st, &log, "fmi2SetReal", "outside");
+        let (st, log) = logged(|| abi::set_integer::<M>(c, &U, 1, &1));
+        assert_error(st, &log, "fmi2SetInteger", "not an Integer");
+        init(c);
+        let (st, log) = logged(|| abi::set_real::<M>(c, &K, 1, &2.0));
+        assert_error(st, &log, "fmi2SetReal", "fixed parameter");
+        let (st, log) = logged(|| abi::do_step::<M>(c, 0.3, 0.1, 1));
+        assert_error(st, &log, "fmi2DoStep", "does not match");
+        let (st, log) = logged(|| abi::do_step::<M>(c, 0.0, 0.0, 1));
+        assert_error(st, &log, "fmi2DoStep", "must be > 0");
+        let (st, log) = logged(|| abi::do_step::<M>(c, 0.0, 2.0, 1));
+        assert_error(st, &log, "fmi2DoStep", "stop time");
+        let (st, log) = logged(|| abi::cancel_step::<M>(c));
+        assert_error(st, &log, "fmi2CancelStep", "Illegal call sequence");
+        let (st, log) = logged(|| {
+            abi::unsupported::<M>(
+                c,
+                "fmi2GetDirectionalDerivative",
+                fmi_export::state::DIRECTIONAL_DERIVATIVE,
+                "x",
+            )
+        });
+        assert_error(st, &log, "fmi2GetDirectionalDerivative", "not supported");
+        // None of these changed the state: a legal step still works.
+        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
+        assert_eq!(abi::terminate::<M>(c), Fmi2Status::Ok);
+        let (st, log) = logged(|| abi::do_step::<M>(c, 0.1, 0.1, 1));
+        assert_error(st, &log, "fmi2DoStep", "Illegal call sequence");
+        let (st, log) = logged(|| abi::terminate::<M>(c));
+        assert_error(st, &log, "fmi2Terminate", "Illegal call sequence");
+        abi::free_instance::<M>(c);
+        // NULL instance: an error, not a crash.
+        assert_eq!(
+            abi::do_step::<M>(std::ptr::null_mut(), 0.0, 0.1, 1),
+            Fmi2Status::Error
+        );
+        abi::free_instance::<M>(std::ptr::null_mut());
+    }
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments() {
+    let _serial = serial();
+    let cb = callbacks();
+    let g = guid();
+    unsafe {
+        let (c, log) = logged(|| {
+            abi::instantiate::<M>(
+                c"x".as_ptr(),
+                FMI2_CO_SIMULATION,
+                c"{wrong}".as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+                std::ptr::null(),
+            )
+        });
+        assert!(c.is_null());
+        assert!(log.last().unwrap().2.contains("GUID"), "{log:?}");
+        let (c, log) = logged(|| {
+            abi::instantiate::<M>(
+                c"".as_ptr(),
+                FMI2_CO_SIMULATION,
+                g.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+                std::ptr::null(),
+            )
+        });
+        assert!(c.is_null());
+        assert!(log.last().unwrap().2.contains("instance name"), "{log:?}");
+        let (c, log) = logged(|| {
+            abi::instantiate::<M>(
+                c"x".as_ptr(),
+                FMI2_MODEL_EXCHANGE,
+                g.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+                std::ptr::null(),
+            )
+        });
+        assert!(c.is_null());
+        assert!(log.last().unwrap().2.contains("fmuType"), "{log:?}");
+        let (c, log) = logged(|| {
+            abi::instantiate::<M>(
+                c"x".as_ptr(),
+                FMI2_CO_SIMULATION,
+                g.as_ptr(),
+                c"http://host/r".as_ptr(),
+                &cb,
+                0,
+                0,
+                std::ptr::null(),
+            )
+        });
+        assert!(c.is_null());
+        assert!(log.last().unwrap().2.contains("file:"), "{log:?}");
+        let c = abi::instantiate::<M>(
+            c"x".as_ptr(),
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+            std::ptr::null(),
+        );
+        assert!(c.is_null());
+    }
+}
+
+#[test]
+fn model_errors_and_panics_become_fmi2_error() {
+    unsafe {
+        for (u, needle) in [(2e6, "input too large"), (-2e6, "panic")] {
+            let c = instantiate("faulty");
+            init(c);
+            assert_eq!(abi::set_real::<M>(c, &U, 1, &u), Fmi2Status::Ok);
+            let (st, log) = logged(|| abi::do_step::<M>(c, 0.0, 0.1, 1));
+            assert_error(st, &log, "fmi2DoStep", needle);
+            // Error state: only get, reset and free remain legal.
+            let (st, _) = logged(|| abi::do_step::<M>(c, 0.0, 0.1, 1));
+            assert_eq!(st, Fmi2Status::Error);
+            assert_eq!(abi::reset::<M>(c), Fmi2Status::Ok);
+            abi::free_instance::<M>(c);
+        }
+    }
+}
+
+#[test]
+fn fmu_state_round_trips_in_memory_and_serialized() {
+    let _serial = serial();
+    let c = instantiate("state");
+    unsafe {
+        init(c);
+        assert_eq!(abi::set_real::<M>(c, &U, 1, &1.0), Fmi2Status::Ok);
+        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
+        let mut s: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(abi::get_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        for k in 1..4 {
+            assert_eq!(
+                abi::do_step::<M>(c, f64::from(k) * 0.1, 0.1, 1),
+                Fmi2Status::Ok
+            );
+        }
+        let y_after = get_real(c, Y);
+        assert_eq!(abi::set_fmu_state::<M>(c, s), Fmi2Status::Ok);
+        assert!((get_real(c, Y) - 0.1).abs() < 1e-12);
+        for k in 1..4 {
+            assert_eq!(
+                abi::do_step::<M>(c, f64::from(k) * 0.1, 0.1, 1),
+                Fmi2Status::Ok
+            );
+        }
+        assert_eq!(get_real(c, Y), y_after);
+        let mut size = 0;
+        assert_eq!(
+            abi::serialized_fmu_state_size::<M>(c, s, &mut size),
+            Fmi2Status::Ok
+        );
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!(
+            abi::serialize_fmu_state::<M>(c, s, buf.as_mut_ptr(), size),
+            Fmi2Status::Ok
+        );
+        let (st, log) = logged(|| abi::serialize_fmu_state::<M>(c, s, buf.as_mut_ptr(), size - 1));
+        assert_error(st, &log, "fmi2SerializeFMUstate", "smaller");
+        let mut s2: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(
+            abi::deserialize_fmu_state::<M>(c, buf.as_ptr(), size, &mut s2),
+            Fmi2Status::Ok
+        );
+        assert_eq!(abi::set_fmu_state::<M>(c, s2), Fmi2Status::Ok);
+        assert!((get_real(c, Y) - 0.1).abs() < 1e-12);
+        buf[0] = 0;
+        let (st, log) = logged(|| abi::deserialize_fmu_state::<M>(c, buf.as_ptr(), size, &mut s2));
+        assert_error(st, &log, "fmi2DeSerializeFMUstate", "not an FMU state");
+        let (st, log) = logged(|| abi::set_fmu_state::<M>(c, std::ptr::null_mut()));
+        assert_error(st, &log, "fmi2SetFMUstate", "NULL");
+        assert_eq!(abi::free_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        assert!(s.is_null());
+        assert_eq!(abi::free_fmu_state::<M>(c, &mut s2), Fmi2Status::Ok);
+        abi::free_instance::<M>(c);
+    }
+}
+
+#[test]
+fn two_instances_are_independent() {
+    let _serial = serial();
+    let a = instantiate("a");
+    let b = instantiate("b");
+    unsafe {
+        init(a);
+        init(b);
+        assert_eq!(abi::set_real::<M>(a, &U, 1, &1.0), Fmi2Status::Ok);
+        assert_eq!(abi::set_real::<M>(b, &U, 1, &-1.0), Fmi2Status::Ok);
+        assert_eq!(abi::do_step::<M>(a, 0.0, 0.1, 1), Fmi2Status::Ok);
+        assert!((get_real(a, Y) - 0.1).abs() < 1e-12);
+        assert_eq!(get_real(b, Y), 0.0);
+        assert_eq!(abi::do_step::<M>(b, 0.0, 0.1, 1), Fmi2Status::Ok);
+        assert!((get_real(b, Y) + 0.1).abs() < 1e-12);
+        assert!((get_real(a, Y) - 0.1).abs() < 1e-12);
+        abi::free_instance::<M>(a);
+        abi::free_instance::<M>(b);
+    }
+}
+
+#[test]
+fn description_matches_the_abi() {
+    let _serial = serial();
+    let md = fmi_export::describe::model_description::<M>().unwrap();
+    let names: Vec<_> = md.model_variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["k", "g", "u", "y", "z", "steps", "flag", "label"]);
+    assert_eq!(md.model_variables[0].value_reference, K);
+    // z depends on u (index 3), y on nothing.
+    let deps: Vec<_> = md
+        .model_structure
+        .outputs
+        .iter()
+        .map(|o| (o.index, o.dependencies.clone()))
+        .collect();
+    assert_eq!(
+        deps,
+        [(4, Some(vec![])), (5, Some(vec![3])), (6, Some(vec![]))]
+    );
+    // The GUID is a function of the interface: stable across calls.
+    assert_eq!(
+        md.guid,
+        fmi_export::describe::model_description::<M>().unwrap().guid
+    );
+}
