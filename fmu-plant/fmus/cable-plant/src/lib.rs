@@ -1,0 +1,1 @@
+// fmi_export::export_fmu!(fmu_plant::CablePlantFmu);

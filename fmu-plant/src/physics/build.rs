@@ -1,0 +1,125 @@
+//! Builds the rapier world from a [`PlantConfig`]: payload box, m quadrotors, m rope cables and the
+//! fixed obstacles, at rest in the initial configuration with every cable exactly taut.
+
+use std::f64::consts::FRAC_PI_2;
+
+use rapier3d_f64::prelude::*;
+
+use crate::config::{Obstacle, ObstacleShape, PlantConfig};
+use crate::math::{quat_from_rpy, vec3};
+
+use super::{Handles, Sets};
+
+/// Initial pose of quadrotor i: its anchor at p + R_P P_b_i + rho_i n_i (Eq. 1, cable exactly taut),
+/// its centre of mass the anchor offset above the anchor along its own body z.
+pub fn initial_quad_pose(cfg: &PlantConfig, i: usize) -> Option<Pose> {
+    let c = cfg.cables.get(i)?;
+    let r_p = quat_from_rpy(cfg.payload.rpy0);
+    let n = vec3(c.n0).normalize_or_zero();
+    let anchor = vec3(cfg.payload.p0) + r_p * vec3(c.attachment) + c.length * n;
+    let r_q = quat_from_rpy(c.quad_rpy0);
+    Some(Pose::from_parts(
+        anchor + r_q * (Vector::Z * cfg.quad.anchor_offset),
+        r_q,
+    ))
+}
+
+pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
+    check(cfg)?;
+    let payload = sets.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .pose(Pose::from_parts(vec3(cfg.payload.p0), quat_from_rpy(cfg.payload.rpy0)))
+            .can_sleep(false),
+    );
+    let [hx, hy, hz] = cfg.payload.half_extents;
+    let payload_collider = sets.colliders.insert_with_parent(
+        ColliderBuilder::cuboid(hx, hy, hz)
+            .mass(cfg.payload.mass)
+            .active_events(ActiveEvents::COLLISION_EVENTS),
+        payload,
+        &mut sets.bodies,
+    );
+    let q = &cfg.quad;
+    let mut quads = Vec::with_capacity(cfg.m());
+    let mut quad_colliders = Vec::with_capacity(cfg.m());
+    let mut cables = Vec::with_capacity(cfg.m());
+    for (i, c) in cfg.cables.iter().enumerate() {
+        let pose0 = initial_quad_pose(cfg, i).ok_or("cable index")?;
+        let body = sets.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(pose0)
+                .additional_mass_properties(MassProperties::new(
+                    Vector::ZERO,
+                    q.mass,
+                    vec3(q.inertia),
+                ))
+                .can_sleep(false),
+        );
+        // parry's cylinder axis is y: turn it onto body z. Density 0: mass and inertia come
+        // only from the measured values above.
+        let collider = sets.colliders.insert_with_parent(
+            ColliderBuilder::cylinder(q.half_height, q.radius)
+                .rotation(Vector::new(FRAC_PI_2, 0.0, 0.0))
+                .density(0.0)
+                .active_events(ActiveEvents::COLLISION_EVENTS),
+            body,
+            &mut sets.bodies,
+        );
+        let rope = RopeJointBuilder::new(c.length)
+            .local_anchor1(vec3(c.attachment))
+            .local_anchor2(Vector::new(0.0, 0.0, -q.anchor_offset))
+            .build();
+        cables.push(sets.impulse_joints.insert(payload, body, rope, true));
+        quads.push(body);
+        quad_colliders.push(collider);
+    }
+    let obstacles = cfg
+        .obstacles
+        .iter()
+        .map(|o| sets.colliders.insert(obstacle_collider(o)))
+        .collect();
+    Ok(Handles {
+        payload,
+        payload_collider,
+        quads,
+        quad_colliders,
+        cables,
+        obstacles,
+    })
+}
+
+/// A fixed collider for an obstacle; upright cylinders have their axis along world z.
+pub fn obstacle_collider(o: &Obstacle) -> Collider {
+    let yaw = Rotation::from_rotation_z(o.yaw);
+    let (builder, rot) = match o.shape {
+        ObstacleShape::Box { half_extents: [x, y, z] } => (ColliderBuilder::cuboid(x, y, z), yaw),
+        ObstacleShape::Cylinder {
+            radius,
+            half_height,
+        } => (
+            ColliderBuilder::cylinder(half_height, radius),
+            yaw * Rotation::from_rotation_x(FRAC_PI_2),
+        ),
+    };
+    builder
+        .position(Pose::from_parts(vec3(o.center), rot))
+        .active_events(ActiveEvents::COLLISION_EVENTS)
+        .build()
+}
+
+fn check(cfg: &PlantConfig) -> Result<(), String> {
+    let p = &cfg.payload;
+    if p.mass <= 0.0 || p.half_extents.iter().any(|h| *h <= 0.0) {
+        return Err("payload mass and half extents must be > 0".into());
+    }
+    if cfg.quad.mass <= 0.0 || cfg.quad.inertia.iter().any(|j| *j <= 0.0) {
+        return Err("quadrotor mass and inertia must be > 0".into());
+    }
+    if cfg.cables.iter().any(|c| c.length <= 0.0 || vec3(c.n0).length() < 1e-9) {
+        return Err("cable lengths must be > 0 and initial directions non-zero".into());
+    }
+    if cfg.substeps == 0 || cfg.solver_iterations == 0 {
+        return Err("substeps and solver iterations must be >= 1".into());
+    }
+    Ok(())
+}

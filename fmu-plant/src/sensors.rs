@@ -1,0 +1,124 @@
+//! Measurement noise: a small deterministic Gaussian generator.
+//!
+//! Our own xoshiro256++ (seeded by splitmix64) and a Box-Muller transform instead of `rand_distr`:
+//! the sample stream must stay bit-for-bit the same across dependency upgrades (reproducible runs,
+//! fmi2SetFMUstate), and its whole state (four words and a cached normal) serializes trivially.
+
+use serde::{Deserialize, Serialize};
+
+/// A seeded stream of standard normal samples.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Gaussian {
+    s: [u64; 4],
+    spare: Option<f64>,
+}
+
+impl Gaussian {
+    pub fn new(seed: u64) -> Self {
+        let mut x = seed;
+        let mut next = || {
+            // splitmix64: spreads any seed (also 0) over the whole state.
+            x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = x;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        };
+        Gaussian {
+            s: [next(), next(), next(), next()],
+            spare: None,
+        }
+    }
+
+    /// xoshiro256++ next word.
+    fn next_u64(&mut self) -> u64 {
+        let [s0, s1, s2, s3] = self.s;
+        let result = s0.wrapping_add(s3).rotate_left(23).wrapping_add(s0);
+        let t = s1 << 17;
+        let mut s = [s0, s1, s2 ^ s0, s3 ^ s1];
+        s[1] ^= s[2];
+        s[0] ^= s[3];
+        s[2] ^= t;
+        s[3] = s[3].rotate_left(45);
+        self.s = s;
+        result
+    }
+
+    /// Uniform in (0, 1]: 53 random bits, never 0 (ln is taken).
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 1.0) * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// One N(0, 1) sample (Box-Muller; the second value of each pair is kept for the next call).
+    pub fn standard(&mut self) -> f64 {
+        if let Some(z) = self.spare.take() {
+            return z;
+        }
+        let r = (-2.0 * self.uniform().ln()).sqrt();
+        let phi = std::f64::consts::TAU * self.uniform();
+        self.spare = Some(r * phi.sin());
+        r * phi.cos()
+    }
+
+    /// A 3-vector of N(0, sigma^2) samples.
+    pub fn vec3(&mut self, sigma: f64) -> [f64; 3] {
+        [
+            sigma * self.standard(),
+            sigma * self.standard(),
+            sigma * self.standard(),
+        ]
+    }
+}
+
+/// Standard deviations of the measurement noise, per quantity (SI units, rad for angles).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct NoiseConfig {
+    /// Position noise, m.
+    pub position: f64,
+    /// Roll-pitch-yaw noise, rad (applied to the angles; the quaternion is rebuilt from them).
+    pub angle: f64,
+    /// Linear velocity noise, m/s.
+    pub velocity: f64,
+    /// Angular velocity noise, rad/s.
+    pub angular_velocity: f64,
+}
+
+impl Default for NoiseConfig {
+    fn default() -> Self {
+        NoiseConfig {
+            position: 1e-3,
+            angle: 1e-3,
+            velocity: 1e-3,
+            angular_velocity: 1e-3,
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn moments_are_standard() {
+        let mut g = Gaussian::new(7);
+        let n = 200_000;
+        let xs: Vec<f64> = (0..n).map(|_| g.standard()).collect();
+        let mean = xs.iter().sum::<f64>() / n as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+        assert!(mean.abs() < 0.01, "mean {mean}");
+        assert!((var - 1.0).abs() < 0.01, "var {var}");
+    }
+
+    #[test]
+    fn same_seed_same_stream() {
+        let mut a = Gaussian::new(42);
+        let mut b = Gaussian::new(42);
+        let mut c = Gaussian::new(43);
+        let va: Vec<u64> = (0..10).map(|_| a.standard().to_bits()).collect();
+        let vb: Vec<u64> = (0..10).map(|_| b.standard().to_bits()).collect();
+        let vc: Vec<u64> = (0..10).map(|_| c.standard().to_bits()).collect();
+        assert_eq!(va, vb);
+        assert_ne!(va, vc);
+    }
+}
