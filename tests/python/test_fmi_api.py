@@ -119,7 +119,7 @@ def test_platform_and_version(fmu):
 def test_a_legal_life_cycle_logs_no_error(fmu, new):
     inst = new()
     assert inst
-    names = [c.encode() for c in fmu.md.logCategories]
+    names = [c.name.encode() for c in fmu.md.logCategories]
     categories = (ctypes.c_char_p * len(names))(*names)
     assert fmu.lib.fmi2SetDebugLogging(inst.c, 1, len(names), categories) == OK
     assert inst.setup(0.0, 10.0) == OK
@@ -194,11 +194,12 @@ def test_fmu_state_get_set_serialize_deserialize(fmu, new):
         assert run(inst, fmu, 30, t0=20 * fmu.h) == ahead, "a deserialized state differs"
         status, restored = inst.free_state(restored)
         assert status == OK and restored is None
-        status, _ = inst.deserialize(b"\0" * 8)
-        assert_error(inst, status, "fmi2DeSerializeFMUstate", "fmi2DeSerializeFMUstate")
     status, state = inst.free_state(state)
     assert status == OK and state is None
     assert inst.log.errors() == [], inst.log.errors()
+    if fmu.cs.canSerializeFMUstate:
+        status, _ = inst.deserialize(b"\0" * 8)
+        assert_error(inst, status, "fmi2DeSerializeFMUstate", "not an FMU state")
 
 
 def test_two_instances_are_independent(fmu, new):
