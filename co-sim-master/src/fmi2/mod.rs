@@ -1,0 +1,13 @@
+//! FMI 2.0 Co-Simulation importer: the C ABI ([`ffi`]), the loaded binary ([`library`]), the logger
+//! ([`logger`]) and the instance handle ([`instance`]).
+
+pub mod ffi;
+pub mod instance;
+pub mod library;
+pub mod logger;
+pub mod status;
+
+pub use instance::{FmuState, InstantiateArgs, Instance};
+pub use library::{preload_global, Library, LibraryError};
+pub use logger::LogRecord;
+pub use status::{CallError, Status};

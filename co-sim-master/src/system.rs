@@ -1,0 +1,107 @@
+//! A system to simulate, independent of where it was described (an SSP file or a single FMU on the
+//! command line): components, connections between their variables, start values, the experiment.
+
+use std::path::PathBuf;
+
+/// Where something was written, for error messages ("file:line").
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Origin {
+    pub file: PathBuf,
+    pub line: usize,
+}
+
+impl std::fmt::Display for Origin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.file.as_os_str().is_empty() {
+            f.write_str("command line")
+        } else {
+            write!(f, "{}:{}", self.file.display(), self.line)
+        }
+    }
+}
+
+/// One FMU instance of the system (`ssd:Component`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Component {
+    pub name: String,
+    pub source: PathBuf,
+    /// The component steps every `step_multiple` base steps (libcosim `stepSizeHint`, 1 = every step).
+    pub step_multiple: u64,
+    /// SSP connectors declared for the component (checked against the FMU's variables).
+    pub connectors: Vec<Connector>,
+    pub origin: Origin,
+}
+
+/// `ssd:Connector`: a declared port of a component.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connector {
+    pub name: String,
+    /// `input`, `output`, `parameter`, `calculatedParameter`, `inout` as written.
+    pub kind: String,
+    /// `Real`, `Integer`, `Boolean`, `String`, `Enumeration` (the ssc: type element), if given.
+    pub type_name: Option<String>,
+    pub unit: Option<String>,
+    pub origin: Origin,
+}
+
+/// `ssd:Connection` from an output to an input, with `ssc:LinearTransformation` (end = factor * start
+/// + offset) when present.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connection {
+    pub start_element: String,
+    pub start_connector: String,
+    pub end_element: String,
+    pub end_connector: String,
+    pub linear: Option<(f64, f64)>,
+    pub origin: Origin,
+}
+
+/// A value given for a variable before initialization (ParameterBinding, `--set`), as text; it is parsed
+/// by the variable's type once the FMU is loaded.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartValue {
+    pub element: String,
+    pub variable: String,
+    pub value: String,
+    pub origin: Origin,
+}
+
+/// `ssd:DefaultExperiment` plus the step from vendor annotations.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Experiment {
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+    pub step_size: Option<f64>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct System {
+    pub name: String,
+    pub components: Vec<Component>,
+    pub connections: Vec<Connection>,
+    pub start_values: Vec<StartValue>,
+    pub experiment: Experiment,
+    /// Algorithm named by an annotation (`oms:SimulationInformation`), if any.
+    pub algorithm_hint: Option<String>,
+}
+
+impl System {
+    /// A system of one FMU, named after its file, without connections (`cosim run-single`).
+    pub fn single(fmu: PathBuf, name: &str) -> System {
+        System {
+            name: name.to_owned(),
+            components: vec![Component {
+                name: name.to_owned(),
+                source: fmu,
+                step_multiple: 1,
+                connectors: Vec::new(),
+                origin: Origin::default(),
+            }],
+            ..System::default()
+        }
+    }
+
+    pub fn component_index(&self, name: &str) -> Option<usize> {
+        self.components.iter().position(|c| c.name == name)
+    }
+}
