@@ -6,6 +6,7 @@ Used by the pytest suite (test_validate.py) and by ``cargo xtask demo``, which r
 
 writes ``results/<modelName>_fmpy.csv`` and ``results/<modelName>_libcosim.csv`` (time first, then every
 output; FMI Cross-Check style: comma separated, quoted header) and prints one summary line per run.
+Every Real input is held at a constant (half its declared max, else 0.5) so that the outputs move.
 """
 
 import argparse
@@ -16,10 +17,14 @@ import sys
 
 import fmpy
 from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
 NANOSECONDS = 1_000_000_000
+
+# libcosim logs every FMI call at debug level by default; keep warnings and errors only.
+log_output_level(CosimLogLevel.WARNING)
 
 
 def outputs(md):
@@ -36,19 +41,32 @@ def step_size(md):
     return float(de.stepSize)
 
 
-def run_fmpy(fmu, stop_time):
-    """Simulate with fmpy's fixed-step Co-Simulation master; returns (names, rows)."""
+def constant_inputs(md):
+    """A constant for every Real input: half its declared max (clipped to its min), else 0.5."""
+    values = {}
+    for v in md.modelVariables:
+        if v.causality == "input" and v.type == "Real":
+            x = 0.5 * float(v.max) if v.max is not None else 0.5
+            values[v] = max(x, float(v.min)) if v.min is not None else x
+    return values
+
+
+def run_fmpy(fmu, stop_time, inputs=None):
+    """Simulate with fmpy's fixed-step Co-Simulation master, `inputs` ({variable: value}) held
+    constant; returns (names, rows)."""
     md = fmpy.read_model_description(fmu)
     h = step_size(md)
     names = [v.name for v in outputs(md)]
+    start = {v.name: x for v, x in (inputs or {}).items()}
     result = fmpy.simulate_fmu(fmu, fmi_type="CoSimulation", stop_time=stop_time, step_size=h,
-                               output_interval=h, output=names)
+                               output_interval=h, output=names, start_values=start)
     rows = [[float(r["time"])] + [float(r[n]) for n in names] for r in result]
     return names, rows
 
 
-def run_libcosim(fmu, stop_time, instance_name="model"):
-    """Simulate with libcosim's fixed-step master, one step at a time; returns (names, rows)."""
+def run_libcosim(fmu, stop_time, inputs=None, instance_name="model"):
+    """Simulate with libcosim's fixed-step master, one step at a time, `inputs` ({variable: value})
+    held constant; returns (names, rows)."""
     md = fmpy.read_model_description(fmu)
     h_ns = round(step_size(md) * NANOSECONDS)
     execution = CosimExecution.from_step_size(step_size=h_ns)
@@ -56,6 +74,9 @@ def run_libcosim(fmu, stop_time, instance_name="model"):
     index = execution.add_local_slave(slave)
     if index < 0:
         raise RuntimeError(f"libcosim refused {fmu}")
+    for v, x in (inputs or {}).items():
+        if not execution.real_initial_value(index, v.valueReference, x):
+            raise RuntimeError(f"libcosim could not set {v.name} = {x}")
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer)
     outs = outputs(md)
@@ -98,9 +119,10 @@ def main(argv):
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     for fmu in args.fmus:
-        model = fmpy.read_model_description(fmu).modelName
+        md = fmpy.read_model_description(fmu)
+        model, inputs = md.modelName, constant_inputs(md)
         for tool, simulate in (("fmpy", run_fmpy), ("libcosim", run_libcosim)):
-            names, rows = simulate(fmu, args.stop)
+            names, rows = simulate(fmu, args.stop, inputs)
             path = os.path.join(args.out, f"{model}_{tool}.csv")
             write_csv(path, names, rows)
             print(summary(model, tool, names, rows, path), flush=True)

@@ -57,9 +57,10 @@ def test_libcosim_simulates_10_s_and_reads_an_output(fmu):
 
 
 def test_fmpy_and_libcosim_agree(fmu):
-    """Two independent masters, same FMU, same step, no inputs: the same trajectory."""
-    names_f, rows_f = simulate.run_fmpy(fmu, 1.0)
-    names_c, rows_c = simulate.run_libcosim(fmu, 1.0)
+    """Two independent masters, same FMU, same step, same constant inputs: the same trajectory."""
+    inputs = simulate.constant_inputs(fmpy.read_model_description(fmu))
+    names_f, rows_f = simulate.run_fmpy(fmu, 1.0, inputs)
+    names_c, rows_c = simulate.run_libcosim(fmu, 1.0, inputs)
     assert names_f == names_c
     # fmpy records t = 0 too; libcosim's rows start after the first step.
     assert len(rows_f) == len(rows_c) + 1
