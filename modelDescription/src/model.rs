@@ -57,7 +57,8 @@ pub struct CommonCapabilities {
     pub can_get_and_set_fmu_state: Option<bool>,
     pub can_serialize_fmu_state: Option<bool>,
     pub provides_directional_derivative: Option<bool>,
-    /// `<SourceFiles><File name=.../></SourceFiles>`; `None` when the element is absent.
+    /// `<SourceFiles><File name=.../></SourceFiles>`; `None` when the element is absent (an empty
+    /// `<SourceFiles/>`, which the XSD forbids, also reads as `None`).
     pub source_files: Option<Vec<String>>,
 }
 
@@ -354,11 +355,16 @@ impl ModelDescription {
         self.model_variables.get(i)
     }
 
-    /// The first variable of this base type with this value reference (value references are per type).
+    /// The first variable with this value reference accessed through the fmi2Get/Set functions of `ty`.
+    /// Value references are unique per access type; Enumerations share Integer's (fmi2GetInteger).
     pub fn variable_by_vr(&self, ty: BaseType, vr: u32) -> Option<&ScalarVariable> {
+        let access = |t: BaseType| match t {
+            BaseType::Enumeration => BaseType::Integer,
+            other => other,
+        };
         self.model_variables
             .iter()
-            .find(|v| v.value_reference == vr && v.kind.base_type() == ty)
+            .find(|v| v.value_reference == vr && access(v.kind.base_type()) == access(ty))
     }
 
     pub fn variable_by_name(&self, name: &str) -> Option<&ScalarVariable> {
