@@ -37,22 +37,34 @@ fn check_root(md: &ModelDescription, out: &mut Vec<Problem>) {
         out.push(Problem::new(Rule::GuidEmpty, None, "guid is empty"));
     }
     if md.model_name.trim().is_empty() {
-        out.push(Problem::new(Rule::ModelNameEmpty, None, "modelName is empty"));
+        out.push(Problem::new(
+            Rule::ModelNameEmpty,
+            None,
+            "modelName is empty",
+        ));
     }
     if let Some(t) = &md.generation_date_and_time {
         if !is_xsd_date_time(t) {
             out.push(Problem::new(
                 Rule::DateTime,
                 None,
-                format!("generationDateAndTime \"{t}\" is not an xs:dateTime (YYYY-MM-DDThh:mm:ss)"),
+                format!(
+                    "generationDateAndTime \"{t}\" is not an xs:dateTime (YYYY-MM-DDThh:mm:ss)"
+                ),
             ));
         }
     }
 }
 
 fn check_interfaces(md: &ModelDescription, out: &mut Vec<Problem>) {
-    let me = md.model_exchange.as_ref().map(|m| ("ModelExchange", &m.common));
-    let cs = md.co_simulation.as_ref().map(|c| ("CoSimulation", &c.common));
+    let me = md
+        .model_exchange
+        .as_ref()
+        .map(|m| ("ModelExchange", &m.common));
+    let cs = md
+        .co_simulation
+        .as_ref()
+        .map(|c| ("CoSimulation", &c.common));
     if me.is_none() && cs.is_none() {
         out.push(Problem::new(
             Rule::NoInterface,
@@ -118,6 +130,7 @@ fn check_tool_content(content: &str) -> Result<(), String> {
             .map_err(|e| format!("content is not well-formed XML: {e}"))?;
         let top = depth == 0;
         match event {
+            Event::Eof if depth > 0 => return Err("content has an unclosed element".into()),
             Event::Eof => break,
             Event::Start(_) => {
                 elements += usize::from(top);
@@ -135,7 +148,9 @@ fn check_tool_content(content: &str) -> Result<(), String> {
         }
     }
     if elements > 1 {
-        return Err(format!("<Tool> holds {elements} elements, the schema allows one"));
+        return Err(format!(
+            "<Tool> holds {elements} elements, the schema allows one"
+        ));
     }
     Ok(())
 }
@@ -150,7 +165,11 @@ fn check_default_experiment(de: &DefaultExperiment, out: &mut Vec<Problem>) {
     ];
     for (attr, value) in values {
         if let Some(x) = value.filter(|x| !x.is_finite()) {
-            out.push(Problem::new(Rule::NotFinite, subject, format!("{attr} is {x}")));
+            out.push(Problem::new(
+                Rule::NotFinite,
+                subject,
+                format!("{attr} is {x}"),
+            ));
         }
     }
     let finite = |x: Option<f64>| x.filter(|x| x.is_finite());
@@ -164,10 +183,18 @@ fn check_default_experiment(de: &DefaultExperiment, out: &mut Vec<Problem>) {
         }
     }
     if let Some(h) = finite(de.step_size).filter(|h| *h <= 0.0) {
-        out.push(Problem::new(Rule::StepSize, subject, format!("stepSize {h} is not > 0")));
+        out.push(Problem::new(
+            Rule::StepSize,
+            subject,
+            format!("stepSize {h} is not > 0"),
+        ));
     }
     if let Some(tol) = finite(de.tolerance).filter(|t| *t <= 0.0) {
-        out.push(Problem::new(Rule::Tolerance, subject, format!("tolerance {tol} is not > 0")));
+        out.push(Problem::new(
+            Rule::Tolerance,
+            subject,
+            format!("tolerance {tol} is not > 0"),
+        ));
     }
 }
 
@@ -188,10 +215,15 @@ fn is_xsd_date_time(s: &str) -> bool {
         return false;
     };
     let year_ok = y.len() >= 4 && (y.len() == 4 || !y.starts_with('0'));
-    let (Some(year), Some(month), Some(day)) = (digits(y, y.len()), digits(m, 2), digits(d, 2)) else {
+    let (Some(year), Some(month), Some(day)) = (digits(y, y.len()), digits(m, 2), digits(d, 2))
+    else {
         return false;
     };
-    year_ok && (1..=12).contains(&month) && day >= 1 && day <= days_in_month(year, month) && is_time(time)
+    year_ok
+        && (1..=12).contains(&month)
+        && day >= 1
+        && day <= days_in_month(year, month)
+        && is_time(time)
 }
 
 fn is_time(t: &str) -> bool {
@@ -207,7 +239,8 @@ fn is_time(t: &str) -> bool {
         return false;
     }
     let mut parts = hms.split(':');
-    let (Some(h), Some(m), Some(sec), None) = (parts.next(), parts.next(), parts.next(), parts.next())
+    let (Some(h), Some(m), Some(sec), None) =
+        (parts.next(), parts.next(), parts.next(), parts.next())
     else {
         return false;
     };
@@ -251,7 +284,7 @@ fn digits(s: &str, len: usize) -> Option<u64> {
 }
 
 fn days_in_month(year: u64, month: u64) -> u64 {
-    let leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+    let leap = (year.is_multiple_of(4) && !year.is_multiple_of(100)) || year.is_multiple_of(400);
     match month {
         2 if leap => 29,
         2 => 28,

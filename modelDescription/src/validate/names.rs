@@ -140,7 +140,8 @@ fn qname_ends(s: &[u8], i: usize) -> Vec<usize> {
 }
 
 fn is_qchar(c: u8) -> bool {
-    matches!(c, b'\t' | b'\n' | 0x0c | b'\r') || ((0x20..=0x7e).contains(&c) && c != b'\'' && c != b'`')
+    matches!(c, b'\t' | b'\n' | 0x0c | b'\r')
+        || ((0x20..=0x7e).contains(&c) && c != b'\'' && c != b'`')
 }
 
 /// End of `"[" digits ("," digits)* "]"` at `i`, if one starts there.
@@ -150,7 +151,11 @@ fn array_indices_end(s: &[u8], i: usize) -> Option<usize> {
     }
     let mut k = i + 1;
     loop {
-        let n = s.get(k..)?.iter().take_while(|c| c.is_ascii_digit()).count();
+        let n = s
+            .get(k..)?
+            .iter()
+            .take_while(|c| c.is_ascii_digit())
+            .count();
         if n == 0 {
             return None;
         }

@@ -78,7 +78,10 @@ fn check_order(list: List, unknowns: &[Unknown], out: &mut Vec<Problem>) {
             out.push(Problem::new(
                 Rule::UnknownsOrder,
                 Some(&subject),
-                format!("index {} comes after {previous}: the list must be ascending", u.index),
+                format!(
+                    "index {} comes after {previous}: the list must be ascending",
+                    u.index
+                ),
             ));
         }
         previous = previous.max(u.index);
@@ -158,7 +161,11 @@ fn check_dependencies(
             out.push(Problem::new(
                 Rule::DependencyNotKnown,
                 Some(subject),
-                format!("depends on \"{}\", which is not a known of {}", known.name, list.name()),
+                format!(
+                    "depends on \"{}\", which is not a known of {}",
+                    known.name,
+                    list.name()
+                ),
             ));
         }
     }
@@ -198,7 +205,10 @@ fn check_kinds(
             out.push(Problem::new(
                 Rule::DependencyKindNonReal,
                 Some(subject),
-                format!("dependenciesKind {k:?} is only allowed for Real unknowns, \"{}\" is not Real", v.name),
+                format!(
+                    "dependenciesKind {k:?} is only allowed for Real unknowns, \"{}\" is not Real",
+                    v.name
+                ),
             ));
         }
     }
@@ -259,7 +269,10 @@ fn check_derivatives(md: &ModelDescription, out: &mut Vec<Problem>) {
             out.push(Problem::new(
                 Rule::DerivativeAttributeMissing,
                 Some(&subject),
-                format!("\"{}\" is listed as a derivative but has no derivative attribute", v.name),
+                format!(
+                    "\"{}\" is listed as a derivative but has no derivative attribute",
+                    v.name
+                ),
             ));
             continue;
         };
@@ -281,7 +294,11 @@ fn check_state(s: &ScalarVariable, subject: &str, out: &mut Vec<Problem>) {
         out.push(Problem::new(
             Rule::StateIllegal,
             Some(subject),
-            format!("the state \"{}\" has variability {:?}", s.name, s.variability()),
+            format!(
+                "the state \"{}\" has variability {:?}",
+                s.name,
+                s.variability()
+            ),
         ));
     }
 }
@@ -289,8 +306,12 @@ fn check_state(s: &ScalarVariable, subject: &str, out: &mut Vec<Problem>) {
 /// fmpy's expected set; `None` where fmpy gives up (a dangling index or a derivative without its
 /// attribute, each reported by its own rule).
 fn expected_initial_unknowns(md: &ModelDescription) -> Option<BTreeSet<u32>> {
-    let approx_or_calculated =
-        |v: &ScalarVariable| matches!(fmpy_initial(v), Ok(Some(Initial::Approx | Initial::Calculated)));
+    let approx_or_calculated = |v: &ScalarVariable| {
+        matches!(
+            fmpy_initial(v),
+            Ok(Some(Initial::Approx | Initial::Calculated))
+        )
+    };
     let mut expected = indices_where(md, |v| {
         (v.causality() == Causality::Output && approx_or_calculated(v))
             || v.causality() == Causality::CalculatedParameter

@@ -37,7 +37,11 @@ fn check_duplicates<'a>(
 }
 
 fn check_units(units: &[Unit], out: &mut Vec<Problem>) {
-    check_duplicates(units.iter().map(|u| u.name.as_str()), "UnitDefinitions/Unit", out);
+    check_duplicates(
+        units.iter().map(|u| u.name.as_str()),
+        "UnitDefinitions/Unit",
+        out,
+    );
     for unit in units {
         let element = format!("UnitDefinitions/Unit[{}]", unit.name);
         check_duplicates(
@@ -56,7 +60,11 @@ fn check_units(units: &[Unit], out: &mut Vec<Problem>) {
         }
         for (attr, value) in values {
             if let Some(x) = value.filter(|x| !x.is_finite()) {
-                out.push(Problem::new(Rule::NotFinite, Some(&element), format!("{attr} is {x}")));
+                out.push(Problem::new(
+                    Rule::NotFinite,
+                    Some(&element),
+                    format!("{attr} is {x}"),
+                ));
             }
         }
     }
@@ -66,7 +74,13 @@ fn check_simple_type(md: &ModelDescription, t: &SimpleType, out: &mut Vec<Proble
     let element = format!("TypeDefinitions/SimpleType[{}]", t.name);
     match &t.kind {
         TypeKind::Real(a) => {
-            check_unit_reference(md, a.unit.as_deref(), a.display_unit.as_deref(), &element, out);
+            check_unit_reference(
+                md,
+                a.unit.as_deref(),
+                a.display_unit.as_deref(),
+                &element,
+                out,
+            );
             check_real_bounds(a, &element, out);
         }
         TypeKind::Integer(a) => {
@@ -148,11 +162,19 @@ pub(super) fn check_unit_reference(
 pub(super) fn check_real_bounds(a: &RealAttributes, subject: &str, out: &mut Vec<Problem>) {
     for (attr, value) in [("min", a.min), ("max", a.max)] {
         if value.is_some_and(f64::is_nan) {
-            out.push(Problem::new(Rule::NotFinite, Some(subject), format!("{attr} is NaN")));
+            out.push(Problem::new(
+                Rule::NotFinite,
+                Some(subject),
+                format!("{attr} is NaN"),
+            ));
         }
     }
     if let Some(x) = a.nominal.filter(|x| !x.is_finite()) {
-        out.push(Problem::new(Rule::NotFinite, Some(subject), format!("nominal is {x}")));
+        out.push(Problem::new(
+            Rule::NotFinite,
+            Some(subject),
+            format!("nominal is {x}"),
+        ));
     }
     if let (Some(min), Some(max)) = (a.min, a.max) {
         check_min_max(min, max, subject, out);

@@ -4,8 +4,8 @@
 use super::types::{check_min_max, check_real_bounds, check_unit_reference};
 use super::{Problem, Rule};
 use crate::{
-    BaseType, Causality, Initial, IntegerAttributes, ModelDescription, RealAttributes, ScalarVariable,
-    SimpleType, TypeKind, Variability, VariableKind,
+    BaseType, Causality, Initial, IntegerAttributes, ModelDescription, RealAttributes,
+    ScalarVariable, SimpleType, TypeKind, Variability, VariableKind,
 };
 
 pub(super) fn check(md: &ModelDescription, out: &mut Vec<Problem>) {
@@ -43,17 +43,25 @@ fn is_legal(c: Causality, var: Variability, initial: Option<Initial>) -> bool {
     use Causality as C;
     use Initial as I;
     use Variability as V;
-    match (c, var, initial) {
-        (C::Parameter, V::Fixed | V::Tunable, Some(I::Exact)) => true,
-        (C::CalculatedParameter, V::Fixed | V::Tunable, Some(I::Calculated | I::Approx)) => true,
-        (C::Input, V::Discrete | V::Continuous, Some(I::Exact)) => true,
-        (C::Output | C::Local, V::Constant, Some(I::Exact)) => true,
-        (C::Output, V::Discrete | V::Continuous, Some(_)) => true,
-        (C::Local, V::Fixed | V::Tunable, Some(I::Calculated | I::Approx)) => true,
-        (C::Local, V::Discrete | V::Continuous, Some(_)) => true,
-        (C::Independent, V::Continuous, None) => true,
-        _ => false,
-    }
+    matches!(
+        (c, var, initial),
+        (C::Parameter, V::Fixed | V::Tunable, Some(I::Exact))
+            | (
+                C::CalculatedParameter,
+                V::Fixed | V::Tunable,
+                Some(I::Calculated | I::Approx)
+            )
+            | (C::Input, V::Discrete | V::Continuous, Some(I::Exact))
+            | (C::Output | C::Local, V::Constant, Some(I::Exact))
+            | (C::Output, V::Discrete | V::Continuous, Some(_))
+            | (
+                C::Local,
+                V::Fixed | V::Tunable,
+                Some(I::Calculated | I::Approx)
+            )
+            | (C::Local, V::Discrete | V::Continuous, Some(_))
+            | (C::Independent, V::Continuous, None)
+    )
 }
 
 fn check_variability(v: &ScalarVariable, out: &mut Vec<Problem>) {
@@ -201,7 +209,10 @@ fn check_real(
     start: Option<f64>,
     out: &mut Vec<Problem>,
 ) {
-    let unit = own.unit.as_deref().or(inherited.and_then(|t| t.unit.as_deref()));
+    let unit = own
+        .unit
+        .as_deref()
+        .or(inherited.and_then(|t| t.unit.as_deref()));
     check_unit_reference(md, unit, own.display_unit.as_deref(), &v.name, out);
     check_real_bounds(own, &v.name, out);
     let min = own.min.or(inherited.and_then(|t| t.min));
@@ -278,7 +289,10 @@ fn check_derivative(md: &ModelDescription, v: &ScalarVariable, out: &mut Vec<Pro
             Some(state) if state.kind.base_type() != BaseType::Real => out.push(Problem::new(
                 Rule::DerivativeIndex,
                 Some(&v.name),
-                format!("derivative=\"{d}\" refers to \"{}\", which is not Real", state.name),
+                format!(
+                    "derivative=\"{d}\" refers to \"{}\", which is not Real",
+                    state.name
+                ),
             )),
             Some(_) => {}
         }
