@@ -1,1 +1,4 @@
 //! The shared controller component library (paper Sections 3-4, Appendices A-B).
+pub mod model;
+pub mod control;
+pub mod haptic;
