@@ -48,6 +48,8 @@ pub struct CableConfig {
     pub n0: [f64; 3],
     /// Initial roll-pitch-yaw of quadrotor i, rad.
     pub quad_rpy0: [f64; 3],
+    /// Initial slack: the anchor starts this much closer to B_i than rho_i, m (0: taut).
+    pub slack0: f64,
 }
 
 /// A fixed obstacle. Cylinders stand upright (axis along world z).
@@ -131,6 +133,7 @@ impl PlantConfig {
                     length: rho,
                     n0: [eta.cos() * cn, eta.cos() * sn, eta.sin()],
                     quad_rpy0: [0.0; 3],
+                    slack0: 0.0,
                 }
             })
             .collect();

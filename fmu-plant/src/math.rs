@@ -19,7 +19,9 @@ pub fn rpy(q: &Rotation) -> [f64; 3] {
 /// The unit quaternion of roll-pitch-yaw `v` (inverse of [`rpy`]).
 pub fn quat_from_rpy(v: [f64; 3]) -> Rotation {
     let [phi, theta, psi] = v;
-    Rotation::from_rotation_z(psi) * Rotation::from_rotation_y(theta) * Rotation::from_rotation_x(phi)
+    Rotation::from_rotation_z(psi)
+        * Rotation::from_rotation_y(theta)
+        * Rotation::from_rotation_x(phi)
 }
 
 /// Quaternion as the output order (w, x, y, z), sign fixed so that w >= 0.
@@ -37,7 +39,12 @@ pub fn arr3(v: Vector) -> [f64; 3] {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
 

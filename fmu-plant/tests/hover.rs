@@ -1,5 +1,10 @@
 //! Static hover: the formation held still by feed-forward thrust reads the statics' tensions.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 
 mod common;
 
@@ -34,11 +39,17 @@ fn static_hover_tensions_match_statics() {
     for i in 0..m {
         let mean = sum[i] / count;
         let rel = (mean - t_static[i]).abs() / t_static[i];
-        println!("cable {i}: statics {:.5} N, measured {mean:.5} N, rel {rel:.2e}", t_static[i]);
+        println!(
+            "cable {i}: statics {:.5} N, measured {mean:.5} N, rel {rel:.2e}",
+            t_static[i]
+        );
         assert!(rel < 0.01, "cable {i}: {mean} vs {}", t_static[i]);
     }
     println!("max |stretch| {max_stretch:.3e} m");
     assert!(max_stretch < 1e-4, "stretch {max_stretch}");
     let p = plant.payload().unwrap().translation();
-    assert!((p - fmu_plant::math::vec3([0.0, 0.0, 1.0])).length() < 1e-3, "payload drifted to {p:?}");
+    assert!(
+        (p - fmu_plant::math::vec3([0.0, 0.0, 1.0])).length() < 1e-3,
+        "payload drifted to {p:?}"
+    );
 }

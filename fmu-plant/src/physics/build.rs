@@ -10,13 +10,14 @@ use crate::math::{quat_from_rpy, vec3};
 
 use super::{Handles, Sets};
 
-/// Initial pose of quadrotor i: its anchor at p + R_P P_b_i + rho_i n_i (Eq. 1, cable exactly taut),
+/// Initial pose of quadrotor i: its anchor at p + R_P P_b_i + (rho_i - slack0) n_i (Eq. 1; taut
+/// when slack0 = 0),
 /// its centre of mass the anchor offset above the anchor along its own body z.
 pub fn initial_quad_pose(cfg: &PlantConfig, i: usize) -> Option<Pose> {
     let c = cfg.cables.get(i)?;
     let r_p = quat_from_rpy(cfg.payload.rpy0);
     let n = vec3(c.n0).normalize_or_zero();
-    let anchor = vec3(cfg.payload.p0) + r_p * vec3(c.attachment) + c.length * n;
+    let anchor = vec3(cfg.payload.p0) + r_p * vec3(c.attachment) + (c.length - c.slack0) * n;
     let r_q = quat_from_rpy(c.quad_rpy0);
     Some(Pose::from_parts(
         anchor + r_q * (Vector::Z * cfg.quad.anchor_offset),
@@ -28,7 +29,10 @@ pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
     check(cfg)?;
     let payload = sets.bodies.insert(
         RigidBodyBuilder::dynamic()
-            .pose(Pose::from_parts(vec3(cfg.payload.p0), quat_from_rpy(cfg.payload.rpy0)))
+            .pose(Pose::from_parts(
+                vec3(cfg.payload.p0),
+                quat_from_rpy(cfg.payload.rpy0),
+            ))
             .can_sleep(false),
     );
     let [hx, hy, hz] = cfg.payload.half_extents;
@@ -92,7 +96,9 @@ pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
 pub fn obstacle_collider(o: &Obstacle) -> Collider {
     let yaw = Rotation::from_rotation_z(o.yaw);
     let (builder, rot) = match o.shape {
-        ObstacleShape::Box { half_extents: [x, y, z] } => (ColliderBuilder::cuboid(x, y, z), yaw),
+        ObstacleShape::Box {
+            half_extents: [x, y, z],
+        } => (ColliderBuilder::cuboid(x, y, z), yaw),
         ObstacleShape::Cylinder {
             radius,
             half_height,
@@ -115,8 +121,11 @@ fn check(cfg: &PlantConfig) -> Result<(), String> {
     if cfg.quad.mass <= 0.0 || cfg.quad.inertia.iter().any(|j| *j <= 0.0) {
         return Err("quadrotor mass and inertia must be > 0".into());
     }
-    if cfg.cables.iter().any(|c| c.length <= 0.0 || vec3(c.n0).length() < 1e-9) {
-        return Err("cable lengths must be > 0 and initial directions non-zero".into());
+    let bad = |c: &crate::config::CableConfig| {
+        c.length <= 0.0 || !(0.0..c.length).contains(&c.slack0) || vec3(c.n0).length() < 1e-9
+    };
+    if cfg.cables.iter().any(bad) {
+        return Err("cable lengths must be > 0, 0 <= slack0 < length, directions non-zero".into());
     }
     if cfg.substeps == 0 || cfg.solver_iterations == 0 {
         return Err("substeps and solver iterations must be >= 1".into());

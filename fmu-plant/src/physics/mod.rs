@@ -166,7 +166,9 @@ impl Plant {
             b.add_force(vec3(inputs.f_payload), false);
         }
         for (i, h) in self.state.handles.quads.iter().enumerate() {
-            let Some(b) = bodies.get_mut(*h) else { continue };
+            let Some(b) = bodies.get_mut(*h) else {
+                continue;
+            };
             let tau = inputs.thrust.get(i).copied().unwrap_or(0.0);
             let tau = tau.clamp(q.thrust_min, q.thrust_max);
             let zeta = inputs.torque.get(i).copied().unwrap_or([0.0; 3]);

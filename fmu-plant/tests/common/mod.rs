@@ -1,5 +1,10 @@
 //! Test helpers: the statics of the formation and a small hover controller driven by the truth.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 #![allow(dead_code)]
 
 use fmu_plant::config::CableConfig;
@@ -22,7 +27,14 @@ pub fn static_tensions(cfg: &PlantConfig) -> Vec<f64> {
             w[(k, i)] = x;
         }
     }
-    let rhs = na::DVector::from_vec(vec![0.0, 0.0, cfg.payload.mass * cfg.gravity, 0.0, 0.0, 0.0]);
+    let rhs = na::DVector::from_vec(vec![
+        0.0,
+        0.0,
+        cfg.payload.mass * cfg.gravity,
+        0.0,
+        0.0,
+        0.0,
+    ]);
     let wwt = &w * w.transpose();
     let y = wwt.lu().solve(&rhs).expect("full-rank wrench matrix");
     let t = w.transpose() * y;
@@ -58,7 +70,11 @@ pub struct Hover {
 impl Hover {
     pub fn new(plant: &Plant, t_ff: &[f64]) -> Self {
         let cfg = &plant.cfg;
-        let mut h = Hover { a0: vec![], f_ff: vec![], zeta_ff: vec![] };
+        let mut h = Hover {
+            a0: vec![],
+            f_ff: vec![],
+            zeta_ff: vec![],
+        };
         for (i, c) in cfg.cables.iter().enumerate() {
             let q = plant.quad(i).unwrap();
             let n = vec3(c.n0).normalize();
