@@ -198,7 +198,8 @@ fn check_default_experiment(de: &DefaultExperiment, out: &mut Vec<Problem>) {
     }
 }
 
-/// The lexical space of `xs:dateTime` as libxml2 checks it: `-?YYYY-MM-DDThh:mm:ss(.s+)?` with an
+/// The lexical space of `xs:dateTime` as libxml2 checks it (the cases of the unit test below were run
+/// through lxml): `-?YYYY-MM-DDThh:mm:ss(.s+)?` with an
 /// optional `Z` or `±hh:mm`, a day that exists in its month, and `24:00:00` as the only hour 24.
 fn is_xsd_date_time(s: &str) -> bool {
     let s = s.strip_prefix('-').unwrap_or(s);
@@ -220,6 +221,7 @@ fn is_xsd_date_time(s: &str) -> bool {
         return false;
     };
     year_ok
+        && year != 0
         && (1..=12).contains(&month)
         && day >= 1
         && day <= days_in_month(year, month)
@@ -305,6 +307,7 @@ mod tests {
             "2024-02-29T23:59:59.125+01:00",
             "2000-02-29T24:00:00",
             "12024-01-01T00:00:00-14:00",
+            "-2024-01-01T00:00:00",
         ] {
             assert!(is_xsd_date_time(ok), "{ok}");
         }
@@ -319,6 +322,13 @@ mod tests {
             "24-01-01T00:00:00",
             "2024-1-01T00:00:00",
             "2024-01-01 00:00:00",
+            "0000-01-01T00:00:00",
+            "02024-01-01T00:00:00",
+            "2024-01-01T24:00:00.5",
+            "2024-01-01T00:00:60",
+            " 2024-01-01T00:00:00",
+            "2024-01-01T00:00:00+14:30",
+            "2024-01-01T00:00:00+1:00",
         ] {
             assert!(!is_xsd_date_time(bad), "{bad}");
         }
