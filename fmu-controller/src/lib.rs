@@ -2,3 +2,4 @@
 pub mod model;
 pub mod control;
 pub mod haptic;
+pub mod input_shaper;
