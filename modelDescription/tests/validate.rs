@@ -750,3 +750,77 @@ fn several_faults_give_several_problems() {
         vec![Rule::GuidEmpty, Rule::StartMissing, Rule::StepSize]
     );
 }
+
+// ---------------------------------------------------------------------------------------------
+// Third-party descriptions, read from XML.
+// ---------------------------------------------------------------------------------------------
+
+/// What pythonfmu 0.7.0 writes for a small slave (two Real inputs, three parameters, one output); only
+/// its list of log categories is shortened.
+const PYTHONFMU_ADDER: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Adder" guid="a5404b40-f70d-11f1-a75c-02fc00000001" generationTool="PythonFMU 0.7.0" generationDateAndTime="2026-12-13T15:55:40+00:00" variableNamingConvention="structured" description="adds" author="test">
+	<CoSimulation needsExecutionTool="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUstate="false" canSerializeFMUstate="false" modelIdentifier="Adder" canNotUseMemoryManagementFunctions="true"/>
+	<LogCategories>
+		<Category name="logStatusWarning" description="Log messages with fmi2Warning status."/>
+		<Category name="logAll" description="Log all messages."/>
+	</LogCategories>
+	<ModelVariables>
+		<ScalarVariable name="a" valueReference="0" causality="input">
+			<Real start="1"/>
+		</ScalarVariable>
+		<ScalarVariable name="b" valueReference="1" causality="input">
+			<Real start="2"/>
+		</ScalarVariable>
+		<ScalarVariable name="gain" valueReference="2" causality="parameter" variability="tunable">
+			<Integer start="3"/>
+		</ScalarVariable>
+		<ScalarVariable name="on" valueReference="3" causality="parameter" variability="fixed">
+			<Boolean start="true"/>
+		</ScalarVariable>
+		<ScalarVariable name="tag" valueReference="4" causality="parameter" variability="fixed">
+			<String start="x"/>
+		</ScalarVariable>
+		<ScalarVariable name="c" valueReference="5" causality="output">
+			<Real/>
+		</ScalarVariable>
+	</ModelVariables>
+	<ModelStructure>
+		<Outputs>
+			<Unknown index="6"/>
+		</Outputs>
+	</ModelStructure>
+</fmiModelDescription>
+"#;
+
+/// fmpy 0.3.32 reports exactly one problem for this file: "ModelStructure/InitialUnknowns does not
+/// contain the expected set of variables. Expected {c} but was {}."
+#[test]
+fn pythonfmu_description_lacks_its_initial_unknowns_as_fmpy_says() {
+    let md = from_str(PYTHONFMU_ADDER).unwrap();
+    let problems = validate(&md);
+    assert_eq!(problems.len(), 1, "{}", show(&problems));
+    assert_eq!(problems[0].rule, Rule::InitialUnknownsMismatch);
+    assert!(
+        problems[0].message.contains("expected {c} but was {}"),
+        "{}",
+        problems[0]
+    );
+}
+
+#[test]
+fn pythonfmu_description_with_initial_unknowns_is_valid() {
+    let xml = PYTHONFMU_ADDER.replace(
+        "</Outputs>",
+        "</Outputs>\n\t\t<InitialUnknowns>\n\t\t\t<Unknown index=\"6\" dependencies=\"1 2\"/>\n\t\t</InitialUnknowns>",
+    );
+    let problems = validate(&from_str(&xml).unwrap());
+    assert!(problems.is_empty(), "{}", show(&problems));
+}
+
+/// The base document survives the writer and the reader, and stays valid.
+#[test]
+fn the_rich_document_is_valid_after_a_round_trip() {
+    let md = from_str(&to_string(&base())).unwrap();
+    let problems = validate(&md);
+    assert!(problems.is_empty(), "{}", show(&problems));
+}
