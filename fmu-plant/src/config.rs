@@ -2,6 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use acts_interface::geometry as nominal;
+use acts_interface::{Geometry, Obstacle, Start};
+
 use crate::sensors::NoiseConfig;
 
 /// The payload: a rigid box of uniform density (Sec. 5: 1.5 kg).
@@ -52,22 +55,6 @@ pub struct CableConfig {
     pub slack0: f64,
 }
 
-/// A fixed obstacle. Cylinders stand upright (axis along world z).
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub enum ObstacleShape {
-    Box { half_extents: [f64; 3] },
-    Cylinder { radius: f64, half_height: f64 },
-}
-
-#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
-pub struct Obstacle {
-    pub shape: ObstacleShape,
-    /// Centre in F_W, m.
-    pub center: [f64; 3],
-    /// Rotation about world z, rad.
-    pub yaw: f64,
-}
-
 /// Everything that defines one plant run.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct PlantConfig {
@@ -75,6 +62,7 @@ pub struct PlantConfig {
     pub quad: QuadConfig,
     /// One per quadrotor: m = cables.len().
     pub cables: Vec<CableConfig>,
+    /// Fixed obstacles, from the scenario file (`acts_interface::Scenario`).
     pub obstacles: Vec<Obstacle>,
     /// g, m/s^2 (along -e3).
     pub gravity: f64,
@@ -87,11 +75,12 @@ pub struct PlantConfig {
 }
 
 impl Default for QuadConfig {
+    /// The plant's quadrotor of docs/interface.md (true inertia, anchor 5 cm below the centre of mass).
     fn default() -> Self {
         QuadConfig {
-            mass: 0.7368,
-            inertia: [0.005095, 0.005217, 0.009955],
-            anchor_offset: 0.05,
+            mass: nominal::QUAD_MASS,
+            inertia: nominal::QUAD_INERTIA_PLANT,
+            anchor_offset: -nominal::QUAD_ANCHOR_OFFSET[2],
             radius: 0.2,
             half_height: 0.03,
             thrust_min: 0.0,
@@ -101,48 +90,49 @@ impl Default for QuadConfig {
     }
 }
 
-impl Default for PayloadConfig {
-    fn default() -> Self {
-        PayloadConfig {
-            mass: 1.5,
-            half_extents: [0.3, 0.2, 0.05],
-            p0: [0.0, 0.0, 1.0],
-            rpy0: [0.0, 0.0, 0.0],
-        }
-    }
-}
-
 impl PlantConfig {
-    /// A formation of m cables of length `rho` around the default payload: attachment points on the
-    /// box's sides, alternating top and bottom; cables at elevation `eta`, their azimuths offset by
-    /// +-15 deg from radial so the lines neither meet in one point nor all cross the z axis
-    /// (NOTES.md cone trap: pose control needs a full-rank wrench matrix, Eq. 21).
-    pub fn ring(m: usize, rho: f64, eta: f64) -> Self {
-        let payload = PayloadConfig::default();
-        let [hx, hy, hz] = payload.half_extents;
+    /// The nominal system of docs/interface.md at rest at `start`: payload box of
+    /// `acts_interface::geometry`, the default formation (`Geometry::nominal`), payload and
+    /// quadrotors rotated by the start yaw, quadrotors level, every cable taut (its anchor, not the
+    /// centre of mass, at p + R b_i + rho_i n_i).
+    pub fn nominal(m: usize, start: &Start) -> Self {
+        let g = Geometry::nominal(m);
+        let r = crate::math::quat_from_rpy([0.0, 0.0, start.yaw]);
         let cables = (0..m)
             .map(|i| {
-                let alpha = std::f64::consts::TAU * (i as f64 + 0.5) / m as f64;
-                let (s, c) = alpha.sin_cos();
-                // Ray from the centre to the box's side at azimuth alpha.
-                let k = (hx / c.abs().max(1e-12)).min(hy / s.abs().max(1e-12));
-                let (z, delta) = if i % 2 == 0 { (hz, 0.26) } else { (-hz, -0.26) };
-                let (sn, cn) = (alpha + delta).sin_cos();
+                let b = g.attachment_points.get(i).copied().unwrap_or([0.0; 3]);
+                let eta = g
+                    .elevations
+                    .get(i)
+                    .copied()
+                    .unwrap_or(nominal::ELEVATION_NOMINAL);
+                let alpha = g.azimuths.get(i).copied().unwrap_or(0.0);
+                let n_p = crate::math::vec3(nominal::cable_direction(eta, alpha));
                 CableConfig {
-                    attachment: [k * c, k * s, z],
-                    length: rho,
-                    n0: [eta.cos() * cn, eta.cos() * sn, eta.sin()],
-                    quad_rpy0: [0.0; 3],
+                    attachment: b,
+                    length: g
+                        .cable_lengths
+                        .get(i)
+                        .copied()
+                        .unwrap_or(nominal::CABLE_LENGTH),
+                    n0: crate::math::arr3(r * n_p),
+                    quad_rpy0: [0.0, 0.0, start.yaw],
                     slack0: 0.0,
                 }
             })
             .collect();
+        let [a, b, c] = nominal::PAYLOAD_SIZE;
         PlantConfig {
-            payload,
+            payload: PayloadConfig {
+                mass: nominal::PAYLOAD_MASS,
+                half_extents: [a / 2.0, b / 2.0, c / 2.0],
+                p0: start.position,
+                rpy0: [0.0, 0.0, start.yaw],
+            },
             quad: QuadConfig::default(),
             cables,
             obstacles: Vec::new(),
-            gravity: 9.81,
+            gravity: nominal::GRAVITY,
             substeps: 2,
             solver_iterations: 4,
             noise: NoiseConfig::default(),
@@ -156,7 +146,8 @@ impl PlantConfig {
 }
 
 impl Default for PlantConfig {
+    /// The nominal system with this build's m (`acts_interface::M`) at the default start.
     fn default() -> Self {
-        PlantConfig::ring(8, 1.0, 45f64.to_radians())
+        PlantConfig::nominal(acts_interface::M, &Start::default())
     }
 }

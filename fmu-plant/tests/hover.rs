@@ -16,6 +16,7 @@ fn static_hover_tensions_match_statics() {
     let t_static = common::static_tensions(&cfg);
     assert!(t_static.iter().all(|t| *t > 0.5), "{t_static:?}");
     common::tilt_for_statics(&mut cfg, &t_static);
+    let p0 = fmu_plant::math::vec3(cfg.payload.p0);
     let mut plant = Plant::new(cfg).unwrap();
     let hover = common::Hover::new(&plant, &t_static);
     let m = plant.m();
@@ -48,8 +49,5 @@ fn static_hover_tensions_match_statics() {
     println!("max |stretch| {max_stretch:.3e} m");
     assert!(max_stretch < 1e-4, "stretch {max_stretch}");
     let p = plant.payload().unwrap().translation();
-    assert!(
-        (p - fmu_plant::math::vec3([0.0, 0.0, 1.0])).length() < 1e-3,
-        "payload drifted to {p:?}"
-    );
+    assert!((p - p0).length() < 1e-3, "payload drifted to {p:?}");
 }

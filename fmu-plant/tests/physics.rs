@@ -9,15 +9,17 @@
 
 mod common;
 
+use acts_interface::Obstacle;
 use fmu_plant::clearance::{Clearance, NO_OBSTACLE};
-use fmu_plant::config::{CableConfig, Obstacle, ObstacleShape};
+use fmu_plant::config::CableConfig;
 use fmu_plant::{Inputs, Plant, PlantConfig};
 
 const H: f64 = 0.002;
 
 /// One quadrotor on a vertical cable above the payload, which rests on a ground slab (top at z = 0).
 fn single(length: f64) -> PlantConfig {
-    let mut cfg = PlantConfig::ring(1, length, 1.0);
+    let mut cfg = PlantConfig::default();
+    cfg.payload.half_extents = [0.3, 0.2, 0.05];
     let hz = cfg.payload.half_extents[2];
     cfg.payload.p0 = [0.0, 0.0, hz];
     cfg.cables = vec![CableConfig {
@@ -27,11 +29,9 @@ fn single(length: f64) -> PlantConfig {
         quad_rpy0: [0.0; 3],
         slack0: 0.0,
     }];
-    cfg.obstacles = vec![Obstacle {
-        shape: ObstacleShape::Box {
-            half_extents: [2.0, 2.0, 0.5],
-        },
-        center: [0.0, 0.0, -0.5],
+    cfg.obstacles = vec![Obstacle::Box {
+        centre: [0.0, 0.0, -0.5],
+        half_extents: [2.0, 2.0, 0.5],
         yaw: 0.0,
     }];
     cfg
@@ -158,20 +158,15 @@ fn clearance_next_to_box_and_cylinder() {
     cfg.payload.p0 = [0.0, 0.0, 1.0];
     cfg.cables[0].attachment = [0.0, 0.0, hz];
     cfg.obstacles = vec![
-        Obstacle {
-            shape: ObstacleShape::Box {
-                half_extents: [0.2, 0.2, 0.2],
-            },
-            center: [0.9, 0.0, 1.0],
+        Obstacle::Box {
+            centre: [0.9, 0.0, 1.0],
+            half_extents: [0.2, 0.2, 0.2],
             yaw: 0.0,
         },
-        Obstacle {
-            shape: ObstacleShape::Cylinder {
-                radius: 0.1,
-                half_height: 0.5,
-            },
-            center: [0.0, -0.6, 2.1],
-            yaw: 0.3,
+        Obstacle::Cylinder {
+            centre: [0.0, -0.6, 2.1],
+            radius: 0.1,
+            height: 1.0,
         },
     ];
     let plant = Plant::new(cfg).unwrap();

@@ -5,7 +5,9 @@ use std::f64::consts::FRAC_PI_2;
 
 use rapier3d_f64::prelude::*;
 
-use crate::config::{Obstacle, ObstacleShape, PlantConfig};
+use acts_interface::Obstacle;
+
+use crate::config::PlantConfig;
 use crate::math::{quat_from_rpy, vec3};
 
 use super::{Handles, Sets};
@@ -92,23 +94,33 @@ pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
     })
 }
 
-/// A fixed collider for an obstacle; upright cylinders have their axis along world z.
+/// A fixed collider for a scenario obstacle; cylinders stand upright (axis along world z).
 pub fn obstacle_collider(o: &Obstacle) -> Collider {
-    let yaw = Rotation::from_rotation_z(o.yaw);
-    let (builder, rot) = match o.shape {
-        ObstacleShape::Box {
+    let (builder, pose) = match *o {
+        Obstacle::Box {
+            centre,
             half_extents: [x, y, z],
-        } => (ColliderBuilder::cuboid(x, y, z), yaw),
-        ObstacleShape::Cylinder {
-            radius,
-            half_height,
+            yaw,
         } => (
-            ColliderBuilder::cylinder(half_height, radius),
-            yaw * Rotation::from_rotation_x(FRAC_PI_2),
+            ColliderBuilder::cuboid(x, y, z),
+            Pose::from_parts(vec3(centre), Rotation::from_rotation_z(yaw)),
+        ),
+        Obstacle::Cylinder {
+            centre,
+            radius,
+            height,
+        } => (
+            // parry's cylinder axis is y: turn it onto world z.
+            ColliderBuilder::cylinder(0.5 * height, radius),
+            Pose::from_parts(vec3(centre), Rotation::from_rotation_x(FRAC_PI_2)),
+        ),
+        Obstacle::Sphere { centre, radius } => (
+            ColliderBuilder::ball(radius),
+            Pose::from_translation(vec3(centre)),
         ),
     };
     builder
-        .position(Pose::from_parts(vec3(o.center), rot))
+        .position(pose)
         .active_events(ActiveEvents::COLLISION_EVENTS)
         .build()
 }
