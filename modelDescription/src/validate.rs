@@ -71,9 +71,10 @@ pub enum Rule {
     StartIndependent,
     /// standard (2.2.7: at most one independent variable, and it is Real).
     Independent,
-    /// fmpy (`model_description.py`): `declaredType` names a `<SimpleType>`.
+    /// fmpy (`model_description.py`), FMIL: `declaredType` names a `<SimpleType>`.
     DeclaredTypeUndefined,
-    /// FMIL, standard (2.2.7: the declared type has the variable's base type).
+    /// FMIL ("Declared type %s does not match variable type"), standard (2.2.7: the declared type has
+    /// the variable's base type).
     DeclaredTypeMismatch,
     /// fmpy (variables), standard (type definitions): every `unit` is in `<UnitDefinitions>`.
     UnitUndefined,
@@ -238,6 +239,45 @@ impl Rule {
             R::StopBeforeStart => "stop_before_start",
             R::StepSize => "step_size",
             R::Tolerance => "tolerance",
+        }
+    }
+}
+
+/// Who rejects a description that breaks a rule.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Origin {
+    /// `fmpy validate` 0.3.32 (its Python checks or the XSD it validates against).
+    Fmpy,
+    /// FMI Library, the parser libcosim uses.
+    Fmil,
+    /// The FMI 2.0 standard text, where the tools above do not check.
+    Standard,
+}
+
+impl Rule {
+    /// Where the rule comes from (see each variant's documentation). An importer that only wants to
+    /// refuse what fmpy or libcosim would refuse can filter on this.
+    pub fn origins(self) -> &'static [Origin] {
+        use Origin::{Fmil as L, Fmpy as P, Standard as S};
+        use Rule as R;
+        match self {
+            R::FmiVersion | R::DateTime | R::EmptyElement | R::ToolContent => &[P],
+            R::NameNotUnique | R::NameIllegalCharacter | R::NameNotStructured => &[P],
+            R::ContinuousNonReal | R::StartIndependent | R::DerivativeAttributeMissing => &[P],
+            R::InitialUnknownsMismatch => &[P],
+            R::IllegalCombination | R::StartMissing | R::StartCalculated => &[P, L],
+            R::DeclaredTypeUndefined | R::UnknownIndex | R::DependencyIndex => &[P, L],
+            R::DependenciesKindWithoutDependencies | R::DependenciesKindLength => &[P, L],
+            R::OutputsMismatch => &[P, L],
+            R::UnitUndefined | R::DisplayUnitUndefined | R::DerivativeIndex => &[P, S],
+            R::AliasStart | R::DerivativeNotContinuous | R::ReinitNotContinuous => &[L],
+            R::InitialUnknownKind => &[L],
+            R::DeclaredTypeMismatch | R::StateIllegal => &[L, S],
+            R::GuidEmpty | R::ModelNameEmpty | R::NoInterface | R::ModelIdentifier => &[S],
+            R::DuplicateDefinition | R::EnumerationItems | R::Independent | R::MinMax => &[S],
+            R::StartOutOfRange | R::NotFinite | R::UnknownsOrder | R::DependencyNotKnown => &[S],
+            R::DependenciesOrder | R::DependencyKindNonReal => &[S],
+            R::StopBeforeStart | R::StepSize | R::Tolerance => &[S],
         }
     }
 }

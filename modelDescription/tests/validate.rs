@@ -824,3 +824,14 @@ fn the_rich_document_is_valid_after_a_round_trip() {
     let problems = validate(&md);
     assert!(problems.is_empty(), "{}", show(&problems));
 }
+
+#[test]
+fn every_rule_names_where_it_comes_from() {
+    use model_description::validate::Origin;
+    for rule in Rule::ALL {
+        assert!(!rule.origins().is_empty(), "{rule}");
+    }
+    assert_eq!(Rule::InitialUnknownsMismatch.origins(), &[Origin::Fmpy]);
+    assert_eq!(Rule::AliasStart.origins(), &[Origin::Fmil]);
+    assert_eq!(Rule::StepSize.origins(), &[Origin::Standard]);
+}
