@@ -71,11 +71,15 @@ impl Entries {
         let base = SimpleFileOptions::default().last_modified_time(DateTime::default());
         for (name, data) in &self.files {
             if name.ends_with('/') {
-                let options = base.compression_method(CompressionMethod::Stored).unix_permissions(0o755);
+                let options = base
+                    .compression_method(CompressionMethod::Stored)
+                    .unix_permissions(0o755);
                 zip.add_directory(name.as_str(), options)?;
             } else {
                 let mode = if name.ends_with(".so") { 0o755 } else { 0o644 };
-                let options = base.compression_method(CompressionMethod::Deflated).unix_permissions(mode);
+                let options = base
+                    .compression_method(CompressionMethod::Deflated)
+                    .unix_permissions(mode);
                 zip.start_file(name.as_str(), options)?;
                 zip.write_all(data)?;
             }
@@ -85,7 +89,12 @@ impl Entries {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
     use std::io::Read;
@@ -136,7 +145,10 @@ mod tests {
         for i in 0..zip.len() {
             let mut f = zip.by_index(i).unwrap();
             let t = f.last_modified().unwrap();
-            assert_eq!((t.year(), t.month(), t.day(), t.hour(), t.minute()), (1980, 1, 1, 0, 0));
+            assert_eq!(
+                (t.year(), t.month(), t.day(), t.hour(), t.minute()),
+                (1980, 1, 1, 0, 0)
+            );
             let mode = f.unix_mode().unwrap() & 0o777;
             if f.is_dir() || f.name().ends_with(".so") {
                 assert_eq!(mode, 0o755, "{}", f.name());

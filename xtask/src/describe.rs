@@ -32,13 +32,19 @@ pub fn model_description_xml(library: &Path) -> Result<String> {
     // SAFETY: size 0 means the function writes nothing and only reports the length.
     let needed = unsafe { describe(std::ptr::null_mut(), 0) };
     if needed == 0 || needed > MAX_LEN {
-        return Err(format!("{shown}: fmiExportModelDescription reports an implausible length {needed}").into());
+        return Err(format!(
+            "{shown}: fmiExportModelDescription reports an implausible length {needed}"
+        )
+        .into());
     }
     let mut buffer = vec![0u8; needed];
     // SAFETY: the buffer holds `needed` bytes, as the function asked for.
     let written = unsafe { describe(buffer.as_mut_ptr().cast::<c_char>(), buffer.len()) };
     if written != needed {
-        return Err(format!("{shown}: fmiExportModelDescription changed its length ({needed}, then {written})").into());
+        return Err(format!(
+            "{shown}: fmiExportModelDescription changed its length ({needed}, then {written})"
+        )
+        .into());
     }
     match buffer.pop() {
         Some(0) => {}
@@ -47,5 +53,6 @@ pub fn model_description_xml(library: &Path) -> Result<String> {
     if buffer.contains(&0) {
         return Err(format!("{shown}: the description has a NUL byte before its end").into());
     }
-    Ok(String::from_utf8(buffer).map_err(|e| format!("{shown}: the description is not UTF-8: {e}"))?)
+    Ok(String::from_utf8(buffer)
+        .map_err(|e| format!("{shown}: the description is not UTF-8: {e}"))?)
 }

@@ -16,7 +16,9 @@ use crate::{describe, docs_html, Result};
 /// Builds and packages every FMU of the workspace; returns the archives written.
 pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
     if ws.fmus.is_empty() {
-        return Err("no FMU crates: no workspace package has a [package.metadata.fmu] table".into());
+        return Err(
+            "no FMU crates: no workspace package has a [package.metadata.fmu] table".into(),
+        );
     }
     let mut build = cargo();
     build.current_dir(&ws.root).args(["build", "--release"]);
@@ -59,12 +61,18 @@ pub fn package(fmu: &FmuCrate, library: &Path) -> Result<(ModelDescription, Vec<
         .model_identifier;
     let mut entries = Entries::default();
     entries.file("modelDescription.xml", xml.clone().into_bytes());
-    entries.file(&format!("binaries/linux64/{identifier}.so"), std::fs::read(library)?);
+    entries.file(
+        &format!("binaries/linux64/{identifier}.so"),
+        std::fs::read(library)?,
+    );
     match &fmu.resources {
         Some(dir) => entries.tree("resources", dir)?,
         None => entries.dir("resources"),
     }
-    entries.file("documentation/index.html", docs_html::index_html(&md).into_bytes());
+    entries.file(
+        "documentation/index.html",
+        docs_html::index_html(&md).into_bytes(),
+    );
     Ok((md, entries.to_zip()?))
 }
 
@@ -73,15 +81,29 @@ pub fn checked_description(xml: &str) -> Result<ModelDescription> {
     let md = model_description::from_str(xml).map_err(|e| format!("modelDescription.xml: {e}"))?;
     let problems = model_description::validate(&md);
     if !problems.is_empty() {
-        let list: Vec<String> = problems.iter().map(|p| format!("  - {}", p.message)).collect();
-        return Err(format!("modelDescription.xml has {} problem(s):\n{}", problems.len(), list.join("\n")).into());
+        let list: Vec<String> = problems
+            .iter()
+            .map(|p| format!("  - {}", p.message))
+            .collect();
+        return Err(format!(
+            "modelDescription.xml has {} problem(s):\n{}",
+            problems.len(),
+            list.join("\n")
+        )
+        .into());
     }
-    let identifier = md.co_simulation.as_ref().map(|cs| cs.common.model_identifier.as_str());
+    let identifier = md
+        .co_simulation
+        .as_ref()
+        .map(|cs| cs.common.model_identifier.as_str());
     match identifier {
         Some(id) if is_identifier(id) => {}
         _ => return Err(format!("modelIdentifier {identifier:?} is not a C identifier").into()),
     }
-    if md.model_name.is_empty() || md.model_name.contains(['/', '\\']) || md.model_name.starts_with('.') {
+    if md.model_name.is_empty()
+        || md.model_name.contains(['/', '\\'])
+        || md.model_name.starts_with('.')
+    {
         return Err(format!("modelName {:?} cannot name a file in dist/", md.model_name).into());
     }
     Ok(md)
@@ -95,7 +117,12 @@ fn is_identifier(s: &str) -> bool {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
 

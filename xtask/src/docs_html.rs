@@ -35,10 +35,19 @@ fn facts(page: &mut String, md: &ModelDescription) {
         ("GUID", md.guid.clone()),
     ];
     if let Some(cs) = &md.co_simulation {
-        rows.push(("Co-Simulation model identifier", cs.common.model_identifier.clone()));
+        rows.push((
+            "Co-Simulation model identifier",
+            cs.common.model_identifier.clone(),
+        ));
         let flag = |b: Option<bool>| b.unwrap_or(false).to_string();
-        rows.push(("canGetAndSetFMUstate", flag(cs.common.can_get_and_set_fmu_state)));
-        rows.push(("canSerializeFMUstate", flag(cs.common.can_serialize_fmu_state)));
+        rows.push((
+            "canGetAndSetFMUstate",
+            flag(cs.common.can_get_and_set_fmu_state),
+        ));
+        rows.push((
+            "canSerializeFMUstate",
+            flag(cs.common.can_serialize_fmu_state),
+        ));
     }
     let optional = [
         ("Version", &md.version),
@@ -64,15 +73,22 @@ fn facts(page: &mut String, md: &ModelDescription) {
     }
     page.push_str("<table>\n");
     for (name, value) in rows {
-        let _ = writeln!(page, "<tr><th>{}</th><td>{}</td></tr>", escape(name), escape(&value));
+        let _ = writeln!(
+            page,
+            "<tr><th>{}</th><td>{}</td></tr>",
+            escape(name),
+            escape(&value)
+        );
     }
     page.push_str("</table>\n");
 }
 
 fn variables(page: &mut String, md: &ModelDescription) {
     let _ = writeln!(page, "<h2>Variables ({})</h2>", md.model_variables.len());
-    page.push_str("<table>\n<tr><th>Name</th><th>Value reference</th><th>Type</th><th>Causality</th>\
-<th>Variability</th><th>Initial</th><th>Unit</th><th>Start</th><th>Description</th></tr>\n");
+    page.push_str(
+        "<table>\n<tr><th>Name</th><th>Value reference</th><th>Type</th><th>Causality</th>\
+<th>Variability</th><th>Initial</th><th>Unit</th><th>Start</th><th>Description</th></tr>\n",
+    );
     for v in &md.model_variables {
         let cells = [
             v.name.clone(),
@@ -96,7 +112,12 @@ fn variables(page: &mut String, md: &ModelDescription) {
 
 /// The variable's unit, or its declared type's unit.
 fn unit(md: &ModelDescription, v: &ScalarVariable) -> Option<String> {
-    let VariableKind::Real { declared_type, attributes, .. } = &v.kind else {
+    let VariableKind::Real {
+        declared_type,
+        attributes,
+        ..
+    } = &v.kind
+    else {
         return None;
     };
     if let Some(u) = &attributes.unit {
@@ -171,12 +192,22 @@ pub fn escape(text: &str) -> String {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
     use model_description::{CoSimulation, RealAttributes};
 
-    fn real(name: &str, causality: Causality, unit: Option<&str>, start: Option<f64>) -> ScalarVariable {
+    fn real(
+        name: &str,
+        causality: Causality,
+        unit: Option<&str>,
+        start: Option<f64>,
+    ) -> ScalarVariable {
         ScalarVariable {
             name: name.to_string(),
             value_reference: 7,
@@ -187,7 +218,10 @@ mod tests {
             can_handle_multiple_set_per_time_instant: None,
             kind: VariableKind::Real {
                 declared_type: None,
-                attributes: RealAttributes { unit: unit.map(str::to_string), ..Default::default() },
+                attributes: RealAttributes {
+                    unit: unit.map(str::to_string),
+                    ..Default::default()
+                },
                 start,
                 derivative: None,
                 reinit: None,
@@ -205,7 +239,8 @@ mod tests {
             co_simulation: Some(CoSimulation::default()),
             ..Default::default()
         };
-        md.model_variables.push(real("V", Causality::Parameter, Some("m/s"), Some(1.5)));
+        md.model_variables
+            .push(real("V", Causality::Parameter, Some("m/s"), Some(1.5)));
         let html = index_html(&md);
         assert!(html.contains("<title>A&lt;B&gt;</title>"), "{html}");
         assert!(html.contains(
@@ -217,6 +252,9 @@ mod tests {
 
     #[test]
     fn escape_covers_the_five_special_characters() {
-        assert_eq!(escape(r#"<a href='x'>&"#), "&lt;a href=&#39;x&#39;&gt;&amp;");
+        assert_eq!(
+            escape(r#"<a href='x'>&"#),
+            "&lt;a href=&#39;x&#39;&gt;&amp;"
+        );
     }
 }

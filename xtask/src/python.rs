@@ -35,7 +35,9 @@ impl Venv {
     /// Creates the venv if it is missing or broken and installs the pinned requirements. With `fast`,
     /// pip is skipped when the venv was last installed from exactly the current requirements.
     pub fn ensure(ws: &Workspace, fast: bool) -> Result<Venv> {
-        let venv = Venv { dir: ws.target_dir.join("py-venv") };
+        let venv = Venv {
+            dir: ws.target_dir.join("py-venv"),
+        };
         let requirements = requirements_file(&ws.root);
         let wanted = std::fs::read_to_string(&requirements)
             .map_err(|e| format!("cannot read {}: {e}", requirements.display()))?;
@@ -49,7 +51,11 @@ impl Venv {
         let stamp = venv.dir.join(STAMP);
         let installed = std::fs::read_to_string(&stamp).unwrap_or_default();
         if fast && installed == wanted {
-            println!("venv {} already has {}", venv.dir.display(), requirements.display());
+            println!(
+                "venv {} already has {}",
+                venv.dir.display(),
+                requirements.display()
+            );
             return Ok(venv);
         }
         run(venv
@@ -67,7 +73,11 @@ impl Venv {
             Ok(out) => out.status.success(),
             Err(e) => {
                 if self.dir.exists() {
-                    println!("venv {} is broken ({}: {e}): making it again", self.dir.display(), describe(&probe));
+                    println!(
+                        "venv {} is broken ({}: {e}): making it again",
+                        self.dir.display(),
+                        describe(&probe)
+                    );
                 }
                 false
             }

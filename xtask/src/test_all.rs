@@ -1,6 +1,6 @@
 //! `cargo xtask test`: every test of the project, on a fresh machine, in one command.
 //!
-//! Phases: the Python venv, `dist`, the third-party FMUs (pythonfmu builds of
+//! Phases: the Python venv, `dist` (twice, to check the archives are reproducible), the third-party FMUs (pythonfmu builds of
 //! `tests/python/thirdparty/*.py` into `target/thirdparty-fmus/`), `cargo test --workspace` and pytest
 //! on `tests/python`. The last two get `ACTS_DIST`, `ACTS_PYTHON` and `ACTS_THIRDPARTY_FMUS` and both run
 //! even when the first fails, so one run reports every failure.
@@ -35,7 +35,13 @@ pub fn test_all(fast: bool) -> Result<()> {
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(&ws, fast)?;
     phase("dist");
-    dist::dist(&ws)?;
+    let first = read_all(&dist::dist(&ws)?)?;
+    phase("dist again: the archives must be byte-identical");
+    let second = read_all(&dist::dist(&ws)?)?;
+    if first != second {
+        return Err("two dist runs wrote different archives: packaging is not reproducible".into());
+    }
+    println!("{} archive(s) identical", first.len());
     phase("third-party FMUs (pythonfmu)");
     let thirdparty = ws.target_dir.join("thirdparty-fmus");
     build_thirdparty(&ws.root, &venv, &thirdparty)?;
@@ -47,15 +53,22 @@ pub fn test_all(fast: bool) -> Result<()> {
 
     phase("cargo test --workspace");
     let mut cargo_test = cargo();
-    cargo_test.current_dir(&ws.root).args(["test", "--workspace", "--no-fail-fast"]);
+    cargo_test
+        .current_dir(&ws.root)
+        .args(["test", "--workspace", "--no-fail-fast"]);
     env.apply(&mut cargo_test);
     let cargo_outcome = run(&mut cargo_test);
 
     phase("pytest tests/python");
     let mut pytest = venv.command();
-    pytest
-        .current_dir(&ws.root)
-        .args(["-m", "pytest", "-p", "no:cacheprovider", "-ra", "tests/python"]);
+    pytest.current_dir(&ws.root).args([
+        "-m",
+        "pytest",
+        "-p",
+        "no:cacheprovider",
+        "-ra",
+        "tests/python",
+    ]);
     env.apply(&mut pytest);
     // pytest exits 5 when it collected no tests: a failure here, like every non-zero exit.
     let pytest_outcome = run(&mut pytest);
@@ -79,6 +92,13 @@ pub fn test_all(fast: bool) -> Result<()> {
     }
 }
 
+fn read_all(paths: &[PathBuf]) -> Result<Vec<(PathBuf, Vec<u8>)>> {
+    paths
+        .iter()
+        .map(|p| Ok((p.clone(), std::fs::read(p)?)))
+        .collect()
+}
+
 /// Builds every `tests/python/thirdparty/*.py` slave with pythonfmu into `out`, replacing old builds.
 fn build_thirdparty(root: &Path, venv: &Venv, out: &Path) -> Result<()> {
     if out.exists() {
@@ -98,7 +118,13 @@ fn build_thirdparty(root: &Path, venv: &Venv, out: &Path) -> Result<()> {
     };
     slaves.sort();
     for slave in &slaves {
-        run(venv.script("pythonfmu").arg("build").arg("-f").arg(slave).arg("-d").arg(out))?;
+        run(venv
+            .script("pythonfmu")
+            .arg("build")
+            .arg("-f")
+            .arg(slave)
+            .arg("-d")
+            .arg(out))?;
     }
     println!("{} third-party FMU(s) in {}", slaves.len(), out.display());
     Ok(())

@@ -80,7 +80,12 @@ impl Workspace {
             let Some(fmu) = package.metadata.and_then(|m| m.fmu) else {
                 continue;
             };
-            fmus.push(fmu_crate(&package.name, &package.manifest_path, &package.targets, fmu)?);
+            fmus.push(fmu_crate(
+                &package.name,
+                &package.manifest_path,
+                &package.targets,
+                fmu,
+            )?);
         }
         fmus.sort_by(|a, b| a.package.cmp(&b.package));
         Ok(Workspace {
@@ -103,11 +108,18 @@ impl Workspace {
     }
 }
 
-fn fmu_crate(name: &str, manifest: &Path, targets: &[Target], fmu: FmuMetadata) -> Result<FmuCrate> {
+fn fmu_crate(
+    name: &str,
+    manifest: &Path,
+    targets: &[Target],
+    fmu: FmuMetadata,
+) -> Result<FmuCrate> {
     let lib = targets
         .iter()
         .find(|t| t.kind.iter().any(|k| k == "cdylib"))
-        .ok_or_else(|| format!("FMU crate {name} has no cdylib target (crate-type = [\"cdylib\"])"))?;
+        .ok_or_else(|| {
+            format!("FMU crate {name} has no cdylib target (crate-type = [\"cdylib\"])")
+        })?;
     let crate_dir = manifest
         .parent()
         .ok_or_else(|| format!("manifest path {} has no parent", manifest.display()))?;
@@ -119,7 +131,12 @@ fn fmu_crate(name: &str, manifest: &Path, targets: &[Target], fmu: FmuMetadata) 
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
 
