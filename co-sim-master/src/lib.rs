@@ -12,3 +12,7 @@ pub mod uri;
 pub mod wiring;
 
 pub use fmu::{Fmu, LoadError, LoadOptions};
+pub mod input;
+pub mod master;
+pub mod session;
+pub mod ssp;

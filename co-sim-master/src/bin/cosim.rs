@@ -1,1 +1,334 @@
-fn main() {}
+//! `cosim`: run FMI 2.0 Co-Simulation FMUs, alone or wired by an SSP 1.0 system.
+
+use clap::{Args, Parser, Subcommand};
+use co_sim_master::fmu::{self, LoadOptions};
+use co_sim_master::master::{Algorithm, End, Recording, Settings, Summary};
+use co_sim_master::session::{self, SessionError};
+use co_sim_master::system::{Origin, StartValue, System};
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+const EXIT_CODES: &str = "Exit codes:
+  0  success (also when an FMU ends the run with fmi2Discard + fmi2Terminated, as fmpy does)
+  1  I/O or other error (e.g. the result file cannot be written)
+  2  command-line usage error
+  3  FMU refused: unsafe or malformed archive, invalid modelDescription.xml (with --strict, or any
+     problem for `validate`), missing binary or FMI functions
+  4  system description refused: SSP parse error, connection/parameter problems, bad --set or --input
+  5  run stopped on fmi2Discard (no FMU-state support for a rollback, or retries exhausted)
+  6  an FMU returned fmi2Error or fmi2Fatal (or failed to instantiate)
+Rows computed before a failure are always in the result file.";
+
+#[derive(Parser)]
+#[command(name = "cosim", version, about = "FMI 2.0 co-simulation master", after_help = EXIT_CODES)]
+struct Cli {
+    /// More log output (-v: debug, -vv: trace).
+    #[arg(short, long, action = clap::ArgAction::Count, global = true)]
+    verbose: u8,
+    /// Only errors.
+    #[arg(short, long, global = true)]
+    quiet: bool,
+    /// Load this shared library with global symbols first (e.g. libpython for pythonfmu FMUs).
+    #[arg(long, global = true, value_name = "LIB")]
+    preload: Vec<PathBuf>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run an SSP system (.ssd, or a zipped .ssp).
+    Run {
+        system: PathBuf,
+        #[command(flatten)]
+        run: RunArgs,
+    },
+    /// Run one FMU (the `fmpy simulate` equivalent).
+    RunSingle {
+        fmu: PathBuf,
+        #[command(flatten)]
+        run: RunArgs,
+    },
+    /// Print an FMU's description.
+    Info { fmu: PathBuf },
+    /// Validate an FMU; exit code 3 if there are problems.
+    Validate { fmu: PathBuf },
+}
+
+#[derive(Args)]
+struct RunArgs {
+    #[arg(long)]
+    start_time: Option<f64>,
+    #[arg(long)]
+    stop_time: Option<f64>,
+    /// Base communication step [s].
+    #[arg(long)]
+    step: Option<f64>,
+    #[arg(long, value_enum, default_value = "jacobi")]
+    algorithm: AlgorithmArg,
+    /// Result CSV (FMI Cross-Check convention).
+    #[arg(long, short)]
+    output: Option<PathBuf>,
+    /// Seconds between result rows (a multiple of the step; default: every step).
+    #[arg(long)]
+    output_interval: Option<f64>,
+    /// Comma-separated variables to record (default: all outputs).
+    #[arg(long, value_delimiter = ',')]
+    output_variables: Option<Vec<String>>,
+    /// Start value: `var=value` (run-single) or `element.var=value` (run). Repeatable.
+    #[arg(long = "set", value_name = "VAR=VALUE")]
+    set: Vec<String>,
+    /// Input signals CSV: time first, one column per input.
+    #[arg(long)]
+    input: Option<PathBuf>,
+    /// Write the JSON run summary here.
+    #[arg(long)]
+    summary: Option<PathBuf>,
+    /// Make modelDescription.xml problems fatal.
+    #[arg(long)]
+    strict: bool,
+    /// Step FMUs on threads (Jacobi only).
+    #[arg(long)]
+    parallel: bool,
+    /// Step halvings tried after fmi2Discard (needs FMU-state support in every FMU).
+    #[arg(long, default_value_t = 4)]
+    max_retries: u32,
+    /// Relative tolerance passed to fmi2SetupExperiment.
+    #[arg(long)]
+    tolerance: Option<f64>,
+    /// Turn the FMUs' debug logging on (fmi2Instantiate loggingOn).
+    #[arg(long)]
+    fmu_logging: bool,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum AlgorithmArg {
+    Jacobi,
+    GaussSeidel,
+}
+
+/// A failure with the exit code it maps to.
+struct Failure(u8, String);
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    init_log(if cli.quiet { log::LevelFilter::Error } else {
+        [log::LevelFilter::Info, log::LevelFilter::Debug, log::LevelFilter::Trace][usize::from(cli.verbose.min(2))]
+    });
+    for lib in &cli.preload {
+        if let Err(e) = co_sim_master::fmi2::preload_global(lib) {
+            eprintln!("error: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    let result = match &cli.command {
+        Command::Info { fmu } => info(fmu),
+        Command::Validate { fmu } => validate(fmu),
+        Command::RunSingle { fmu, run } => run_single(fmu, run, cli.quiet),
+        Command::Run { system, run } => run_system(system, run, cli.quiet),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure(code, message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(code)
+        }
+    }
+}
+
+fn info(path: &Path) -> Result<(), Failure> {
+    let (md, problems, _dir) = fmu::inspect(path, &Default::default()).map_err(|e| Failure(3, e.to_string()))?;
+    println!("Model name:        {}", md.model_name);
+    println!("FMI version:       {}", md.fmi_version);
+    println!("GUID:              {}", md.guid);
+    println!("Generation tool:   {}", md.generation_tool.as_deref().unwrap_or("-"));
+    if let Some(cs) = &md.co_simulation {
+        let flag = |b: Option<bool>| if b.unwrap_or(false) { "yes" } else { "no" };
+        println!("Co-Simulation:     modelIdentifier {}", cs.common.model_identifier);
+        println!("  variable step:   {}", flag(cs.can_handle_variable_communication_step_size));
+        println!("  get/set state:   {}", flag(cs.common.can_get_and_set_fmu_state));
+        println!("  once per process:{}", flag(cs.common.can_be_instantiated_only_once_per_process));
+    } else {
+        println!("Co-Simulation:     no");
+    }
+    if let Some(de) = &md.default_experiment {
+        println!(
+            "Default experiment: start {:?} stop {:?} step {:?} tolerance {:?}",
+            de.start_time, de.stop_time, de.step_size, de.tolerance
+        );
+    }
+    println!("\n{:<32} {:<8} {:<20} {:<12} {:<12} {}", "Variable", "VR", "Causality", "Variability", "Type", "Start");
+    for v in &md.model_variables {
+        println!(
+            "{:<32} {:<8} {:<20} {:<12} {:<12} {}",
+            v.name,
+            v.value_reference,
+            format!("{:?}", v.causality()),
+            format!("{:?}", v.variability()),
+            format!("{:?}", v.kind.base_type()),
+            start_text(&v.kind)
+        );
+    }
+    println!("\n{} validation problem(s)", problems.len());
+    Ok(())
+}
+
+fn start_text(kind: &model_description::VariableKind) -> String {
+    use model_description::VariableKind as K;
+    match kind {
+        K::Real { start, .. } => start.map(|s| s.to_string()),
+        K::Integer { start, .. } | K::Enumeration { start, .. } => start.map(|s| s.to_string()),
+        K::Boolean { start, .. } => start.map(|s| s.to_string()),
+        K::String { start, .. } => start.clone(),
+    }
+    .unwrap_or_default()
+}
+
+fn validate(path: &Path) -> Result<(), Failure> {
+    let (_, problems, _dir) = fmu::inspect(path, &Default::default()).map_err(|e| Failure(3, e.to_string()))?;
+    if problems.is_empty() {
+        println!("{}: no problems found", path.display());
+        return Ok(());
+    }
+    for p in &problems {
+        println!("{}", p.message);
+    }
+    Err(Failure(3, format!("{}: {} problem(s)", path.display(), problems.len())))
+}
+
+fn run_single(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
+    let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "fmu".into());
+    let mut system = System::single(path.to_path_buf(), &name);
+    for s in &args.set {
+        let (var, value) = s.split_once('=').ok_or_else(|| Failure(4, format!("--set {s:?}: expected VAR=VALUE")))?;
+        system.start_values.push(StartValue { element: name.clone(), variable: var.to_owned(), value: value.to_owned(), origin: Origin::default() });
+    }
+    simulate(&system, args, quiet)
+}
+
+fn run_system(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
+    let (mut system, _unpacked) = co_sim_master::ssp::read_system(path).map_err(|e| Failure(4, e.to_string()))?;
+    for s in &args.set {
+        let (target, value) = s.split_once('=').ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
+        let (element, var) = target.split_once('.').ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
+        system.start_values.push(StartValue { element: element.to_owned(), variable: var.to_owned(), value: value.to_owned(), origin: Origin::default() });
+    }
+    simulate(&system, args, quiet)
+}
+
+fn settings(system: &System, fmus: &[co_sim_master::Fmu], args: &RunArgs) -> Result<Settings, Failure> {
+    let mut s = session::default_settings(system, fmus);
+    if let Some(t) = args.start_time { s.start_time = t; }
+    if let Some(t) = args.stop_time { s.stop_time = t; }
+    s.step_size = match args.step { Some(h) => h, None if args.stop_time.is_some() && system.experiment.step_size.is_none() && fmus.iter().all(|f| f.description.default_experiment.as_ref().and_then(|d| d.step_size).is_none()) => session::fmpy_step(s.stop_time - s.start_time), None => s.step_size };
+    if !(s.step_size > 0.0 && s.stop_time >= s.start_time) {
+        return Err(Failure(2, format!("need step > 0 and stop >= start (step {}, start {}, stop {})", s.step_size, s.start_time, s.stop_time)));
+    }
+    s.algorithm = match (args.algorithm, system.algorithm_hint.as_deref()) {
+        (AlgorithmArg::GaussSeidel, _) => Algorithm::GaussSeidel,
+        (AlgorithmArg::Jacobi, _) => Algorithm::Jacobi,
+    };
+    if let Some(dt) = args.output_interval {
+        let every = (dt / s.step_size).round();
+        if every < 1.0 || ((every * s.step_size) - dt).abs() > 1e-9 * dt.abs().max(1.0) {
+            log::warn!("output interval {dt} is not a multiple of the step {}: using {}", s.step_size, every.max(1.0) * s.step_size);
+        }
+        s.output_every = every.max(1.0) as u64;
+    }
+    s.max_retries = args.max_retries;
+    s.parallel = args.parallel;
+    s.tolerance = args.tolerance.or(s.tolerance);
+    s.fmu_logging = args.fmu_logging;
+    Ok(s)
+}
+
+fn simulate(system: &System, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
+    let options = LoadOptions { strict: args.strict, ..Default::default() };
+    let fmus = session::load_fmus(system, &options).map_err(|e| Failure(3, e.to_string()))?;
+    let wiring = session::check(system, &fmus).map_err(|e| Failure(4, e.to_string()))?;
+    let settings = settings(system, &fmus, args)?;
+    let table = match &args.input {
+        Some(p) => Some(co_sim_master::input::InputTable::read(p).map_err(|e| Failure(4, e.to_string()))?),
+        None => None,
+    };
+    let recording = Recording { variables: args.output_variables.clone(), csv: args.output.as_deref(), inputs: table.as_ref() };
+    let bar = progress_bar(&settings, quiet);
+    let mut tick = |t: f64| {
+        if let Some(b) = &bar {
+            b.set_position(((t - settings.start_time) * 1000.0) as u64);
+        }
+    };
+    let summary = session::execute(system, &fmus, &wiring, settings.clone(), &recording, &mut tick).map_err(|e| match e {
+        SessionError::Build(co_sim_master::master::BuildError::Call(c)) => Failure(6, c.to_string()),
+        SessionError::Build(co_sim_master::master::BuildError::Output { .. }) => Failure(1, e.to_string()),
+        other => Failure(4, other.to_string()),
+    })?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    report(&summary, args.summary.as_deref())
+}
+
+fn progress_bar(s: &Settings, quiet: bool) -> Option<indicatif::ProgressBar> {
+    if quiet || !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(((s.stop_time - s.start_time) * 1000.0) as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed_precise} ETA {eta}") {
+        bar.set_style(style);
+    }
+    Some(bar)
+}
+
+fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
+    if let Some(p) = path {
+        let json = serde_json::to_string_pretty(summary).map_err(|e| Failure(1, e.to_string()))?;
+        std::fs::write(p, json).map_err(|e| Failure(1, format!("{}: {e}", p.display())))?;
+    }
+    log::info!(
+        "{} steps to t = {} in {:.3} s wall ({:.1}x real time), {} rows",
+        summary.steps, summary.final_time, summary.wall_seconds, summary.real_time_factor, summary.rows
+    );
+    match &summary.end {
+        End::Completed => Ok(()),
+        End::TerminatedByModel { instance, time } => {
+            log::info!("{instance} ended the simulation at t = {time} (fmi2Terminated)");
+            Ok(())
+        }
+        End::Discarded { instance, time, reason } => Err(Failure(5, format!("{instance} at t = {time}: {reason}"))),
+        End::Failed { instance, function, status, time, log } => {
+            let mut m = format!("{instance}: {function} returned {status} at t = {time}");
+            if !log.is_empty() {
+                m.push_str("\nlast messages of the FMU:");
+                for r in log.iter().rev().take(20).rev() {
+                    m.push_str(&format!("\n  {r}"));
+                }
+            }
+            Err(Failure(6, m))
+        }
+        End::OutputError { message, time } => Err(Failure(1, format!("writing results at t = {time}: {message}"))),
+    }
+}
+
+/// A minimal stderr logger for the `log` facade.
+struct StderrLog(log::LevelFilter);
+
+impl log::Log for StderrLog {
+    fn enabled(&self, m: &log::Metadata<'_>) -> bool {
+        m.level() <= self.0
+    }
+    fn log(&self, r: &log::Record<'_>) {
+        if self.enabled(r.metadata()) {
+            eprintln!("{}: {}", r.level().as_str().to_lowercase(), r.args());
+        }
+    }
+    fn flush(&self) {}
+}
+
+fn init_log(level: log::LevelFilter) {
+    let logger: &'static StderrLog = Box::leak(Box::new(StderrLog(level)));
+    if log::set_logger(logger).is_ok() {
+        log::set_max_level(level);
+    }
+}

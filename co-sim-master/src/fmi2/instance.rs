@@ -41,6 +41,9 @@ pub struct InstantiateArgs<'a> {
 /// A saved FMU state (fmi2FMUstate). Free it with [`Instance::free_state`]; it belongs to its instance.
 pub struct FmuState(Fmi2FmuState);
 
+// SAFETY: an opaque pointer owned by the FMU; it moves with its instance (which is Send).
+unsafe impl Send for FmuState {}
+
 /// An FMU instance. `Send`, not `Sync`: FMI 2.0 lets an instance be called from any thread, one call at a
 /// time, and different instances concurrently.
 pub struct Instance {

@@ -1,0 +1,164 @@
+//! Building a run: instances, buffers, links, recorded columns and input signals from a checked wiring.
+
+use super::run::{InputSignal, Recorder, Run};
+use super::settings::{Algorithm, Settings};
+use super::slot::{Link, Slot, Values};
+use crate::fmu::Fmu;
+use crate::input::InputTable;
+use crate::output::CsvWriter;
+use crate::system::System;
+use crate::wiring::{self, Wiring};
+use model_description::{BaseType, Causality};
+use std::path::Path;
+
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    #[error(transparent)]
+    Call(#[from] crate::fmi2::CallError),
+    #[error("{0}")]
+    Setup(String),
+    #[error("cannot write {path}: {message}")]
+    Output { path: String, message: String },
+}
+
+/// What to record and where.
+#[derive(Clone, Debug, Default)]
+pub struct Recording<'a> {
+    /// Variables by CSV name; `None`: every output of every component.
+    pub variables: Option<Vec<String>>,
+    pub csv: Option<&'a Path>,
+    pub inputs: Option<&'a InputTable>,
+}
+
+/// The CSV column name of a variable: bare for a one-component system (as fmpy writes it),
+/// "element.variable" otherwise.
+fn column_name(system: &System, slot: usize, variable: &str) -> String {
+    match system.components.get(slot) {
+        Some(c) if system.components.len() > 1 => format!("{}.{variable}", c.name),
+        _ => variable.to_owned(),
+    }
+}
+
+/// Splits a column name into (component index, variable name), inverse of [`column_name`].
+fn split_name(system: &System, name: &str) -> Option<(usize, String)> {
+    if system.components.len() == 1 {
+        return Some((0, name.to_owned()));
+    }
+    let (element, variable) = name.split_once('.')?;
+    Some((system.component_index(element)?, variable.to_owned()))
+}
+
+impl Run {
+    pub fn build(
+        system: &System,
+        fmus: &[Fmu],
+        wiring: &Wiring,
+        settings: Settings,
+        recording: &Recording<'_>,
+    ) -> Result<Run, BuildError> {
+        let mut slots = Vec::with_capacity(fmus.len());
+        for (component, fmu) in system.components.iter().zip(fmus) {
+            slots.push(Slot {
+                name: component.name.clone(),
+                instance: fmu.instantiate(&component.name, settings.fmu_logging)?,
+                multiple: component.step_multiple.max(1),
+                inputs: Values::default(),
+                links: Vec::new(),
+                state: None,
+                busy: std::time::Duration::ZERO,
+                steps: 0,
+            });
+        }
+        let mut outputs: Vec<Values> = fmus.iter().map(|_| Values::default()).collect();
+        for w in &wiring.wires {
+            let from = outputs.get_mut(w.from.slot).map(|o| o.place(&w.from));
+            let slot = slots.get_mut(w.to.slot);
+            if let (Some(from), Some(slot)) = (from, slot) {
+                let to = slot.inputs.place(&w.to);
+                slot.links.push(Link { source: w.from.slot, from, to, factor: w.factor, offset: w.offset });
+            }
+        }
+        let recorder = recorder(system, fmus, &mut outputs, recording)?;
+        let signals = match recording.inputs {
+            Some(table) => input_signals(system, fmus, &mut slots, table)?,
+            None => Vec::new(),
+        };
+        let rollback = settings.max_retries > 0 && fmus.iter().all(Fmu::can_get_and_set_state);
+        let order = match settings.algorithm {
+            Algorithm::GaussSeidel => wiring.gauss_seidel_order.clone(),
+            Algorithm::Jacobi => (0..slots.len()).collect(),
+        };
+        Ok(Run::new(slots, outputs, order, settings, recorder, signals, rollback, recording.inputs.cloned()))
+    }
+}
+
+fn recorder(
+    system: &System,
+    fmus: &[Fmu],
+    outputs: &mut [Values],
+    recording: &Recording<'_>,
+) -> Result<Recorder, BuildError> {
+    let names: Vec<(usize, String)> = match &recording.variables {
+        Some(list) => list
+            .iter()
+            .map(|n| split_name(system, n).ok_or_else(|| BuildError::Setup(format!("unknown variable {n:?} to record"))))
+            .collect::<Result<_, _>>()?,
+        None => fmus
+            .iter()
+            .enumerate()
+            .flat_map(|(slot, f)| {
+                f.description
+                    .model_variables
+                    .iter()
+                    .filter(|v| v.causality() == Causality::Output)
+                    .map(move |v| (slot, v.name.clone()))
+            })
+            .collect(),
+    };
+    let mut columns = Vec::with_capacity(names.len());
+    let mut headers = Vec::with_capacity(names.len());
+    for (slot, variable) in names {
+        let v = wiring::lookup(system, fmus, slot, &variable).map_err(BuildError::Setup)?;
+        let place = outputs
+            .get_mut(slot)
+            .map(|o| o.place(&v))
+            .ok_or_else(|| BuildError::Setup(format!("no component #{slot}")))?;
+        columns.push((slot, place));
+        headers.push(column_name(system, slot, &variable));
+    }
+    let writer = match recording.csv {
+        Some(path) => Some(CsvWriter::create(path, &headers).map_err(|e| BuildError::Output {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?),
+        None => None,
+    };
+    Ok(Recorder::new(columns, headers, writer))
+}
+
+fn input_signals(
+    system: &System,
+    fmus: &[Fmu],
+    slots: &mut [Slot],
+    table: &InputTable,
+) -> Result<Vec<InputSignal>, BuildError> {
+    let mut signals = Vec::new();
+    for (column, name) in table.names.iter().enumerate() {
+        let (slot, variable) = split_name(system, name)
+            .ok_or_else(|| BuildError::Setup(format!("input column {name:?} names no component")))?;
+        let v = wiring::lookup(system, fmus, slot, &variable).map_err(BuildError::Setup)?;
+        if v.causality != Causality::Input {
+            return Err(BuildError::Setup(format!("input column {name:?} is not an input variable")));
+        }
+        if v.base == BaseType::String {
+            return Err(BuildError::Setup(format!("input column {name:?}: String inputs are not read from CSV")));
+        }
+        let s = slots.get_mut(slot).ok_or_else(|| BuildError::Setup(format!("no component #{slot}")))?;
+        if s.links.iter().any(|l| l.to.base == v.base && s.inputs.place(&v) == l.to) {
+            return Err(BuildError::Setup(format!("input column {name:?} drives an input that is also connected")));
+        }
+        let place = s.inputs.place(&v);
+        signals.push(InputSignal { slot, place, column, hold: v.base != BaseType::Real });
+    }
+    Ok(signals)
+}

@@ -1,0 +1,12 @@
+//! The master algorithms: fixed-step Jacobi and Gauss-Seidel on an integer time base, per-FMU step
+//! multiples, initialization with a fixed-point pass, rollback after fmi2Discard.
+
+mod build;
+mod run;
+mod settings;
+mod slot;
+mod step;
+
+pub use build::{BuildError, Recording};
+pub use run::{Recorder, Run};
+pub use settings::{Algorithm, End, FmuSummary, Settings, Summary};

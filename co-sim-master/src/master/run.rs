@@ -1,0 +1,315 @@
+//! The run: initialization (FMI 2.0 Section 4.2.4 calling sequence) and the fixed-step loop on the
+//! integer time base t_k = t0 + k h (the last step ends exactly at the stop time).
+
+use super::settings::{End, FmuSummary, Settings, Summary};
+use super::slot::{Place, Slot, Values};
+use crate::fmi2::{CallError, Status};
+use crate::input::InputTable;
+use crate::output::{CsvWriter, Value};
+use crate::wiring::StartSetting;
+use model_description::BaseType;
+use std::time::Instant;
+
+/// A column of the input file driving an input of a component.
+#[derive(Clone, Copy, Debug)]
+pub struct InputSignal {
+    pub slot: usize,
+    pub place: Place,
+    pub column: usize,
+    /// Zero-order hold (Integer/Boolean) instead of linear interpolation.
+    pub hold: bool,
+}
+
+/// Recorded columns and the CSV they go to.
+pub struct Recorder {
+    columns: Vec<(usize, Place)>,
+    pub headers: Vec<String>,
+    writer: Option<CsvWriter>,
+    row: Vec<Value>,
+    pub rows: u64,
+    /// The last row, kept for callers that record in memory.
+    pub last: Vec<Value>,
+}
+
+impl Recorder {
+    pub fn new(columns: Vec<(usize, Place)>, headers: Vec<String>, writer: Option<CsvWriter>) -> Recorder {
+        Recorder { row: Vec::with_capacity(columns.len()), columns, headers, writer, rows: 0, last: Vec::new() }
+    }
+
+    fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
+        self.row.clear();
+        for (slot, place) in &self.columns {
+            let v = outputs.get(*slot).and_then(|o| o.get(*place)).unwrap_or(Value::Real(f64::NAN));
+            self.row.push(v);
+        }
+        if let Some(w) = &mut self.writer {
+            w.row(time, &self.row)?;
+        }
+        std::mem::swap(&mut self.last, &mut self.row);
+        self.rows += 1;
+        Ok(())
+    }
+}
+
+/// A step of one component: from `t` for `h`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Span {
+    pub slot: usize,
+    pub t: f64,
+    pub h: f64,
+}
+
+/// Why a step attempt did not complete.
+pub(super) enum Fault {
+    Discard { slot: usize },
+    Terminated { slot: usize, time: f64 },
+    Failed { slot: usize, error: CallError },
+}
+
+pub struct Run {
+    pub(super) slots: Vec<Slot>,
+    pub(super) outputs: Vec<Values>,
+    pub(super) order: Vec<usize>,
+    pub(super) settings: Settings,
+    pub recorder: Recorder,
+    signals: Vec<InputSignal>,
+    table: Option<InputTable>,
+    pub(super) rollback: bool,
+    pub(super) retries: u64,
+    pub(super) spans: Vec<Span>,
+}
+
+impl Run {
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn new(
+        slots: Vec<Slot>,
+        outputs: Vec<Values>,
+        order: Vec<usize>,
+        settings: Settings,
+        recorder: Recorder,
+        signals: Vec<InputSignal>,
+        rollback: bool,
+        table: Option<InputTable>,
+    ) -> Run {
+        let spans = Vec::with_capacity(slots.len());
+        Run { slots, outputs, order, settings, recorder, signals, table, rollback, retries: 0, spans }
+    }
+
+    /// Number of base steps: the last one may be shorter so the run ends exactly at the stop time.
+    pub fn step_count(&self) -> u64 {
+        let s = &self.settings;
+        let n = ((s.stop_time - s.start_time) / s.step_size - 1e-9).ceil();
+        if n.is_finite() && n > 0.0 { n as u64 } else { 0 }
+    }
+
+    /// t_k = t0 + k h, and exactly the stop time for k = n.
+    pub(super) fn time_of(&self, k: u64, n: u64) -> f64 {
+        if k >= n { self.settings.stop_time } else { self.settings.start_time + k as f64 * self.settings.step_size }
+    }
+
+    /// Writes the input-file values at time `t` into the input buffers.
+    pub(super) fn apply_signals(&mut self, t: f64, slot: usize) {
+        let Some(table) = &self.table else { return };
+        for s in self.signals.iter().filter(|s| s.slot == slot) {
+            let (Some(x), Some(target)) = (table.value(s.column, t, s.hold), self.slots.get_mut(s.slot)) else {
+                continue;
+            };
+            let v = match s.place.base {
+                BaseType::Real => Value::Real(x),
+                BaseType::Boolean => Value::Boolean(x != 0.0),
+                _ => Value::Integer(x.round() as i32),
+            };
+            target.inputs.put(s.place, &v);
+        }
+    }
+
+    /// Instantiated -> start values -> setup -> Initialization Mode (inputs, fixed point over the
+    /// connections) -> exit; then the outputs at t0 are read and recorded.
+    pub fn initialize(&mut self, starts: &[StartSetting]) -> Result<(), (usize, CallError)> {
+        for s in starts {
+            let Some(slot) = self.slots.get_mut(s.target.slot) else { continue };
+            set_one(&mut slot.instance, s.target.base, s.target.vr, &s.value).map_err(|e| (s.target.slot, e))?;
+        }
+        let (tol, t0, stop) = (self.settings.tolerance, self.settings.start_time, self.settings.stop_time);
+        for (i, slot) in self.slots.iter_mut().enumerate() {
+            slot.instance.setup_experiment(tol, t0, Some(stop)).map_err(|e| (i, e))?;
+            slot.instance.enter_initialization_mode().map_err(|e| (i, e))?;
+        }
+        for i in 0..self.slots.len() {
+            self.apply_signals(t0, i);
+        }
+        self.fixed_point()?;
+        for (i, slot) in self.slots.iter_mut().enumerate() {
+            slot.instance.exit_initialization_mode().map_err(|e| (i, e))?;
+        }
+        self.read_all()
+    }
+
+    /// Repeats outputs -> connected inputs until no input changes (or the pass bound is reached), so that
+    /// the initial outputs are consistent with the initial inputs.
+    fn fixed_point(&mut self) -> Result<(), (usize, CallError)> {
+        let any_links = self.slots.iter().any(|s| !s.links.is_empty());
+        for (i, s) in self.slots.iter_mut().enumerate() {
+            s.inputs.write(&mut s.instance).map_err(|e| (i, e))?;
+        }
+        if !any_links {
+            return Ok(());
+        }
+        for pass in 0..self.settings.init_iterations {
+            self.read_all()?;
+            let mut changed = false;
+            for (i, s) in self.slots.iter_mut().enumerate() {
+                let before = (s.inputs.real.values.clone(), s.inputs.integer.values.clone(), s.inputs.boolean.values.clone(), s.inputs.string.values.clone());
+                s.pull(&self.outputs);
+                let after = (&s.inputs.real.values, &s.inputs.integer.values, &s.inputs.boolean.values, &s.inputs.string.values);
+                if (&before.0, &before.1, &before.2, &before.3) != after {
+                    changed = true;
+                    s.inputs.write(&mut s.instance).map_err(|e| (i, e))?;
+                }
+            }
+            if !changed {
+                log::debug!("initialization fixed point reached after {} pass(es)", pass + 1);
+                return Ok(());
+            }
+        }
+        log::warn!("initialization: connections not consistent after {} passes", self.settings.init_iterations);
+        Ok(())
+    }
+
+    pub(super) fn read_all(&mut self) -> Result<(), (usize, CallError)> {
+        for (i, (s, o)) in self.slots.iter_mut().zip(self.outputs.iter_mut()).enumerate() {
+            o.read(&mut s.instance).map_err(|e| (i, e))?;
+        }
+        Ok(())
+    }
+
+    fn record(&mut self, t: f64) -> Result<(), End> {
+        self.recorder
+            .record(t, &self.outputs)
+            .map_err(|e| End::OutputError { message: e.to_string(), time: t })
+    }
+
+    /// Initializes (with `starts`), runs to the stop time and ends the instances; `progress` sees each
+    /// recorded time.
+    pub fn execute(&mut self, starts: &[StartSetting], progress: &mut dyn FnMut(f64)) -> Summary {
+        let wall = Instant::now();
+        let t0 = self.settings.start_time;
+        let (end, steps, final_time) = match self.initialize(starts) {
+            Err((slot, error)) => (self.failure(slot, error, t0), 0, t0),
+            Ok(()) => match self.record(t0) {
+                Err(end) => (end, 0, t0),
+                Ok(()) => self.loop_steps(progress),
+            },
+        };
+        self.finish(&end);
+        let wall_seconds = wall.elapsed().as_secs_f64();
+        let simulated = final_time - t0;
+        Summary {
+            settings: self.settings.clone(),
+            end,
+            steps,
+            retries: self.retries,
+            rows: self.recorder.rows,
+            final_time,
+            wall_seconds,
+            real_time_factor: if wall_seconds > 0.0 { simulated / wall_seconds } else { f64::INFINITY },
+            fmus: self
+                .slots
+                .iter()
+                .map(|s| FmuSummary { name: s.name.clone(), busy_seconds: s.busy.as_secs_f64(), steps: s.steps })
+                .collect(),
+            algebraic_loops: Vec::new(),
+        }
+    }
+
+    /// The stepping loop: (end, base steps done, final time).
+    fn loop_steps(&mut self, progress: &mut dyn FnMut(f64)) -> (End, u64, f64) {
+        let n = self.step_count();
+        let every = self.settings.output_every.max(1);
+        for k in 0..n {
+            let t = self.time_of(k, n);
+            match self.macro_step(k, n) {
+                Ok(()) => {}
+                Err(Fault::Terminated { slot, time }) => {
+                    let _ = self.read_all();
+                    let name = self.slot_name(slot);
+                    return match self.record(time) {
+                        Err(end) => (end, k, time),
+                        Ok(()) => (End::TerminatedByModel { instance: name, time }, k, time),
+                    };
+                }
+                Err(Fault::Discard { slot }) => {
+                    let reason = if self.rollback {
+                        format!("fmi2Discard persists after {} step halvings", self.settings.max_retries)
+                    } else {
+                        "fmi2Discard, and not every FMU can get and set its state to retry".to_owned()
+                    };
+                    return (End::Discarded { instance: self.slot_name(slot), time: t, reason }, k, t);
+                }
+                Err(Fault::Failed { slot, error }) => return (self.failure(slot, error, t), k, t),
+            }
+            let t_next = self.time_of(k + 1, n);
+            if (k + 1) % every == 0 || k + 1 == n {
+                if let Err(end) = self.record(t_next) {
+                    return (end, k + 1, t_next);
+                }
+                progress(t_next);
+            }
+        }
+        (End::Completed, n, self.time_of(n, n))
+    }
+
+    fn slot_name(&self, slot: usize) -> String {
+        self.slots.get(slot).map(|s| s.name.clone()).unwrap_or_default()
+    }
+
+    fn failure(&self, slot: usize, error: CallError, time: f64) -> End {
+        let (function, status) = match &error {
+            CallError::Failed { function, status, .. } => (function.to_string(), status.to_string()),
+            CallError::Missing { function, .. } => (function.to_string(), "missing".into()),
+            CallError::Usage { function, message, .. } => (function.to_string(), message.clone()),
+        };
+        let log = self.slots.get(slot).map(|s| s.instance.log()).unwrap_or_default();
+        End::Failed { instance: self.slot_name(slot), function, status, time, log }
+    }
+
+    /// fmi2Terminate for every instance that may still take it (not after Fatal); saved states freed.
+    /// The instances themselves are freed when the run is dropped.
+    fn finish(&mut self, end: &End) {
+        let fatal = match end {
+            End::Failed { instance, status, .. } if status == Status::Fatal.as_str() => Some(instance.clone()),
+            _ => None,
+        };
+        for s in &mut self.slots {
+            if fatal.as_deref() == Some(s.name.as_str()) {
+                continue;
+            }
+            if let Some(state) = s.state.take() {
+                let _ = s.instance.free_state(state);
+            }
+            if let Err(e) = s.instance.terminate() {
+                log::debug!("{e}");
+            }
+        }
+    }
+}
+
+/// Sets one start value.
+fn set_one(
+    instance: &mut crate::fmi2::Instance,
+    base: BaseType,
+    vr: u32,
+    value: &Value,
+) -> Result<Status, CallError> {
+    match (base, value) {
+        (BaseType::Real, Value::Real(x)) => instance.set_real(&[vr], &[*x]),
+        (BaseType::Integer | BaseType::Enumeration, Value::Integer(x)) => instance.set_integer(&[vr], &[*x]),
+        (BaseType::Boolean, Value::Boolean(x)) => instance.set_boolean(&[vr], &[*x]),
+        (_, Value::String(x)) => instance.set_string(&[vr], &[x.as_str()]),
+        _ => Err(CallError::Usage {
+            instance: instance.name().to_owned(),
+            function: "fmi2Set*",
+            message: format!("value {value} does not fit the variable's type {base:?}"),
+        }),
+    }
+}

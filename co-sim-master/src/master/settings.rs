@@ -1,0 +1,98 @@
+//! Run settings and the run summary.
+
+use crate::fmi2::LogRecord;
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// All FMUs read their inputs from the outputs at t_k, then all step (parallelisable).
+    Jacobi,
+    /// FMUs step one after the other in dependency order; each reads the newest outputs.
+    GaussSeidel,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Settings {
+    pub start_time: f64,
+    pub stop_time: f64,
+    /// Base communication step h [s]; t_k = start_time + k h.
+    pub step_size: f64,
+    pub algorithm: Algorithm,
+    /// A result row every `output_every` base steps (and at the end).
+    pub output_every: u64,
+    /// Step-halving retries after fmi2Discard, when every FMU can get and set its state (0 = never).
+    pub max_retries: u32,
+    /// Step independent FMUs on threads (Jacobi only).
+    pub parallel: bool,
+    pub tolerance: Option<f64>,
+    /// fmi2Instantiate's loggingOn.
+    pub fmu_logging: bool,
+    /// Bound on the passes of the fixed-point iteration over connections in Initialization Mode.
+    pub init_iterations: u32,
+}
+
+impl Default for Settings {
+    fn default() -> Settings {
+        Settings {
+            start_time: 0.0,
+            stop_time: 1.0,
+            step_size: 1e-3,
+            algorithm: Algorithm::Jacobi,
+            output_every: 1,
+            max_retries: 4,
+            parallel: false,
+            tolerance: None,
+            fmu_logging: false,
+            init_iterations: 20,
+        }
+    }
+}
+
+/// How a run ended.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum End {
+    /// Reached the stop time.
+    Completed,
+    /// An FMU returned fmi2Discard with fmi2Terminated = true: a normal end at its last successful time.
+    TerminatedByModel { instance: String, time: f64 },
+    /// fmi2Discard that could not be resolved (no FMU-state support, or retries exhausted).
+    Discarded { instance: String, time: f64, reason: String },
+    /// fmi2Error or fmi2Fatal.
+    Failed { instance: String, function: String, status: String, time: f64, log: Vec<LogRecord> },
+    /// The result file could not be written.
+    OutputError { message: String, time: f64 },
+}
+
+impl End {
+    pub fn is_success(&self) -> bool {
+        matches!(self, End::Completed | End::TerminatedByModel { .. })
+    }
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct FmuSummary {
+    pub name: String,
+    /// Seconds spent in this FMU's set/doStep/get calls.
+    pub busy_seconds: f64,
+    pub steps: u64,
+}
+
+/// The JSON run summary.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    pub settings: Settings,
+    pub end: End,
+    /// Base steps completed.
+    pub steps: u64,
+    /// Step halvings after fmi2Discard.
+    pub retries: u64,
+    pub rows: u64,
+    pub final_time: f64,
+    pub wall_seconds: f64,
+    /// Simulated seconds per wall-clock second.
+    pub real_time_factor: f64,
+    pub fmus: Vec<FmuSummary>,
+    pub algebraic_loops: Vec<Vec<String>>,
+}

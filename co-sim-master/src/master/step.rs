@@ -1,0 +1,173 @@
+//! One macro step: which components step (per-FMU multiples), Jacobi or Gauss-Seidel, and the
+//! rollback with step halving after fmi2Discard.
+
+use super::run::{Fault, Run, Span};
+use super::settings::Algorithm;
+use super::slot::{Slot, Values};
+use crate::fmi2::{CallError, Status};
+use std::time::Instant;
+
+impl Run {
+    /// Base step k of n: every component with k % multiple == 0 steps from t_k to t_{min(k+m, n)}.
+    pub(super) fn macro_step(&mut self, k: u64, n: u64) -> Result<(), Fault> {
+        let mut spans = std::mem::take(&mut self.spans);
+        spans.clear();
+        for &i in &self.order {
+            let Some(slot) = self.slots.get(i) else { continue };
+            if k % slot.multiple == 0 {
+                let t = self.time_of(k, n);
+                let end = self.time_of(k.saturating_add(slot.multiple).min(n), n);
+                spans.push(Span { slot: i, t, h: end - t });
+            }
+        }
+        let result = self.advance(&spans, 0);
+        self.spans = spans;
+        result
+    }
+
+    /// Tries the spans; on fmi2Discard (not terminated) with rollback possible, restores every stepped
+    /// FMU and does the spans as two halves, recursively up to `max_retries` levels.
+    fn advance(&mut self, spans: &[Span], depth: u32) -> Result<(), Fault> {
+        if self.rollback {
+            self.save(spans)?;
+        }
+        match self.attempt(spans) {
+            Err(Fault::Discard { slot }) if self.rollback && depth < self.settings.max_retries => {
+                self.restore(spans)?;
+                self.retries += 1;
+                log::info!(
+                    "{}: fmi2Discard at t = {}; retrying with half the step",
+                    self.slots.get(slot).map_or("?", |s| s.name.as_str()),
+                    spans.first().map_or(f64::NAN, |s| s.t)
+                );
+                let first: Vec<Span> = spans.iter().map(|s| Span { h: s.h / 2.0, ..*s }).collect();
+                let second: Vec<Span> = spans.iter().map(|s| Span { t: s.t + s.h / 2.0, h: s.h / 2.0, ..*s }).collect();
+                self.advance(&first, depth + 1)?;
+                self.advance(&second, depth + 1)
+            }
+            other => other,
+        }
+    }
+
+    fn save(&mut self, spans: &[Span]) -> Result<(), Fault> {
+        for s in spans {
+            let Some(slot) = self.slots.get_mut(s.slot) else { continue };
+            let reuse = slot.state.take();
+            let state = slot.instance.get_state(reuse).map_err(|error| Fault::Failed { slot: s.slot, error })?;
+            slot.state = Some(state);
+        }
+        Ok(())
+    }
+
+    fn restore(&mut self, spans: &[Span]) -> Result<(), Fault> {
+        for s in spans {
+            let Some(slot) = self.slots.get_mut(s.slot) else { continue };
+            if let Some(state) = &slot.state {
+                slot.instance.set_state(state).map_err(|error| Fault::Failed { slot: s.slot, error })?;
+            }
+        }
+        Ok(())
+    }
+
+    fn attempt(&mut self, spans: &[Span]) -> Result<(), Fault> {
+        let no_set_prior = !self.rollback;
+        match self.settings.algorithm {
+            Algorithm::GaussSeidel => {
+                for s in spans {
+                    self.apply_signals(s.t, s.slot);
+                    let Some(slot) = self.slots.get_mut(s.slot) else { continue };
+                    slot.pull(&self.outputs);
+                    let Some(out) = self.outputs.get_mut(s.slot) else { continue };
+                    let status = step_slot(slot, out, s.t, s.h, no_set_prior);
+                    self.judge(s.slot, status)?;
+                }
+                Ok(())
+            }
+            Algorithm::Jacobi => {
+                for s in spans {
+                    self.apply_signals(s.t, s.slot);
+                    if let Some(slot) = self.slots.get_mut(s.slot) {
+                        slot.pull(&self.outputs);
+                    }
+                }
+                let statuses = self.step_all(spans, no_set_prior);
+                for (s, status) in spans.iter().zip(statuses) {
+                    self.judge(s.slot, status)?;
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Steps the spans' components (on threads when `parallel`); statuses in span order.
+    fn step_all(&mut self, spans: &[Span], no_set_prior: bool) -> Vec<Result<Status, CallError>> {
+        let parallel = self.settings.parallel && spans.len() > 1;
+        let mut results: Vec<(usize, Result<Status, CallError>)> = Vec::with_capacity(spans.len());
+        let pairs = self.slots.iter_mut().zip(self.outputs.iter_mut()).enumerate();
+        let work: Vec<(usize, &mut Slot, &mut Values, &Span)> = pairs
+            .filter_map(|(i, (slot, out))| spans.iter().find(|s| s.slot == i).map(|s| (i, slot, out, s)))
+            .collect();
+        if parallel {
+            std::thread::scope(|scope| {
+                let handles: Vec<_> = work
+                    .into_iter()
+                    .map(|(i, slot, out, s)| (i, scope.spawn(move || step_slot(slot, out, s.t, s.h, no_set_prior))))
+                    .collect();
+                for (i, h) in handles {
+                    let r = h.join().unwrap_or_else(|_| {
+                        Err(CallError::Usage { instance: String::new(), function: "fmi2DoStep", message: "stepping thread panicked".into() })
+                    });
+                    results.push((i, r));
+                }
+            });
+        } else {
+            for (i, slot, out, s) in work {
+                results.push((i, step_slot(slot, out, s.t, s.h, no_set_prior)));
+            }
+        }
+        spans
+            .iter()
+            .map(|s| {
+                results
+                    .iter()
+                    .position(|(i, _)| *i == s.slot)
+                    .map(|p| results.swap_remove(p).1)
+                    .unwrap_or(Ok(Status::Ok))
+            })
+            .collect()
+    }
+
+    /// Turns a component's step status into a fault: Discard asks fmi2Terminated.
+    fn judge(&mut self, slot: usize, status: Result<Status, CallError>) -> Result<(), Fault> {
+        match status {
+            Ok(Status::Discard) => {
+                let Some(s) = self.slots.get_mut(slot) else { return Err(Fault::Discard { slot }) };
+                match s.instance.terminated() {
+                    Ok(true) => {
+                        let time = s.instance.last_successful_time().unwrap_or(f64::NAN);
+                        Err(Fault::Terminated { slot, time })
+                    }
+                    _ => Err(Fault::Discard { slot }),
+                }
+            }
+            Ok(_) => Ok(()),
+            Err(error) => Err(Fault::Failed { slot, error }),
+        }
+    }
+}
+
+/// Set inputs, fmi2DoStep, get outputs (only after a successful step), timing the FMU's share.
+fn step_slot(slot: &mut Slot, out: &mut Values, t: f64, h: f64, no_set_prior: bool) -> Result<Status, CallError> {
+    let started = Instant::now();
+    let result = (|| {
+        slot.inputs.write(&mut slot.instance)?;
+        let status = slot.instance.do_step(t, h, no_set_prior)?;
+        if matches!(status, Status::Ok | Status::Warning) {
+            out.read(&mut slot.instance)?;
+        }
+        Ok(status)
+    })();
+    slot.busy += started.elapsed();
+    slot.steps += 1;
+    result
+}

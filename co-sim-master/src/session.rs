@@ -1,0 +1,72 @@
+//! Everything between a described system and a finished run: load its FMUs, resolve and check the
+//! wiring, pick the experiment, build and execute the run.
+
+use crate::fmu::{Fmu, LoadError, LoadOptions};
+use crate::master::{BuildError, Recording, Run, Settings, Summary};
+use crate::system::System;
+use crate::wiring::{self, Problem, Wiring};
+
+/// What can stop a run before its first step.
+#[derive(Debug, thiserror::Error)]
+pub enum SessionError {
+    #[error(transparent)]
+    Load(#[from] LoadError),
+    #[error("{} problem(s) in the system:\n  {}", .0.len(), .0.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n  "))]
+    System(Vec<Problem>),
+    #[error(transparent)]
+    Build(#[from] BuildError),
+}
+
+/// Loads every component's FMU.
+pub fn load_fmus(system: &System, options: &LoadOptions) -> Result<Vec<Fmu>, LoadError> {
+    system.components.iter().map(|c| Fmu::load(&c.source, options)).collect()
+}
+
+/// Checks the system against its FMUs; algebraic loops are logged as warnings.
+pub fn check(system: &System, fmus: &[Fmu]) -> Result<Wiring, SessionError> {
+    let wiring = wiring::resolve(system, fmus).map_err(SessionError::System)?;
+    for l in &wiring.algebraic_loops {
+        log::warn!("algebraic loop (broken by a one-step delay): {}", l.join(" -> "));
+    }
+    Ok(wiring)
+}
+
+/// The experiment's defaults the way fmpy picks them: DefaultExperiment of the system (or the single
+/// FMU), else start 0, stop 1; step from the annotations/DefaultExperiment, else
+/// 10^(round(log10(stop - start)) - 3).
+pub fn default_settings(system: &System, fmus: &[Fmu]) -> Settings {
+    let mut s = Settings::default();
+    let mut e = system.experiment;
+    if let ([fmu], None) = (fmus, e.stop_time) {
+        if let Some(de) = &fmu.description.default_experiment {
+            e.start_time = e.start_time.or(de.start_time);
+            e.stop_time = de.stop_time;
+            e.step_size = e.step_size.or(de.step_size);
+            s.tolerance = de.tolerance;
+        }
+    }
+    s.start_time = e.start_time.unwrap_or(0.0);
+    s.stop_time = e.stop_time.unwrap_or(s.start_time + 1.0);
+    s.step_size = e.step_size.unwrap_or_else(|| fmpy_step(s.stop_time - s.start_time));
+    s
+}
+
+/// fmpy's default step for a run of `span` seconds.
+pub fn fmpy_step(span: f64) -> f64 {
+    if span > 0.0 { 10f64.powf(span.log10().round() - 3.0) } else { 1e-3 }
+}
+
+/// Builds and executes the run; `progress` sees each recorded time.
+pub fn execute(
+    system: &System,
+    fmus: &[Fmu],
+    wiring: &Wiring,
+    settings: Settings,
+    recording: &Recording<'_>,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Summary, SessionError> {
+    let mut run = Run::build(system, fmus, wiring, settings, recording)?;
+    let mut summary = run.execute(&wiring.starts, progress);
+    summary.algebraic_loops = wiring.algebraic_loops.clone();
+    Ok(summary)
+}

@@ -1,0 +1,288 @@
+//! SSP 1.0 system structure: `.ssd` files and zipped `.ssp` packages, read into a [`System`].
+//!
+//! Read: System/Elements/Component (source relative to the .ssd), Connectors (kind, type, unit),
+//! Connections with ssc:LinearTransformation, ParameterBindings (inline ssv:ParameterSet or a .ssv
+//! file, on components or on the system with "element." prefixed names), DefaultExperiment, and the
+//! step-size annotations of libcosim (`com.opensimulationplatform`: osp:FixedStepAlgorithm
+//! baseStepSize on the DefaultExperiment, osp:StepSizeHint on a component) and OMSimulator
+//! (`org.openmodelica`: oms:FixedStepMaster stepSize on the system).
+
+pub mod dom;
+mod ssv;
+
+use crate::archive::{self, Limits, Unpacked};
+use crate::system::{Component, Connection, Connector, Experiment, Origin, StartValue, System};
+use dom::Element;
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, thiserror::Error)]
+pub enum SspError {
+    #[error(transparent)]
+    Xml(#[from] dom::XmlError),
+    #[error(transparent)]
+    Archive(#[from] archive::ArchiveError),
+    #[error("{0}: {1}")]
+    Io(String, String),
+    #[error("{} problem(s) in the SSP description:\n  {}", .0.len(), .0.iter().map(|(o, m)| format!("{o}: {m}")).collect::<Vec<_>>().join("\n  "))]
+    Invalid(Vec<(Origin, String)>),
+}
+
+/// Reads a `.ssd`, or a `.ssp` (zip with SystemStructure.ssd at its root, unpacked safely; keep the
+/// returned directory alive while the system runs).
+pub fn read_system(path: &Path) -> Result<(System, Option<Unpacked>), SspError> {
+    let is_zip = std::fs::File::open(path)
+        .and_then(|mut f| {
+            let mut magic = [0u8; 4];
+            std::io::Read::read_exact(&mut f, &mut magic).map(|_| magic == *b"PK\x03\x04")
+        })
+        .unwrap_or(false);
+    if is_zip {
+        let unpacked = archive::unpack(path, &Limits::default())?;
+        let ssd = unpacked.path().join("SystemStructure.ssd");
+        let system = read_ssd(&ssd)?;
+        Ok((system, Some(unpacked)))
+    } else {
+        Ok((read_ssd(path)?, None))
+    }
+}
+
+/// Reads one `.ssd` file.
+pub fn read_ssd(path: &Path) -> Result<System, SspError> {
+    let text = std::fs::read_to_string(path).map_err(|e| SspError::Io(path.display().to_string(), e.to_string()))?;
+    let file = path.display().to_string();
+    let root = dom::parse(&text, &file)?;
+    let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+    Reader { file: path.to_path_buf(), base, problems: Vec::new() }.system(&root)
+}
+
+struct Reader {
+    file: PathBuf,
+    base: PathBuf,
+    problems: Vec<(Origin, String)>,
+}
+
+fn number(s: Option<&str>) -> Option<Result<f64, String>> {
+    s.map(|v| v.trim().parse::<f64>().map_err(|_| format!("{v:?} is not a number")))
+}
+
+impl Reader {
+    fn origin(&self, e: &Element) -> Origin {
+        Origin { file: self.file.clone(), line: e.line }
+    }
+
+    fn problem(&mut self, e: &Element, message: String) {
+        let o = self.origin(e);
+        self.problems.push((o, message));
+    }
+
+    /// An optional numeric attribute; a malformed one is a problem.
+    fn num(&mut self, e: &Element, attr: &str) -> Option<f64> {
+        match number(e.attr(attr)) {
+            Some(Ok(x)) => Some(x),
+            Some(Err(m)) => {
+                self.problem(e, format!("{attr}: {m}"));
+                None
+            }
+            None => None,
+        }
+    }
+
+    fn system(mut self, root: &Element) -> Result<System, SspError> {
+        if root.name != "SystemStructureDescription" {
+            self.problem(root, format!("root element is <{}>, expected <ssd:SystemStructureDescription>", root.name));
+            return Err(SspError::Invalid(self.problems));
+        }
+        let Some(sys) = root.child("System") else {
+            self.problem(root, "no <ssd:System>".into());
+            return Err(SspError::Invalid(self.problems));
+        };
+        let mut system = System { name: sys.attr("name").unwrap_or("system").to_owned(), ..System::default() };
+        if let Some(elements) = sys.child("Elements") {
+            for e in &elements.children {
+                match e.name.as_str() {
+                    "Component" => {
+                        if let Some((c, starts)) = self.component(e) {
+                            system.components.push(c);
+                            system.start_values.extend(starts);
+                        }
+                    }
+                    other => self.problem(e, format!("<{other}> elements are not supported (only FMU components)")),
+                }
+            }
+        }
+        if let Some(conns) = sys.child("Connections") {
+            for c in conns.children_named("Connection") {
+                if let Some(c) = self.connection(c) {
+                    system.connections.push(c);
+                }
+            }
+        }
+        if let Some(bindings) = sys.child("ParameterBindings") {
+            let values = self.bindings(bindings, None);
+            system.start_values.extend(values);
+        }
+        system.experiment = self.experiment(root, sys);
+        system.algorithm_hint = None;
+        self.step_multiples(&mut system, sys);
+        if self.problems.is_empty() {
+            Ok(system)
+        } else {
+            Err(SspError::Invalid(self.problems))
+        }
+    }
+
+    fn component(&mut self, e: &Element) -> Option<(Component, Vec<StartValue>)> {
+        let (Some(name), Some(source)) = (e.attr("name"), e.attr("source")) else {
+            self.problem(e, "<ssd:Component> needs name and source".into());
+            return None;
+        };
+        if let Some(t) = e.attr("type") {
+            if t != "application/x-fmu-sharedlibrary" {
+                self.problem(e, format!("component {name:?} has type {t:?}; only FMUs are supported"));
+            }
+        }
+        let source = self.base.join(source.strip_prefix("file:").unwrap_or(source));
+        let mut connectors = Vec::new();
+        for c in e.child("Connectors").into_iter().flat_map(|c| c.children_named("Connector")) {
+            let Some(cname) = c.attr("name") else {
+                self.problem(c, "<ssd:Connector> without name".into());
+                continue;
+            };
+            let ty = c.children.iter().find(|t| matches!(t.name.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration"));
+            connectors.push(Connector {
+                name: cname.to_owned(),
+                kind: c.attr("kind").unwrap_or("").to_owned(),
+                type_name: ty.map(|t| t.name.clone()),
+                unit: ty.and_then(|t| t.attr("unit")).map(str::to_owned),
+                origin: self.origin(c),
+            });
+        }
+        let starts = match e.child("ParameterBindings") {
+            Some(b) => self.bindings(b, Some(name)),
+            None => Vec::new(),
+        };
+        let component = Component { name: name.to_owned(), source, step_multiple: 1, connectors, origin: self.origin(e) };
+        Some((component, starts))
+    }
+
+    fn connection(&mut self, c: &Element) -> Option<Connection> {
+        let attrs = ["startElement", "startConnector", "endElement", "endConnector"].map(|a| c.attr(a));
+        let [Some(se), Some(sc), Some(ee), Some(ec)] = attrs else {
+            self.problem(c, "<ssd:Connection> needs startElement, startConnector, endElement and endConnector (connections to the system's own connectors are not supported)".into());
+            return None;
+        };
+        let linear = c.child("LinearTransformation").map(|l| {
+            (self.num(l, "factor").unwrap_or(1.0), self.num(l, "offset").unwrap_or(0.0))
+        });
+        for other in ["MapTransformation", "BooleanMappingTransformation", "IntegerMappingTransformation", "EnumerationMappingTransformation"] {
+            if let Some(m) = c.child(other) {
+                self.problem(m, format!("<ssc:{other}> is not supported"));
+            }
+        }
+        Some(Connection {
+            start_element: se.to_owned(),
+            start_connector: sc.to_owned(),
+            end_element: ee.to_owned(),
+            end_connector: ec.to_owned(),
+            linear,
+            origin: self.origin(c),
+        })
+    }
+
+    /// ParameterBindings of a component (`element` given: names are its variables) or of the system
+    /// (names are "element.variable").
+    fn bindings(&mut self, b: &Element, element: Option<&str>) -> Vec<StartValue> {
+        let mut out = Vec::new();
+        for binding in b.children_named("ParameterBinding") {
+            let prefix = binding.attr("prefix").unwrap_or("");
+            let parameters = match (binding.attr("source"), binding.child("ParameterValues")) {
+                (Some(src), _) => {
+                    let path = self.base.join(src);
+                    match ssv::read_file(&path) {
+                        Ok(p) => p,
+                        Err(e) => {
+                            self.problem(binding, e.to_string());
+                            continue;
+                        }
+                    }
+                }
+                (None, Some(values)) => match values.child("ParameterSet") {
+                    Some(set) => ssv::parameters(set, &self.file),
+                    None => {
+                        self.problem(values, "<ssd:ParameterValues> without <ssv:ParameterSet>".into());
+                        continue;
+                    }
+                },
+                (None, None) => {
+                    self.problem(binding, "<ssd:ParameterBinding> has neither source nor ParameterValues".into());
+                    continue;
+                }
+            };
+            let parameters = match parameters {
+                Ok(p) => p,
+                Err(problems) => {
+                    self.problems.extend(problems);
+                    continue;
+                }
+            };
+            for p in parameters {
+                let name = p.name.strip_prefix(prefix).unwrap_or(&p.name).to_owned();
+                let (el, var) = match element {
+                    Some(e) => (e.to_owned(), name),
+                    None => match name.split_once('.') {
+                        Some((e, v)) => (e.to_owned(), v.to_owned()),
+                        None => {
+                            self.problems.push((p.origin.clone(), format!("system-level parameter {name:?} must be named element.variable")));
+                            continue;
+                        }
+                    },
+                };
+                out.push(StartValue { element: el, variable: var, value: p.value, origin: p.origin });
+            }
+        }
+        out
+    }
+
+    fn experiment(&mut self, root: &Element, sys: &Element) -> Experiment {
+        let mut ex = Experiment::default();
+        if let Some(de) = root.child("DefaultExperiment") {
+            ex.start_time = self.num(de, "startTime");
+            ex.stop_time = self.num(de, "stopTime");
+            for a in de.annotations("com.opensimulationplatform") {
+                if let Some(f) = a.find("FixedStepAlgorithm") {
+                    ex.step_size = self.num(f, "baseStepSize").or_else(|| self.num(f, "stepSize"));
+                }
+            }
+        }
+        if ex.step_size.is_none() {
+            for a in sys.annotations("org.openmodelica") {
+                if let Some(f) = a.find("FixedStepMaster") {
+                    ex.step_size = self.num(f, "stepSize");
+                }
+            }
+        }
+        ex
+    }
+
+    /// osp:StepSizeHint per component -> step multiple of the base step (rounded, at least 1).
+    fn step_multiples(&mut self, system: &mut System, sys: &Element) {
+        let Some(elements) = sys.child("Elements") else { return };
+        for e in elements.children_named("Component") {
+            let Some(hint_el) = e.annotations("com.opensimulationplatform").find_map(|a| a.find("StepSizeHint")) else {
+                continue;
+            };
+            let Some(hint) = self.num(hint_el, "value") else { continue };
+            let Some(base) = system.experiment.step_size else {
+                self.problem(hint_el, "osp:StepSizeHint without a base step (osp:FixedStepAlgorithm baseStepSize)".into());
+                continue;
+            };
+            let multiple = (hint / base).round().max(1.0);
+            if ((multiple * base) - hint).abs() > 1e-9 * hint.abs().max(1e-300) {
+                log::warn!("{}:{}: step size hint {hint} rounded to {} x base step {base}", self.file.display(), hint_el.line, multiple);
+            }
+            if let Some(c) = system.components.iter_mut().find(|c| Some(c.name.as_str()) == e.attr("name")) {
+                c.step_multiple = multiple as u64;
+            }
+        }
+    }
+}
