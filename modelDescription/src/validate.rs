@@ -95,6 +95,12 @@ pub enum Rule {
     DerivativeNotContinuous,
     /// FMIL (`fmi2_xml_variable.c`): `reinit="true"` only on continuous variables.
     ReinitNotContinuous,
+    /// standard (2.2.7: `canHandleMultipleSetPerTimeInstant` and `reinit` are "only for Model
+    /// Exchange"): neither is present when the FMU has no `<ModelExchange>`.
+    ModelExchangeOnly,
+    /// standard (2.2.7: `canHandleMultipleSetPerTimeInstant` is "only for variables with causality =
+    /// input").
+    MultipleSetNonInput,
     /// FMIL (`fmi2_xml_model_structure.c`), standard: a state (the target of a listed derivative) is
     /// continuous and neither an input nor a parameter.
     StateIllegal,
@@ -140,7 +146,7 @@ pub enum Rule {
 
 impl Rule {
     /// Every rule, in declaration order.
-    pub const ALL: [Rule; 46] = [
+    pub const ALL: [Rule; 48] = [
         Rule::FmiVersion,
         Rule::GuidEmpty,
         Rule::ModelNameEmpty,
@@ -171,6 +177,8 @@ impl Rule {
         Rule::DerivativeIndex,
         Rule::DerivativeNotContinuous,
         Rule::ReinitNotContinuous,
+        Rule::ModelExchangeOnly,
+        Rule::MultipleSetNonInput,
         Rule::StateIllegal,
         Rule::UnknownIndex,
         Rule::DependencyIndex,
@@ -223,6 +231,8 @@ impl Rule {
             R::DerivativeIndex => "derivative_index",
             R::DerivativeNotContinuous => "derivative_not_continuous",
             R::ReinitNotContinuous => "reinit_not_continuous",
+            R::ModelExchangeOnly => "model_exchange_only",
+            R::MultipleSetNonInput => "multiple_set_non_input",
             R::StateIllegal => "state_illegal",
             R::UnknownIndex => "unknown_index",
             R::DependencyIndex => "dependency_index",
@@ -278,6 +288,7 @@ impl Rule {
             R::StartOutOfRange | R::NotFinite | R::UnknownsOrder | R::DependencyNotKnown => &[S],
             R::DependenciesOrder | R::DependencyKindNonReal => &[S],
             R::StopBeforeStart | R::StepSize | R::Tolerance => &[S],
+            R::ModelExchangeOnly | R::MultipleSetNonInput => &[S],
         }
     }
 }

@@ -105,6 +105,7 @@ fn base() -> ModelDescription {
     if let VariableKind::Real { declared_type, .. } = &mut x.kind {
         *declared_type = Some("Position".into());
     }
+    set_real(&mut x, |_, _, _, r| *r = Some(true));
     x.annotations.push(ToolAnnotation {
         name: "acts".into(),
         content: "<hint level=\"1\"/>".into(),
@@ -115,6 +116,7 @@ fn base() -> ModelDescription {
         *d = Some(2);
     });
     let mut u = sv("u", 3, Some(C::Input), None, None, real(Some(0.5)));
+    u.can_handle_multiple_set_per_time_instant = Some(true);
     set_real(&mut u, |a, _, _, _| a.unit = Some("m/s".into()));
     let mut k = sv(
         "k",
@@ -581,6 +583,17 @@ rule_tests! {
     };
     reinit_on_parameter: ReinitNotContinuous => |md| {
         set_real(var(md, "k"), |_, _, _, r| *r = Some(true));
+    };
+    reinit_without_model_exchange: ModelExchangeOnly => |md| {
+        md.model_exchange = None;
+        set_real(var(md, "x"), |_, _, _, r| *r = Some(true));
+    };
+    multiple_set_without_model_exchange: ModelExchangeOnly => |md| {
+        md.model_exchange = None;
+        var(md, "u").can_handle_multiple_set_per_time_instant = Some(false);
+    };
+    multiple_set_on_output: MultipleSetNonInput => |md| {
+        var(md, "y").can_handle_multiple_set_per_time_instant = Some(true);
     };
     discrete_state: StateIllegal => |md| var(md, "x").variability = Some(Variability::Discrete);
     output_index_out_of_range: UnknownIndex => |md| outputs(md).push(unknown(99, &[], None));

@@ -15,6 +15,7 @@ pub(super) fn check(md: &ModelDescription, out: &mut Vec<Problem>) {
         check_declared_type(md, v, out);
         check_value_attributes(md, v, out);
         check_derivative(md, v, out);
+        check_model_exchange_only(md, v, out);
     }
     check_independent(md, out);
 }
@@ -309,6 +310,36 @@ fn check_derivative(md: &ModelDescription, v: &ScalarVariable, out: &mut Vec<Pro
             Rule::ReinitNotContinuous,
             Some(&v.name),
             "reinit=\"true\" may only be set on continuous-time states",
+        ));
+    }
+}
+
+fn check_model_exchange_only(md: &ModelDescription, v: &ScalarVariable, out: &mut Vec<Problem>) {
+    let multiple_set = v.can_handle_multiple_set_per_time_instant.is_some();
+    if multiple_set && v.causality() != Causality::Input {
+        out.push(Problem::new(
+            Rule::MultipleSetNonInput,
+            Some(&v.name),
+            "canHandleMultipleSetPerTimeInstant is only for inputs",
+        ));
+    }
+    let reinit = matches!(
+        v.kind,
+        VariableKind::Real {
+            reinit: Some(_),
+            ..
+        }
+    );
+    if md.model_exchange.is_none() && (multiple_set || reinit) {
+        let attr = if multiple_set {
+            "canHandleMultipleSetPerTimeInstant"
+        } else {
+            "reinit"
+        };
+        out.push(Problem::new(
+            Rule::ModelExchangeOnly,
+            Some(&v.name),
+            format!("{attr} is only for Model Exchange, and this FMU has no <ModelExchange>"),
         ));
     }
 }
