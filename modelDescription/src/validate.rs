@@ -96,7 +96,7 @@ pub enum Rule {
     /// FMIL (`fmi2_xml_variable.c`): `reinit="true"` only on continuous variables.
     ReinitNotContinuous,
     /// standard (2.2.7: `canHandleMultipleSetPerTimeInstant` and `reinit` are "only for Model
-    /// Exchange"): neither is present when the FMU has no `<ModelExchange>`.
+    /// Exchange"): neither is present in a Co-Simulation-only FMU.
     ModelExchangeOnly,
     /// standard (2.2.7: `canHandleMultipleSetPerTimeInstant` is "only for variables with causality =
     /// input").

@@ -595,7 +595,11 @@ rule_tests! {
     multiple_set_on_output: MultipleSetNonInput => |md| {
         var(md, "y").can_handle_multiple_set_per_time_instant = Some(true);
     };
-    discrete_state: StateIllegal => |md| var(md, "x").variability = Some(Variability::Discrete);
+    discrete_state: StateIllegal => |md| {
+        let x = var(md, "x");
+        x.variability = Some(Variability::Discrete);
+        set_real(x, |_, _, _, r| *r = None);
+    };
     output_index_out_of_range: UnknownIndex => |md| outputs(md).push(unknown(99, &[], None));
     initial_unknown_index_zero: UnknownIndex => |md| initial_unknowns(md).insert(0, unknown(0, &[], None));
     dependency_zero: DependencyIndex => |md| outputs(md)[2].dependencies = Some(vec![0, 2, 4]);

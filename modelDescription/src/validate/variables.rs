@@ -330,7 +330,8 @@ fn check_model_exchange_only(md: &ModelDescription, v: &ScalarVariable, out: &mu
             ..
         }
     );
-    if md.model_exchange.is_none() && (multiple_set || reinit) {
+    let co_simulation_only = md.model_exchange.is_none() && md.co_simulation.is_some();
+    if co_simulation_only && (multiple_set || reinit) {
         let attr = if multiple_set {
             "canHandleMultipleSetPerTimeInstant"
         } else {
@@ -339,7 +340,7 @@ fn check_model_exchange_only(md: &ModelDescription, v: &ScalarVariable, out: &mu
         out.push(Problem::new(
             Rule::ModelExchangeOnly,
             Some(&v.name),
-            format!("{attr} is only for Model Exchange, and this FMU has no <ModelExchange>"),
+            format!("{attr} is only for Model Exchange, and this FMU is Co-Simulation only"),
         ));
     }
 }
