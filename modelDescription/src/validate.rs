@@ -11,6 +11,13 @@
 //! [`validate`] never stops at the first problem: a description with several faults yields one
 //! [`Problem`] per fault. Checks that need a valid reference (an index, a declared type) skip the
 //! dangling ones, which are reported by their own rule, so one fault does not cascade into many.
+//! (fmpy itself stops at the first fault it meets while reading, e.g. an undefined declared type.)
+//!
+//! Checked against the tool: the test suite's valid document and each of its one-fault mutations were
+//! written with [`crate::write::to_string`] and run through fmpy 0.3.32's `validate_fmu`. fmpy accepted
+//! the valid document and reported a problem for every mutation that breaks one of its own checks; the
+//! mutations it accepted are those of FMIL and standard rules, or of the FMIL/standard half of a mixed
+//! rule (a dependency index 0, a type's undefined display unit, a derivative pointing to a String).
 
 mod aliases;
 mod header;
