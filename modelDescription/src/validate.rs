@@ -8,7 +8,7 @@
 //! - **FMIL**: `fmi-library/src/XML/src/FMI2/*.c` (what libcosim rejects);
 //! - **standard**: the FMI 2.0 specification text, where neither tool checks.
 //!
-//! [`validate`] never stops at the first problem: a description with several faults yields one
+//! [`validate()`] never stops at the first problem: a description with several faults yields one
 //! [`Problem`] per fault. Checks that need a valid reference (an index, a declared type) skip the
 //! dangling ones, which are reported by their own rule, so one fault does not cascade into many.
 //! (fmpy itself stops at the first fault it meets while reading, e.g. an undefined declared type.)
