@@ -3,3 +3,4 @@ pub mod model;
 pub mod control;
 pub mod haptic;
 pub mod input_shaper;
+pub mod inputs;
