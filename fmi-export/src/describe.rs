@@ -196,13 +196,17 @@ fn model_structure<M>(
         if v.causality == Causality::Output {
             let dependencies = match &v.depends_on {
                 None => None,
-                Some(names) => Some(
-                    names
+                Some(names) => {
+                    let mut deps = names
                         .iter()
                         .map(|n| index_of(n))
                         .collect::<Result<Vec<_>, _>>()
-                        .map_err(|e| format!("output '{}': {e}", v.name))?,
-                ),
+                        .map_err(|e| format!("output '{}': {e}", v.name))?;
+                    // The standard lists dependencies in ascending order, without repeats.
+                    deps.sort_unstable();
+                    deps.dedup();
+                    Some(deps)
+                }
             };
             structure.outputs.push(Unknown {
                 index,
