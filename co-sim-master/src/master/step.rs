@@ -142,7 +142,9 @@ impl Run {
         match status {
             Ok(Status::Discard) => {
                 let Some(s) = self.slots.get_mut(slot) else { return Err(Fault::Discard { slot }) };
-                match s.instance.terminated() {
+                let terminated = s.instance.terminated();
+                log::debug!("{}: fmi2Discard; fmi2GetBooleanStatus(fmi2Terminated) = {terminated:?}", s.name);
+                match terminated {
                     Ok(true) => {
                         let time = s.instance.last_successful_time().unwrap_or(f64::NAN);
                         Err(Fault::Terminated { slot, time })
