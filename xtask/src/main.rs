@@ -13,6 +13,7 @@ mod dist;
 mod docs_html;
 mod process;
 mod python;
+mod roundtrip;
 mod test_all;
 mod workspace;
 

@@ -60,7 +60,14 @@ impl Venv {
         }
         run(venv
             .command()
-            .args(["-m", "pip", "install", "--disable-pip-version-check", "-r"])
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--disable-pip-version-check",
+                "--quiet",
+                "-r",
+            ])
             .arg(&requirements))?;
         std::fs::write(&stamp, wanted)?;
         Ok(venv)

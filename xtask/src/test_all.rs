@@ -1,7 +1,8 @@
 //! `cargo xtask test`: every test of the project, on a fresh machine, in one command.
 //!
 //! Phases: the Python venv, `dist` (twice, to check the archives are reproducible), the third-party FMUs (pythonfmu builds of
-//! `tests/python/thirdparty/*.py` into `target/thirdparty-fmus/`), `cargo test --workspace` and pytest
+//! `tests/python/thirdparty/*.py` into `target/thirdparty-fmus/`) and their descriptions rewritten by our
+//! reader and writer (`target/thirdparty-fmus/roundtrip/`), `cargo test --workspace` and pytest
 //! on `tests/python`. The last two get `ACTS_DIST`, `ACTS_PYTHON` and `ACTS_THIRDPARTY_FMUS` and both run
 //! even when the first fails, so one run reports every failure.
 
@@ -12,7 +13,7 @@ use std::time::Instant;
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
-use crate::{dist, Result};
+use crate::{dist, roundtrip, Result};
 
 /// The paths the tests find the built artifacts by.
 struct TestEnv {
@@ -45,6 +46,13 @@ pub fn test_all(fast: bool) -> Result<()> {
     phase("third-party FMUs (pythonfmu)");
     let thirdparty = ws.target_dir.join("thirdparty-fmus");
     build_thirdparty(&ws.root, &venv, &thirdparty)?;
+    phase("third-party descriptions through our reader and writer");
+    let rewritten = roundtrip::rewrite_descriptions(&thirdparty)?;
+    println!(
+        "{} description(s) rewritten into {}",
+        rewritten.len(),
+        thirdparty.join("roundtrip").display()
+    );
     let env = TestEnv {
         dist: ws.dist_dir(),
         python: venv.python(),
