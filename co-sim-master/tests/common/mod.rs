@@ -66,9 +66,113 @@ pub fn preload_python() {
     DONE.get_or_init(|| co_sim_master::fmi2::preload_global(libpython()).expect("preload libpython"));
 }
 
-/// The `cosim` binary built for this test run.
-pub fn cosim() -> Command {
+/// The `cosim` binary built for this test run; `python`: preload libpython for pythonfmu FMUs.
+pub fn cosim(python: bool) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_cosim"));
-    c.arg("--preload").arg(libpython());
+    if python {
+        c.arg("--preload").arg(libpython());
+    }
     c
+}
+
+/// Options for packaging the C test FMU (csrc/test_fmu.c).
+pub struct CFmu<'a> {
+    pub can_get_and_set_state: bool,
+    pub once_per_process: bool,
+    /// Unit of u and y (declared in UnitDefinitions with the given SI factor), if any.
+    pub unit: Option<(&'a str, f64)>,
+}
+
+impl Default for CFmu<'_> {
+    fn default() -> Self {
+        CFmu { can_get_and_set_state: true, once_per_process: false, unit: None }
+    }
+}
+
+/// The C test FMU's shared library.
+pub fn c_fmu_so() -> &'static str {
+    option_env!("COSIM_TEST_FMU_SO").expect("build.rs did not build the C test FMU (is a C compiler installed?)")
+}
+
+/// Packages the C test FMU into `dir/<name>.fmu`.
+pub fn c_fmu(dir: &Path, name: &str, options: &CFmu<'_>) -> PathBuf {
+    let path = dir.join(format!("{name}.fmu"));
+    write_zip(&path, &[
+        ("modelDescription.xml", c_fmu_description(name, options).as_bytes()),
+        ("binaries/linux64/cosim_test_fmu.so", &std::fs::read(c_fmu_so()).unwrap()),
+    ]);
+    path
+}
+
+/// The C test FMU's modelDescription.xml.
+pub fn c_fmu_description(name: &str, options: &CFmu<'_>) -> String {
+    let (units, unit_attr) = match options.unit {
+        Some((u, factor)) => (
+            format!("<UnitDefinitions><Unit name=\"{u}\"><BaseUnit m=\"1\" factor=\"{factor}\"/></Unit></UnitDefinitions>"),
+            format!(" unit=\"{u}\""),
+        ),
+        None => (String::new(), String::new()),
+    };
+    let md = format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="{{cosim-test-fmu-{name}}}" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="cosim_test_fmu" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="{state}" canBeInstantiatedOnlyOncePerProcess="{once}"/>
+  {units}
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input" variability="continuous"><Real start="0"{unit_attr}/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output" variability="continuous" initial="calculated"><Real{unit_attr}/></ScalarVariable>
+    <ScalarVariable name="t_event" valueReference="2" causality="parameter" variability="fixed"><Real start="1e300"/></ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="3" causality="parameter" variability="fixed"><Real start="1e300"/></ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" causality="parameter" variability="fixed"><Integer start="0"/></ScalarVariable>
+    <ScalarVariable name="rejected" valueReference="1" causality="output" variability="discrete" initial="calculated"><Integer/></ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="2" dependencies="1"/>
+      <Unknown index="6" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="2" dependencies="1"/>
+      <Unknown index="6" dependencies=""/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
+"#,
+        state = options.can_get_and_set_state,
+        once = options.once_per_process,
+    );
+    md
+}
+
+/// Writes a zip with these (name, content) entries.
+pub fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
+    use std::io::Write;
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for (name, data) in entries {
+        zip.start_file(*name, zip::write::SimpleFileOptions::default()).unwrap();
+        zip.write_all(data).unwrap();
+    }
+    zip.finish().unwrap();
+}
+
+/// Reads a result CSV: (header, rows of numbers; booleans as 0/1, strings unparsed -> NaN).
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(|h| h.trim_matches('"').to_owned()).collect();
+    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap_or(f64::NAN)).collect()).collect();
+    (header, rows)
+}
+
+/// Column `name` of a CSV read by [`read_csv`].
+pub fn column(csv: &(Vec<String>, Vec<Vec<f64>>), name: &str) -> Vec<f64> {
+    let j = csv.0.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {:?}", csv.0));
+    csv.1.iter().map(|r| r[j]).collect()
+}
+
+/// Runs `cosim` with these arguments: (exit code, stderr).
+pub fn run_cosim<S: AsRef<std::ffi::OsStr>>(python: bool, args: &[S]) -> (i32, String) {
+    let out = cosim(python).args(args).output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
 }
