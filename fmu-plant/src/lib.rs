@@ -5,10 +5,15 @@
 
 pub mod clearance;
 pub mod config;
+pub mod fmu;
 pub mod math;
+pub mod outputs;
+pub mod params;
 pub mod physics;
 pub mod sensors;
 pub mod truth;
+mod variables;
 
 pub use config::PlantConfig;
+pub use fmu::CablePlantFmu;
 pub use physics::{Inputs, Plant};

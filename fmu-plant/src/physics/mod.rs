@@ -109,6 +109,15 @@ impl Plant {
         })
     }
 
+    /// A plant continuing from `state` (saved from a plant built from `cfg`).
+    pub fn with_state(cfg: PlantConfig, state: WorldState) -> Self {
+        Plant {
+            cfg,
+            state,
+            pipeline: PhysicsPipeline::new(),
+        }
+    }
+
     /// Replaces the world state (from [`Plant::state`] of a plant with the same configuration).
     pub fn restore(&mut self, state: WorldState) {
         self.state = state;

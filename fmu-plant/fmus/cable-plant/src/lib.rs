@@ -1,1 +1,1 @@
-// fmi_export::export_fmu!(fmu_plant::CablePlantFmu);
+fmi_export::export_fmu!(fmu_plant::CablePlantFmu);

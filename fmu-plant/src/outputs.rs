@@ -1,0 +1,92 @@
+//! Everything the FMU outputs at a communication point, computed from the plant and the held noise.
+
+use acts_interface::M;
+use serde::{Deserialize, Serialize};
+
+use crate::clearance::Clearance;
+use crate::physics::Plant;
+use crate::sensors::{Gaussian, NoiseConfig};
+use crate::truth::{BodyNoise, BodyState};
+
+/// One noise sample per body, drawn at each communication point and held until the next.
+#[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
+pub struct Noise {
+    pub payload: BodyNoise,
+    pub quads: [BodyNoise; M],
+}
+
+impl Noise {
+    pub fn sample(g: &mut Gaussian, cfg: &NoiseConfig) -> Self {
+        Noise {
+            payload: BodyNoise::sample(g, cfg),
+            quads: std::array::from_fn(|_| BodyNoise::sample(g, cfg)),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CableOut {
+    pub tension: f64,
+    pub tension_peak: f64,
+    pub stretch: f64,
+    pub slack: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Outputs {
+    pub payload: BodyState,
+    pub payload_truth: BodyState,
+    pub quads: [BodyState; M],
+    pub quads_truth: [BodyState; M],
+    pub cables: [CableOut; M],
+    pub clearance: Clearance,
+    pub contacts: i32,
+}
+
+impl Default for Outputs {
+    fn default() -> Self {
+        Outputs {
+            payload: BodyState::default(),
+            payload_truth: BodyState::default(),
+            quads: [BodyState::default(); M],
+            quads_truth: [BodyState::default(); M],
+            cables: [CableOut::default(); M],
+            clearance: Clearance::new(M),
+            contacts: 0,
+        }
+    }
+}
+
+impl Outputs {
+    /// Recomputes every output from the plant's state and the held noise.
+    pub fn update(&mut self, plant: &Plant, noise: &Noise) -> Result<(), String> {
+        let payload = plant.payload().ok_or("payload body missing")?;
+        self.payload_truth = BodyState::of(payload);
+        self.payload = self.payload_truth.measured(&noise.payload);
+        for i in 0..M {
+            let q = plant.quad(i).ok_or("quadrotor body missing")?;
+            let truth = BodyState::of(q);
+            let (Some(t), Some(o), Some(n)) = (
+                self.quads_truth.get_mut(i),
+                self.quads.get_mut(i),
+                noise.quads.get(i),
+            ) else {
+                continue;
+            };
+            *t = truth;
+            *o = truth.measured(n);
+            let c = plant.cable(i).ok_or("cable missing")?;
+            if let Some(out) = self.cables.get_mut(i) {
+                *out = CableOut {
+                    tension: c.tension,
+                    tension_peak: c.tension_peak,
+                    stretch: c.stretch,
+                    slack: c.slack,
+                };
+            }
+        }
+        self.clearance.update(plant);
+        self.contacts = i32::try_from(plant.state.contacts).unwrap_or(i32::MAX);
+        Ok(())
+    }
+}

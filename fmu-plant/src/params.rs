@@ -1,0 +1,127 @@
+//! The FMU's parameters as set by the importer, and the [`PlantConfig`] they define.
+
+use std::path::{Path, PathBuf};
+
+use acts_interface::geometry as nominal;
+use acts_interface::{Geometry, Scenario, Start, M};
+use serde::{Deserialize, Serialize};
+
+use crate::config::{CableConfig, PlantConfig, QuadConfig};
+use crate::math::{arr3, quat_from_rpy, vec3};
+use crate::sensors::NoiseConfig;
+
+/// One cable's parameters; the initial direction is ^P n_i(eta_i, alpha_i) of Eq. 26 in F_P.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub struct CableParams {
+    /// ^P b_i, m.
+    pub b: [f64; 3],
+    /// rho_i, m.
+    pub length: f64,
+    /// Initial ^P alpha_i and ^P eta_i, rad.
+    pub azimuth: f64,
+    pub elevation: f64,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct Params {
+    pub payload_mass: f64,
+    /// Box edge lengths along the axes of F_P, m.
+    pub payload_size: [f64; 3],
+    pub cables: [CableParams; M],
+    pub quad: QuadConfig,
+    pub gravity: f64,
+    pub substeps: i32,
+    pub solver_iterations: i32,
+    pub noise: NoiseConfig,
+    pub seed: i32,
+    /// Scenario JSON file (absolute, or relative to the FMU's resources/); "" for none. Its start
+    /// pose replaces `start`.
+    pub scenario: String,
+    pub start: Start,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        let g = Geometry::nominal(M);
+        let cables = std::array::from_fn(|i| CableParams {
+            b: g.attachment_points.get(i).copied().unwrap_or([0.0; 3]),
+            length: g
+                .cable_lengths
+                .get(i)
+                .copied()
+                .unwrap_or(nominal::CABLE_LENGTH),
+            azimuth: g.azimuths.get(i).copied().unwrap_or(0.0),
+            elevation: g
+                .elevations
+                .get(i)
+                .copied()
+                .unwrap_or(nominal::ELEVATION_NOMINAL),
+        });
+        let cfg = PlantConfig::default();
+        Params {
+            payload_mass: nominal::PAYLOAD_MASS,
+            payload_size: nominal::PAYLOAD_SIZE,
+            cables,
+            quad: QuadConfig::default(),
+            gravity: nominal::GRAVITY,
+            substeps: cfg.substeps as i32,
+            solver_iterations: cfg.solver_iterations as i32,
+            noise: NoiseConfig::default(),
+            seed: 1,
+            scenario: String::new(),
+            start: Start::default(),
+        }
+    }
+}
+
+impl Params {
+    /// The scenario: the named file, or no obstacles and `start` when the name is empty.
+    pub fn scenario(&self, resources: Option<&Path>) -> Result<Scenario, String> {
+        if self.scenario.trim().is_empty() {
+            return Ok(Scenario::empty(self.start.clone()));
+        }
+        let path = PathBuf::from(&self.scenario);
+        let path = match resources {
+            Some(dir) if path.is_relative() => dir.join(path),
+            _ => path,
+        };
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("scenario {}: {e}", path.display()))?;
+        Scenario::from_json(&text).map_err(|e| format!("scenario {}: {e}", path.display()))
+    }
+
+    /// The plant configuration: every quadrotor level with the payload's start yaw, every cable taut.
+    pub fn config(&self, resources: Option<&Path>) -> Result<PlantConfig, String> {
+        let scenario = self.scenario(resources)?;
+        let start = &scenario.start;
+        let positive = |x: i32, what: &str| {
+            usize::try_from(x)
+                .ok()
+                .filter(|n| *n >= 1)
+                .ok_or(format!("{what} must be >= 1, got {x}"))
+        };
+        let r = quat_from_rpy([0.0, 0.0, start.yaw]);
+        let mut cfg = PlantConfig::nominal(M, start);
+        cfg.payload.mass = self.payload_mass;
+        cfg.payload.half_extents = self.payload_size.map(|a| 0.5 * a);
+        cfg.cables = self
+            .cables
+            .iter()
+            .map(|c| CableConfig {
+                attachment: c.b,
+                length: c.length,
+                n0: arr3(r * vec3(nominal::cable_direction(c.elevation, c.azimuth))),
+                quad_rpy0: [0.0, 0.0, start.yaw],
+                slack0: 0.0,
+            })
+            .collect();
+        cfg.quad = self.quad.clone();
+        cfg.obstacles = scenario.obstacles;
+        cfg.gravity = self.gravity;
+        cfg.substeps = positive(self.substeps, "substeps")?;
+        cfg.solver_iterations = positive(self.solver_iterations, "solver_iterations")?;
+        cfg.noise = self.noise;
+        cfg.seed = self.seed as u32 as u64;
+        Ok(cfg)
+    }
+}

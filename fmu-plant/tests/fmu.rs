@@ -1,0 +1,174 @@
+//! The FMU model driven directly: determinism, save/restore, parameters, outputs.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+use fmi_export::{Access, Context, LogLevel, Model, Variable};
+use fmu_plant::params::Params;
+use fmu_plant::CablePlantFmu;
+
+fn logger(_: LogLevel, _: &str) {}
+
+fn new_fmu() -> CablePlantFmu {
+    let ctx = Context::new("plant", None, &logger);
+    let mut f = CablePlantFmu::new(&ctx).unwrap();
+    f.initialize(&ctx, 0.0).unwrap();
+    f
+}
+
+fn var<'a>(vars: &'a [Variable<CablePlantFmu>], name: &str) -> &'a Variable<CablePlantFmu> {
+    vars.iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no {name}"))
+}
+
+fn get(vars: &[Variable<CablePlantFmu>], f: &CablePlantFmu, name: &str) -> f64 {
+    match &var(vars, name).access {
+        Access::Real { get, .. } => get(f),
+        _ => panic!("{name} is not Real"),
+    }
+}
+
+fn set(vars: &[Variable<CablePlantFmu>], f: &mut CablePlantFmu, name: &str, x: f64) {
+    match &var(vars, name).access {
+        Access::Real { set: Some(set), .. } => set(f, x),
+        _ => panic!("{name} is not a settable Real"),
+    }
+}
+
+/// Hover thrust on every quadrotor (the payload sinks a bit: no controller), a few outputs per step.
+fn run(f: &mut CablePlantFmu, vars: &[Variable<CablePlantFmu>], steps: usize) -> Vec<u64> {
+    let ctx = Context::new("plant", None, &logger);
+    let m = acts_interface::M;
+    let mut trace = vec![];
+    for k in 0..steps {
+        for i in 0..m {
+            set(
+                vars,
+                f,
+                &format!("quad[{}].thrust", i + 1),
+                9.0 + 0.01 * k as f64,
+            );
+        }
+        set(vars, f, "payload.f_ext[1]", 0.3);
+        f.do_step(&ctx, k as f64 * 0.002, 0.002).unwrap();
+        f.update_outputs(0.0).unwrap();
+        for name in [
+            "payload.p[3]",
+            "payload.q[2]",
+            "quad[2].omega[1]",
+            "truth.quad[5].p[1]",
+            "cable[4].tension",
+        ] {
+            trace.push(get(vars, f, name).to_bits());
+        }
+    }
+    trace
+}
+
+#[test]
+fn same_parameters_same_seed_same_bits() {
+    let vars = CablePlantFmu::variables();
+    let a = run(&mut new_fmu(), &vars, 300);
+    let b = run(&mut new_fmu(), &vars, 300);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn state_save_restore_reproduces_the_run() {
+    let vars = CablePlantFmu::variables();
+    let mut f = new_fmu();
+    run(&mut f, &vars, 100);
+    let mut saved = vec![];
+    f.save_state(&mut saved).unwrap();
+    let first = run(&mut f, &vars, 200);
+    f.load_state(&saved).unwrap();
+    let second = run(&mut f, &vars, 200);
+    assert_eq!(first, second);
+    // Into a fresh instance as well (fmi2DeSerializeFMUstate on another instance).
+    let mut g = new_fmu();
+    g.load_state(&saved).unwrap();
+    assert_eq!(run(&mut g, &vars, 200), first);
+}
+
+#[test]
+fn noise_has_the_configured_spread_and_truth_has_none() {
+    let vars = CablePlantFmu::variables();
+    let mut p = Params::default();
+    p.noise.position = 0.01;
+    let mut f = CablePlantFmu::standalone(p).unwrap();
+    let (mut sum, mut sum2, n) = (0.0, 0.0, 2000);
+    for _ in 0..n {
+        f.advance(1e-4).unwrap();
+        let e = get(&vars, &f, "payload.p[1]") - get(&vars, &f, "truth.payload.p[1]");
+        sum += e;
+        sum2 += e * e;
+    }
+    let sd = (sum2 / n as f64 - (sum / n as f64).powi(2)).sqrt();
+    assert!((sd - 0.01).abs() < 0.001, "noise sd {sd}");
+    // Another seed, another noise; the same truth.
+    let p = Params {
+        seed: 2,
+        ..Default::default()
+    };
+    let mut g = CablePlantFmu::standalone(p).unwrap();
+    let f0 = new_fmu();
+    assert_ne!(
+        get(&vars, &g, "payload.p[1]"),
+        get(&vars, &f0, "payload.p[1]")
+    );
+    assert_eq!(
+        get(&vars, &g, "truth.payload.p[1]"),
+        get(&vars, &f0, "truth.payload.p[1]")
+    );
+    g.advance(0.002).unwrap();
+}
+
+#[test]
+fn parameters_rebuild_the_world_before_initialization() {
+    let vars = CablePlantFmu::variables();
+    let ctx = Context::new("plant", None, &logger);
+    let mut f = CablePlantFmu::new(&ctx).unwrap();
+    assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 2.0);
+    set(&vars, &mut f, "start.p[3]", 3.5);
+    set(&vars, &mut f, "noise.position", 0.0);
+    f.update_outputs(0.0).unwrap();
+    assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 3.5);
+    assert_eq!(get(&vars, &f, "payload.p[3]"), 3.5);
+    // Cables start taut: zero stretch, not slack; no obstacles: clearance 1000 m.
+    for i in 1..=acts_interface::M {
+        assert!(get(&vars, &f, &format!("cable[{i}].stretch")).abs() < 1e-12);
+    }
+    assert_eq!(get(&vars, &f, "clearance.min"), 1000.0);
+    f.initialize(&ctx, 0.0).unwrap();
+}
+
+#[test]
+fn scenario_file_sets_obstacles_and_start() {
+    let dir = std::env::temp_dir().join(format!("cable-plant-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("s.json");
+    std::fs::write(
+        &path,
+        r#"{"start": {"position": [1.0, 2.0, 3.0], "yaw": 0.5},
+            "obstacles": [{"type": "sphere", "centre": [1.0, 2.0, 0.0], "radius": 0.5}]}"#,
+    )
+    .unwrap();
+    let ctx = Context::new("plant", Some(dir.clone()), &logger);
+    let vars = CablePlantFmu::variables();
+    let mut f = CablePlantFmu::new(&ctx).unwrap();
+    match &var(&vars, "scenario").access {
+        Access::String { set: Some(set), .. } => set(&mut f, "s.json".into()),
+        _ => panic!(),
+    }
+    f.initialize(&ctx, 0.0).unwrap();
+    assert_eq!(get(&vars, &f, "truth.payload.p[2]"), 2.0);
+    assert!((get(&vars, &f, "truth.payload.rpy[3]") - 0.5).abs() < 1e-12);
+    assert!((get(&vars, &f, "truth.quad[1].rpy[3]") - 0.5).abs() < 1e-12);
+    // Payload bottom at z = 3 - 0.1, sphere top at z = 0.5.
+    assert!((get(&vars, &f, "clearance.payload") - 2.4).abs() < 1e-9);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
