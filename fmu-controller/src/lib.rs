@@ -4,3 +4,4 @@ pub mod control;
 pub mod haptic;
 pub mod input_shaper;
 pub mod inputs;
+pub mod reference;

@@ -1,0 +1,123 @@
+//! The payload trajectory generator (Section 4.2.3, Fig. 5): the DIB output [p_dot_DIB; omega_DIB]
+//! through the input shaper (Appendix A, Eq. 48) gives x_ref, x_dot_ref, x_ddot_ref.
+//!
+//! Translation: one [`Tracker`] on p_dot_DIB (F_W) gives p_ref, p_dot_ref, p_ddot_ref directly.
+//! Rotation: a second tracker on omega_DIB (F_W; V in rad/s, A in rad/s^2) gives omega_ref and
+//! omega_dot_ref; the attitude is integrated on SO(3) over each sample with the held acceleration,
+//! `R(k+1) = exp([omega_ref T + omega_dot_ref T^2/2]_x) R(k)`, and reported as W R_P and as
+//! roll-pitch-yaw v_ref = (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi).
+
+use nalgebra::{Matrix3, Rotation3, Vector3, Vector6};
+
+use crate::input_shaper::{Saturation, Tracker, TrackingParams, TrackingState};
+use crate::model::rotation::rpy_from_rotation;
+
+/// The two shapers' parameters (the rotation one in rad units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PayloadTrajectoryParams {
+    pub translation: TrackingParams,
+    pub rotation: TrackingParams,
+}
+
+impl Default for PayloadTrajectoryParams {
+    fn default() -> Self {
+        PayloadTrajectoryParams {
+            translation: TrackingParams::default(),
+            rotation: TrackingParams::default(),
+        }
+    }
+}
+
+/// x_ref, x_dot_ref, x_ddot_ref at sample k (F_W).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PayloadReference {
+    /// p_ref (m), p_dot_ref (m/s), p_ddot_ref (m/s^2).
+    pub p: Vector3<f64>,
+    pub p_dot: Vector3<f64>,
+    pub p_ddot: Vector3<f64>,
+    /// W R_P,ref and its roll-pitch-yaw v_ref (rad).
+    pub r: Matrix3<f64>,
+    pub rpy: Vector3<f64>,
+    /// omega_ref (rad/s), omega_dot_ref (rad/s^2).
+    pub omega: Vector3<f64>,
+    pub omega_dot: Vector3<f64>,
+    /// Which limit of Eq. 48 was active in each shaper.
+    pub saturation_trn: Saturation,
+    pub saturation_rot: Saturation,
+}
+
+impl PayloadReference {
+    /// x_dot_ref = [p_dot_ref; omega_ref].
+    pub fn x_dot(&self) -> Vector6<f64> {
+        stack(&self.p_dot, &self.omega)
+    }
+
+    /// x_ddot_ref = [p_ddot_ref; omega_dot_ref].
+    pub fn x_ddot(&self) -> Vector6<f64> {
+        stack(&self.p_ddot, &self.omega_dot)
+    }
+}
+
+fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
+    Vector6::new(a.x, a.y, a.z, b.x, b.y, b.z)
+}
+
+/// DIB output -> x_ref (Eq. 48 twice, attitude on SO(3)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PayloadTrajectory {
+    translation: Tracker,
+    rotation: Tracker,
+    r: Matrix3<f64>,
+    t_s: f64,
+}
+
+impl PayloadTrajectory {
+    /// At rest at position `p_0` (m) and attitude `r_0` (W R_P). Both shapers need the same T.
+    pub fn new(
+        params: PayloadTrajectoryParams,
+        p_0: Vector3<f64>,
+        r_0: Matrix3<f64>,
+    ) -> Result<Self, String> {
+        if params.translation.t_s != params.rotation.t_s {
+            return Err("payload trajectory: both shapers need the same sample time".into());
+        }
+        Ok(PayloadTrajectory {
+            translation: Tracker::new(params.translation, TrackingState::at_rest(p_0))?,
+            rotation: Tracker::new(params.rotation, TrackingState::at_rest(Vector3::zeros()))?,
+            r: Rotation3::from_matrix(&r_0).into_inner(),
+            t_s: params.translation.t_s,
+        })
+    }
+
+    /// W R_P,ref of the next sample.
+    pub fn attitude(&self) -> &Matrix3<f64> {
+        &self.r
+    }
+
+    /// Computes sample k with the DIB output (`p_dot_dib` m/s, `omega_dib` rad/s, F_W) held until
+    /// k+1, then advances. As in the shaper, sample k does not depend on this call's command.
+    pub fn sample(
+        &mut self,
+        p_dot_dib: &Vector3<f64>,
+        omega_dib: &Vector3<f64>,
+    ) -> PayloadReference {
+        let trn = self.translation.sample(p_dot_dib);
+        let rot = self.rotation.sample(omega_dib);
+        let out = PayloadReference {
+            p: trn.x_ref,
+            p_dot: trn.v_ref,
+            p_ddot: trn.a_ref,
+            r: self.r,
+            rpy: rpy_from_rotation(&self.r),
+            omega: rot.v_ref,
+            omega_dot: rot.a_ref,
+            saturation_trn: trn.saturation,
+            saturation_rot: rot.saturation,
+        };
+        let t = self.t_s;
+        let step = Rotation3::new(rot.v_ref * t + rot.a_ref * (0.5 * t * t));
+        // Re-orthonormalise so that round-off does not accumulate over long runs.
+        self.r = Rotation3::from_matrix(&(step.matrix() * self.r)).into_inner();
+        out
+    }
+}
