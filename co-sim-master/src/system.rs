@@ -83,6 +83,8 @@ pub struct System {
     pub experiment: Experiment,
     /// Algorithm named by an annotation (`oms:SimulationInformation`), if any.
     pub algorithm_hint: Option<String>,
+    /// Result columns and `--input`/`--set` names without the element prefix (`cosim run-single`).
+    pub bare_names: bool,
 }
 
 impl System {
@@ -97,6 +99,7 @@ impl System {
                 connectors: Vec::new(),
                 origin: Origin::default(),
             }],
+            bare_names: true,
             ..System::default()
         }
     }

@@ -30,18 +30,18 @@ pub struct Recording<'a> {
     pub inputs: Option<&'a InputTable>,
 }
 
-/// The CSV column name of a variable: bare for a one-component system (as fmpy writes it),
-/// "element.variable" otherwise.
+/// The CSV column name of a variable: bare for `run-single` (as fmpy writes it), "element.variable"
+/// otherwise.
 fn column_name(system: &System, slot: usize, variable: &str) -> String {
     match system.components.get(slot) {
-        Some(c) if system.components.len() > 1 => format!("{}.{variable}", c.name),
+        Some(c) if !system.bare_names => format!("{}.{variable}", c.name),
         _ => variable.to_owned(),
     }
 }
 
 /// Splits a column name into (component index, variable name), inverse of [`column_name`].
 fn split_name(system: &System, name: &str) -> Option<(usize, String)> {
-    if system.components.len() == 1 {
+    if system.bare_names && system.components.len() == 1 {
         return Some((0, name.to_owned()));
     }
     let (element, variable) = name.split_once('.')?;

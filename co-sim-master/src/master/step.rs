@@ -22,7 +22,19 @@ impl Run {
         }
         let result = self.advance(&spans, 0);
         self.spans = spans;
-        result
+        result?;
+        self.publish_slow(k, n)
+    }
+
+    /// A component stepping every m base steps shows its outputs when its step ends (after base step
+    /// k + m - 1), never earlier: the others see its held outputs in between, as in libcosim.
+    fn publish_slow(&mut self, k: u64, n: u64) -> Result<(), Fault> {
+        for (i, (slot, out)) in self.slots.iter_mut().zip(self.outputs.iter_mut()).enumerate() {
+            if slot.multiple > 1 && ((k + 1) % slot.multiple == 0 || k + 1 == n) {
+                out.read(&mut slot.instance).map_err(|error| Fault::Failed { slot: i, error })?;
+            }
+        }
+        Ok(())
     }
 
     /// Tries the spans; on fmi2Discard (not terminated) with rollback possible, restores every stepped
@@ -164,7 +176,7 @@ fn step_slot(slot: &mut Slot, out: &mut Values, t: f64, h: f64, no_set_prior: bo
     let result = (|| {
         slot.inputs.write(&mut slot.instance)?;
         let status = slot.instance.do_step(t, h, no_set_prior)?;
-        if matches!(status, Status::Ok | Status::Warning) {
+        if slot.multiple == 1 && matches!(status, Status::Ok | Status::Warning) {
             out.read(&mut slot.instance)?;
         }
         Ok(status)

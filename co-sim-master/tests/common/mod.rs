@@ -108,7 +108,10 @@ pub fn c_fmu(dir: &Path, name: &str, options: &CFmu<'_>) -> PathBuf {
 pub fn c_fmu_description(name: &str, options: &CFmu<'_>) -> String {
     let (units, unit_attr) = match options.unit {
         Some((u, factor)) => (
-            format!("<UnitDefinitions><Unit name=\"{u}\"><BaseUnit m=\"1\" factor=\"{factor}\"/></Unit></UnitDefinitions>"),
+            format!(
+                "<UnitDefinitions><Unit name=\"{u}\"><BaseUnit {} factor=\"{factor}\"/></Unit></UnitDefinitions>",
+                if u == "s" { "s=\"1\"" } else { "m=\"1\"" }
+            ),
             format!(" unit=\"{u}\""),
         ),
         None => (String::new(), String::new()),
