@@ -266,7 +266,8 @@ fn tracking_parameters() -> Vec<Variable<InputShaperFmu>> {
             move |m, x| set_at(&mut m.x_0, i, x),
         ));
     }
-    for v in vars.iter_mut().skip(1).take(4) {
+    // k_r, V, A, tau_r, T: zero is caught by TrackingParams::validate, negatives already here.
+    for v in vars.iter_mut().take(5) {
         v.min = Some(0.0);
     }
     vars
@@ -284,7 +285,8 @@ fn range_parameters() -> Vec<Variable<InputShaperFmu>> {
             "Eq. 49 tracking gain k_eta",
             |m| m.range.k_eta,
             |m, x| m.range.k_eta = x,
-        ),
+        )
+        .bounds(Some(0.0), None),
         angle(parameter(
             "eta_min",
             "rad",
@@ -306,6 +308,7 @@ fn range_parameters() -> Vec<Variable<InputShaperFmu>> {
             |m| m.range.eta_dot_max,
             |m, x| m.range.eta_dot_max = x,
         )
+        .display_unit("deg/s")
         .bounds(Some(0.0), None),
         parameter(
             "eta_ddot_max",
@@ -314,6 +317,7 @@ fn range_parameters() -> Vec<Variable<InputShaperFmu>> {
             |m| m.range.eta_ddot_max,
             |m, x| m.range.eta_ddot_max = x,
         )
+        .display_unit("deg/s2")
         .bounds(Some(0.0), None),
         parameter(
             "tau_eta",
@@ -350,6 +354,7 @@ fn inputs() -> Vec<Variable<InputShaperFmu>> {
             .set_real(|m, x| m.eta_dot_cmd = x)
             .input()
             .unit("rad/s")
+            .display_unit("deg/s")
             .describe("elevation rate command of the operator"),
     );
     vars
@@ -384,18 +389,21 @@ fn outputs() -> Vec<Variable<InputShaperFmu>> {
         })
         .display_unit("deg"),
     );
-    vars.push(output(
-        "eta_dot_des",
-        "rad/s",
-        "desired elevation rate",
-        |m| m.out_range.eta_dot_des,
-    ));
-    vars.push(output(
-        "eta_ddot_des",
-        "rad/s2",
-        "desired elevation acceleration",
-        |m| m.out_range.eta_ddot_des,
-    ));
+    vars.push(
+        output("eta_dot_des", "rad/s", "desired elevation rate", |m| {
+            m.out_range.eta_dot_des
+        })
+        .display_unit("deg/s"),
+    );
+    vars.push(
+        output(
+            "eta_ddot_des",
+            "rad/s2",
+            "desired elevation acceleration",
+            |m| m.out_range.eta_ddot_des,
+        )
+        .display_unit("deg/s2"),
+    );
     vars
 }
 
