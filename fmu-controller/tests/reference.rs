@@ -145,21 +145,22 @@ fn n_dot_and_n_ddot_are_the_derivatives_of_the_integrated_n_ref() {
         history.push(gen.step(&turning(t), &eta, &obs, &obs_dot).to_vec());
     }
     for k in (100..2900).step_by(97) {
-        for i in 0..m {
-            let fd = (history[k + 1][i].n - history[k - 1][i].n) / (2.0 * t_s);
+        let (prev, now, next) = (&history[k - 1], &history[k], &history[k + 1]);
+        for (i, ((p, c), n)) in prev.iter().zip(now).zip(next).enumerate() {
+            let fd = (n.n - p.n) / (2.0 * t_s);
             assert!(
-                (fd - history[k][i].n_dot).norm() < 1e-4,
+                (fd - c.n_dot).norm() < 1e-4,
                 "k={k} i={i}: {fd} vs {}",
-                history[k][i].n_dot
+                c.n_dot
             );
             // The shaper holds eta_ddot_des over a sample, so the central difference of the rates
             // is off by jerk T / 2 (about 2.5e-3 rad/s^2 here); a missing term of Eq. 7 (e.g.
             // omega x (omega x n), about 0.08 here) would be far larger.
-            let fdd = (history[k + 1][i].n_dot - history[k - 1][i].n_dot) / (2.0 * t_s);
+            let fdd = (n.n_dot - p.n_dot) / (2.0 * t_s);
             assert!(
-                (fdd - history[k][i].n_ddot).norm() < 5e-3,
+                (fdd - c.n_ddot).norm() < 5e-3,
                 "k={k} i={i}: {fdd} vs {}",
-                history[k][i].n_ddot
+                c.n_ddot
             );
         }
     }
@@ -486,4 +487,171 @@ fn anchor_references_match_finite_differences() {
         let xi = state(t);
         let _ = xi;
     }
+}
+
+/// Counts heap allocations of the current thread (other tests run on other threads).
+mod counting {
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::cell::Cell;
+
+    thread_local! {
+        static COUNT: Cell<usize> = const { Cell::new(0) };
+    }
+
+    pub struct Counting;
+
+    // SAFETY: forwards to the system allocator; only counts.
+    unsafe impl GlobalAlloc for Counting {
+        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+            COUNT.with(|c| c.set(c.get() + 1));
+            // SAFETY: same contract as the caller's.
+            unsafe { System.alloc(layout) }
+        }
+        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+            // SAFETY: same contract as the caller's.
+            unsafe { System.dealloc(ptr, layout) }
+        }
+        unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+            COUNT.with(|c| c.set(c.get() + 1));
+            // SAFETY: same contract as the caller's.
+            unsafe { System.realloc(ptr, layout, new_size) }
+        }
+    }
+
+    pub fn allocations() -> usize {
+        COUNT.with(|c| c.get())
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: counting::Counting = counting::Counting;
+
+/// The whole chain of Fig. 5 for one sample, as the shared controller will run it.
+struct Chain {
+    sys: SystemParams,
+    obstacles: fmu_controller::inputs::ObstacleAvoidance,
+    dib: Dib,
+    traj: PayloadTrajectory,
+    shaper: RangeLimiter,
+    internal: InternalMotionGenerator,
+    b_world: Vec<Vector3<f64>>,
+    n_ref: Vec<Vector3<f64>>,
+    n_des: Vec<Vector3<f64>>,
+    anchors: Vec<fmu_controller::reference::AnchorReference>,
+    p: Vector3<f64>,
+}
+
+impl Chain {
+    fn new(m: usize, reading: Reading) -> Self {
+        let sys = SystemParams::nominal(m);
+        let scenario = acts_interface::Scenario::default_scenario().unwrap();
+        let obstacles = fmu_controller::inputs::ObstacleAvoidance::new(
+            Default::default(),
+            &scenario.obstacles,
+            &sys.b,
+            &sys.rho,
+        )
+        .unwrap();
+        let alpha = nominal_alpha(m);
+        let eta = geometry::ELEVATION_NOMINAL;
+        let n_0: Vec<_> = alpha.iter().map(|a| direction(eta, *a)).collect();
+        // Start beside the end of a wall of the default scenario so that the avoidance is active.
+        let p_0 = Vector3::new(4.6, 0.3, 4.0);
+        Chain {
+            obstacles,
+            dib: Dib::new(dib_params(reading), m).unwrap(),
+            traj: PayloadTrajectory::new(Default::default(), p_0, Matrix3::identity()).unwrap(),
+            shaper: RangeLimiter::new(RangeParams::default(), RangeState::at_rest(eta)).unwrap(),
+            internal: InternalMotionGenerator::new(Default::default(), &alpha, &n_0).unwrap(),
+            b_world: sys.b.clone(),
+            n_ref: n_0.clone(),
+            n_des: n_0,
+            anchors: vec![Default::default(); m],
+            p: p_0,
+            sys,
+        }
+    }
+
+    fn step(&mut self, cmd: &fmu_controller::inputs::HumanCommand) -> f64 {
+        let x_prev = self.traj.attitude();
+        let human = cmd.to_inputs(&fmu_controller::model::rotation::rpy_from_rotation(x_prev));
+        let r = *x_prev;
+        for (bw, b) in self.b_world.iter_mut().zip(&self.sys.b) {
+            *bw = r * b;
+        }
+        self.obstacles.update(&self.p, &r, &self.n_ref);
+        let v = human.p_dot + self.obstacles.p_dot_obs();
+        let dib = self
+            .dib
+            .filter(&v, &human.omega, &self.n_ref, &self.n_des, &self.b_world);
+        let x = self.traj.sample(&dib.p_dot, &dib.omega);
+        self.p = x.p;
+        let eta = self.shaper.sample(human.eta_dot);
+        let att = PayloadAttitude {
+            r: x.r,
+            omega: x.omega,
+            omega_dot: x.omega_dot,
+        };
+        let cables = self.internal.step(
+            &att,
+            &eta,
+            self.obstacles.omega_obs(),
+            self.obstacles.omega_dot_obs(),
+        );
+        for ((nr, nd), c) in self.n_ref.iter_mut().zip(self.n_des.iter_mut()).zip(cables) {
+            *nr = c.n;
+            *nd = c.n_des;
+        }
+        fmu_controller::reference::anchors_into(
+            &x,
+            &self.sys.b,
+            &self.sys.rho,
+            cables,
+            &mut self.anchors,
+        );
+        dib.ratio_trn
+    }
+}
+
+/// No heap allocation per sample in the whole reference chain (box reading), after the first.
+#[test]
+fn the_reference_chain_does_not_allocate_per_sample() {
+    let cmd = fmu_controller::inputs::HumanCommand {
+        p_dot: Vector3::new(-0.3, 0.05, 0.0),
+        v_dot: Vector3::new(0.0, 0.0, 0.1),
+        eta_dot: 0.1,
+    };
+    let mut chain = Chain::new(8, Reading::Box);
+    chain.step(&cmd);
+    let before = counting::allocations();
+    for _ in 0..500 {
+        chain.step(&cmd);
+    }
+    assert_eq!(counting::allocations() - before, 0);
+    assert!(
+        chain.obstacles.min_clearance() < 1.0,
+        "{}",
+        chain.obstacles.min_clearance()
+    );
+    assert!(chain.obstacles.p_dot_obs().norm() > 0.0);
+}
+
+/// The LP reading re-uses its Clarabel solvers (no rebuild, which would cost hundreds of
+/// allocations): Clarabel itself makes one small allocation per solve, four solves per sample.
+#[test]
+fn the_lp_reading_reuses_its_solvers() {
+    let cmd = fmu_controller::inputs::HumanCommand {
+        p_dot: Vector3::new(-0.3, 0.05, 0.0),
+        v_dot: Vector3::new(0.0, 0.0, 0.1),
+        eta_dot: 0.0,
+    };
+    let mut chain = Chain::new(8, Reading::Lp);
+    chain.step(&cmd);
+    let first = counting::allocations();
+    for _ in 0..50 {
+        chain.step(&cmd);
+    }
+    let per_sample = (counting::allocations() - first) / 50;
+    println!("LP reading: {per_sample} allocations per sample");
+    assert!(per_sample <= 4, "{per_sample}");
 }

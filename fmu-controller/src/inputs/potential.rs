@@ -63,7 +63,8 @@ impl Potential {
             return 0.0;
         }
         let x = delta - self.delta_min;
-        if !(x > 0.0) {
+        // NaN fails this test too: treat an unknown clearance as the worst case.
+        if x.is_nan() || x <= 0.0 {
             return self.u_max;
         }
         let bracket = 1.0 / x - 1.0 / (self.delta_max - self.delta_min);
@@ -73,7 +74,7 @@ impl Potential {
     /// dU/d delta (1/s), 0 where U is saturated or zero.
     pub fn derivative(&self, delta: f64) -> f64 {
         let x = delta - self.delta_min;
-        if delta >= self.delta_max || !(x > 0.0) || self.value(delta) >= self.u_max {
+        if delta >= self.delta_max || x.is_nan() || x <= 0.0 || self.value(delta) >= self.u_max {
             return 0.0;
         }
         let bracket = 1.0 / x - 1.0 / (self.delta_max - self.delta_min);

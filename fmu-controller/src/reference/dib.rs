@@ -144,7 +144,7 @@ impl Dib {
     ) -> f64 {
         let Some(d) = direction(v) else { return 1.0 };
         let desired = self.attainable(axis, &d, n_des, b);
-        if !(desired > 0.0) {
+        if desired.is_nan() || desired <= 0.0 {
             return 1.0;
         }
         self.attainable(axis, &d, n_ref, b) / desired

@@ -13,19 +13,10 @@ use crate::input_shaper::{Saturation, Tracker, TrackingParams, TrackingState};
 use crate::model::rotation::rpy_from_rotation;
 
 /// The two shapers' parameters (the rotation one in rad units).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PayloadTrajectoryParams {
     pub translation: TrackingParams,
     pub rotation: TrackingParams,
-}
-
-impl Default for PayloadTrajectoryParams {
-    fn default() -> Self {
-        PayloadTrajectoryParams {
-            translation: TrackingParams::default(),
-            rotation: TrackingParams::default(),
-        }
-    }
 }
 
 /// x_ref, x_dot_ref, x_ddot_ref at sample k (F_W).
