@@ -6,7 +6,10 @@ use std::path::PathBuf;
 fn main() {
     println!("cargo:rerun-if-changed=csrc/logger.c");
     println!("cargo:rerun-if-changed=csrc/test_fmu.c");
-    cc::Build::new().file("csrc/logger.c").warnings(true).compile("cosim_logger_shim");
+    cc::Build::new()
+        .file("csrc/logger.c")
+        .warnings(true)
+        .compile("cosim_logger_shim");
 
     let out = PathBuf::from(std::env::var_os("OUT_DIR").unwrap_or_default());
     let so = out.join("cosim_test_fmu.so");

@@ -32,7 +32,11 @@ pub enum ArchiveError {
     #[error("{archive}: not a readable zip archive: {message}")]
     Malformed { archive: PathBuf, message: String },
     #[error("{archive}: entry {entry:?} refused: {reason}")]
-    Refused { archive: PathBuf, entry: String, reason: String },
+    Refused {
+        archive: PathBuf,
+        entry: String,
+        reason: String,
+    },
 }
 
 /// An unpacked archive; the directory and everything in it is deleted on drop.
@@ -48,7 +52,10 @@ impl Unpacked {
 
 /// Unpacks `archive` into a new private temporary directory.
 pub fn unpack(archive: &Path, limits: &Limits) -> Result<Unpacked, ArchiveError> {
-    let io = |e: std::io::Error| ArchiveError::Io { archive: archive.to_path_buf(), message: e.to_string() };
+    let io = |e: std::io::Error| ArchiveError::Io {
+        archive: archive.to_path_buf(),
+        message: e.to_string(),
+    };
     let file = std::fs::File::open(archive).map_err(io)?;
     let mut zip = zip::ZipArchive::new(file).map_err(|e| ArchiveError::Malformed {
         archive: archive.to_path_buf(),
@@ -57,10 +64,17 @@ pub fn unpack(archive: &Path, limits: &Limits) -> Result<Unpacked, ArchiveError>
     if zip.len() > limits.max_entries {
         return Err(ArchiveError::Malformed {
             archive: archive.to_path_buf(),
-            message: format!("{} entries, more than the limit of {}", zip.len(), limits.max_entries),
+            message: format!(
+                "{} entries, more than the limit of {}",
+                zip.len(),
+                limits.max_entries
+            ),
         });
     }
-    let dir = tempfile::Builder::new().prefix("cosim-").tempdir().map_err(io)?;
+    let dir = tempfile::Builder::new()
+        .prefix("cosim-")
+        .tempdir()
+        .map_err(io)?;
     let mut total: u64 = 0;
     for i in 0..zip.len() {
         let mut entry = zip.by_index(i).map_err(|e| ArchiveError::Malformed {
@@ -85,7 +99,9 @@ pub fn unpack(archive: &Path, limits: &Limits) -> Result<Unpacked, ArchiveError>
         if let Some(parent) = target.parent() {
             std::fs::create_dir_all(parent).map_err(io)?;
         }
-        let budget = limits.max_entry_bytes.min(limits.max_total_bytes.saturating_sub(total));
+        let budget = limits
+            .max_entry_bytes
+            .min(limits.max_total_bytes.saturating_sub(total));
         let written = copy_bounded(&mut entry, &target, budget).map_err(|e| match e {
             CopyError::Io(e) => refuse(format!("cannot extract: {e}")),
             CopyError::TooBig => refuse(format!(
@@ -157,23 +173,43 @@ fn copy_bounded(reader: &mut impl Read, target: &Path, budget: u64) -> Result<u6
         if written > budget {
             return Err(CopyError::TooBig);
         }
-        out.write_all(buf.get(..n).unwrap_or_default()).map_err(CopyError::Io)?;
+        out.write_all(buf.get(..n).unwrap_or_default())
+            .map_err(CopyError::Io)?;
     }
     Ok(written)
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
 
     #[test]
     fn names_that_escape_are_refused() {
-        for bad in ["../x", "a/../../x", "/etc/passwd", "C:/x", "a\\..\\x", "", "."] {
+        for bad in [
+            "../x",
+            "a/../../x",
+            "/etc/passwd",
+            "C:/x",
+            "a\\..\\x",
+            "",
+            ".",
+        ] {
             assert!(safe_relative_path(bad).is_err(), "{bad:?} accepted");
         }
-        assert_eq!(safe_relative_path("./a/b.txt").unwrap(), PathBuf::from("a/b.txt"));
-        assert_eq!(safe_relative_path("binaries/linux64/x.so").unwrap(), PathBuf::from("binaries/linux64/x.so"));
+        assert_eq!(
+            safe_relative_path("./a/b.txt").unwrap(),
+            PathBuf::from("a/b.txt")
+        );
+        assert_eq!(
+            safe_relative_path("binaries/linux64/x.so").unwrap(),
+            PathBuf::from("binaries/linux64/x.so")
+        );
     }
 
     #[test]

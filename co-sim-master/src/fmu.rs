@@ -21,10 +21,16 @@ pub enum LoadError {
     #[error("{fmu}: cannot read modelDescription.xml: {message}")]
     NoDescription { fmu: PathBuf, message: String },
     #[error("{fmu}: modelDescription.xml: {error}")]
-    BadDescription { fmu: PathBuf, error: model_description::ReadError },
+    BadDescription {
+        fmu: PathBuf,
+        error: model_description::ReadError,
+    },
     #[error("{fmu}: modelDescription.xml has {} problem(s) (--strict):\n  {}", problems.len(),
         problems.iter().map(|p| p.message.as_str()).collect::<Vec<_>>().join("\n  "))]
-    Invalid { fmu: PathBuf, problems: Vec<Problem> },
+    Invalid {
+        fmu: PathBuf,
+        problems: Vec<Problem>,
+    },
     #[error("{fmu}: not a Co-Simulation FMU (no <CoSimulation> element)")]
     NotCoSimulation { fmu: PathBuf },
     #[error("{fmu}: fmiVersion is {version:?}, this master runs FMI 2.0")]
@@ -48,14 +54,22 @@ pub struct Fmu {
 /// Reads and parses `modelDescription.xml` of an unpacked FMU.
 pub fn read_description(fmu: &Path, dir: &Path) -> Result<ModelDescription, LoadError> {
     let xml = std::fs::read_to_string(dir.join("modelDescription.xml")).map_err(|e| {
-        LoadError::NoDescription { fmu: fmu.to_path_buf(), message: e.to_string() }
+        LoadError::NoDescription {
+            fmu: fmu.to_path_buf(),
+            message: e.to_string(),
+        }
     })?;
-    model_description::from_str(&xml)
-        .map_err(|error| LoadError::BadDescription { fmu: fmu.to_path_buf(), error })
+    model_description::from_str(&xml).map_err(|error| LoadError::BadDescription {
+        fmu: fmu.to_path_buf(),
+        error,
+    })
 }
 
 /// Unpacks and parses an FMU without loading its binary (for `cosim info`/`validate`).
-pub fn inspect(path: &Path, limits: &Limits) -> Result<(ModelDescription, Vec<Problem>, Unpacked), LoadError> {
+pub fn inspect(
+    path: &Path,
+    limits: &Limits,
+) -> Result<(ModelDescription, Vec<Problem>, Unpacked), LoadError> {
     let unpacked = archive::unpack(path, limits)?;
     let description = read_description(path, unpacked.path())?;
     let problems = model_description::validate(&description);
@@ -66,7 +80,10 @@ impl Fmu {
     pub fn load(path: &Path, options: &LoadOptions) -> Result<Fmu, LoadError> {
         let (description, problems, unpacked) = inspect(path, &options.limits)?;
         if options.strict && !problems.is_empty() {
-            return Err(LoadError::Invalid { fmu: path.to_path_buf(), problems });
+            return Err(LoadError::Invalid {
+                fmu: path.to_path_buf(),
+                problems,
+            });
         }
         for p in &problems {
             log::warn!("{}: {}", path.display(), p.message);
@@ -80,15 +97,22 @@ impl Fmu {
         let cs = description
             .co_simulation
             .as_ref()
-            .ok_or_else(|| LoadError::NotCoSimulation { fmu: path.to_path_buf() })?;
+            .ok_or_else(|| LoadError::NotCoSimulation {
+                fmu: path.to_path_buf(),
+            })?;
         let binary = format!("binaries/linux64/{}.so", cs.common.model_identifier);
         let so = unpacked.path().join(&binary);
         if !so.is_file() {
-            return Err(LoadError::MissingBinary { fmu: path.to_path_buf(), binary });
+            return Err(LoadError::MissingBinary {
+                fmu: path.to_path_buf(),
+                binary,
+            });
         }
         let needs_state = cs.common.can_get_and_set_fmu_state.unwrap_or(false);
-        let library = Library::open(&so, needs_state)
-            .map_err(|error| LoadError::Library { fmu: path.to_path_buf(), error })?;
+        let library = Library::open(&so, needs_state).map_err(|error| LoadError::Library {
+            fmu: path.to_path_buf(),
+            error,
+        })?;
         Ok(Fmu {
             path: path.to_path_buf(),
             description,
@@ -120,7 +144,11 @@ impl Fmu {
         &self.library
     }
 
-    pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance, CallError> {
+    pub fn instantiate(
+        &self,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Result<Instance, CallError> {
         let once = self
             .description
             .co_simulation

@@ -13,7 +13,9 @@ pub fn strongly_connected(n: usize, edges: &[Vec<usize>]) -> Vec<Vec<usize>> {
         out: Vec<Vec<usize>>,
     }
     fn visit(s: &mut State<'_>, v: usize) {
-        let Some(slot) = s.index.get_mut(v) else { return };
+        let Some(slot) = s.index.get_mut(v) else {
+            return;
+        };
         *slot = Some(s.next);
         if let Some(l) = s.low.get_mut(v) {
             *l = s.next;

@@ -24,7 +24,10 @@ pub struct InputTable {
 
 fn unquote(s: &str) -> String {
     let t = s.trim();
-    t.strip_prefix('"').and_then(|x| x.strip_suffix('"')).unwrap_or(t).replace("\"\"", "\"")
+    t.strip_prefix('"')
+        .and_then(|x| x.strip_suffix('"'))
+        .unwrap_or(t)
+        .replace("\"\"", "\"")
 }
 
 impl InputTable {
@@ -38,22 +41,42 @@ impl InputTable {
     }
 
     pub fn parse(text: &str, file: &str) -> Result<InputTable, InputError> {
-        let err = |line: usize, message: String| InputError { file: file.to_owned(), line, message };
-        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+        let err = |line: usize, message: String| InputError {
+            file: file.to_owned(),
+            line,
+            message,
+        };
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty());
         let (_, header) = lines.next().ok_or_else(|| err(1, "empty file".into()))?;
         let mut names: Vec<String> = header.split(',').map(unquote).collect();
         if names.is_empty() {
             return Err(err(1, "no columns".into()));
         }
         names.remove(0);
-        let mut table = InputTable { columns: vec![Vec::new(); names.len()], names, times: Vec::new() };
+        let mut table = InputTable {
+            columns: vec![Vec::new(); names.len()],
+            names,
+            times: Vec::new(),
+        };
         for (i, line) in lines {
             let n = i + 1;
             let cells: Vec<&str> = line.split(',').collect();
             if cells.len() != table.names.len() + 1 {
-                return Err(err(n, format!("{} fields, the header has {}", cells.len(), table.names.len() + 1)));
+                return Err(err(
+                    n,
+                    format!(
+                        "{} fields, the header has {}",
+                        cells.len(),
+                        table.names.len() + 1
+                    ),
+                ));
             }
-            let mut values = cells.iter().map(|c| parse_cell(c).ok_or_else(|| err(n, format!("{:?} is not a number", c.trim()))));
+            let mut values = cells.iter().map(|c| {
+                parse_cell(c).ok_or_else(|| err(n, format!("{:?} is not a number", c.trim())))
+            });
             let t = values.next().ok_or_else(|| err(n, "no time".into()))??;
             if table.times.last().is_some_and(|last| t < *last) {
                 return Err(err(n, format!("time {t} goes backwards")));
@@ -78,7 +101,9 @@ impl InputTable {
         }
         let (t0, v0) = (*self.times.get(after - 1)?, *col.get(after - 1)?);
         match (self.times.get(after), col.get(after)) {
-            (Some(t1), Some(v1)) if !hold && *t1 > t0 => Some(v0 + (v1 - v0) * (t - t0) / (t1 - t0)),
+            (Some(t1), Some(v1)) if !hold && *t1 > t0 => {
+                Some(v0 + (v1 - v0) * (t - t0) / (t1 - t0))
+            }
             _ => Some(v0),
         }
     }
@@ -105,6 +130,9 @@ mod tests {
         assert_eq!(t.value(1, 0.99, true), Some(0.0));
         assert_eq!(t.value(0, 5.0, false), Some(10.0));
         assert_eq!(t.value(0, -1.0, false), Some(0.0));
-        assert!(InputTable::parse("time,u\n0,x\n", "x.csv").unwrap_err().to_string().starts_with("x.csv:2:"));
+        assert!(InputTable::parse("time,u\n0,x\n", "x.csv")
+            .unwrap_err()
+            .to_string()
+            .starts_with("x.csv:2:"));
     }
 }

@@ -19,7 +19,11 @@ impl CsvWriter {
     }
 
     pub fn new(sink: Box<dyn Write + Send>, columns: &[String]) -> std::io::Result<CsvWriter> {
-        let mut w = CsvWriter { out: BufWriter::new(sink), columns: columns.len(), line: String::new() };
+        let mut w = CsvWriter {
+            out: BufWriter::new(sink),
+            columns: columns.len(),
+            line: String::new(),
+        };
         let mut header = String::from("\"time\"");
         for c in columns {
             header.push_str(",\"");
@@ -86,7 +90,12 @@ impl std::fmt::Display for Num {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod tests {
     use super::*;
 
@@ -95,11 +104,20 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("r.csv");
         let mut w = CsvWriter::create(&path, &["a.x".into(), "b".into()]).unwrap();
-        w.row(0.1, &[Value::Real(1.0 / 3.0), Value::Boolean(true)]).unwrap();
+        w.row(0.1, &[Value::Real(1.0 / 3.0), Value::Boolean(true)])
+            .unwrap();
         // flushed per row: readable before the writer is dropped
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(text, "\"time\",\"a.x\",\"b\"\n0.1,0.3333333333333333,1\n");
-        let back: f64 = text.lines().nth(1).unwrap().split(',').nth(1).unwrap().parse().unwrap();
+        let back: f64 = text
+            .lines()
+            .nth(1)
+            .unwrap()
+            .split(',')
+            .nth(1)
+            .unwrap()
+            .parse()
+            .unwrap();
         assert_eq!(back, 1.0 / 3.0);
     }
 }

@@ -19,14 +19,21 @@ pub enum SessionError {
 
 /// Loads every component's FMU.
 pub fn load_fmus(system: &System, options: &LoadOptions) -> Result<Vec<Fmu>, LoadError> {
-    system.components.iter().map(|c| Fmu::load(&c.source, options)).collect()
+    system
+        .components
+        .iter()
+        .map(|c| Fmu::load(&c.source, options))
+        .collect()
 }
 
 /// Checks the system against its FMUs; algebraic loops are logged as warnings.
 pub fn check(system: &System, fmus: &[Fmu]) -> Result<Wiring, SessionError> {
     let wiring = wiring::resolve(system, fmus).map_err(SessionError::System)?;
     for l in &wiring.algebraic_loops {
-        log::warn!("algebraic loop (broken by a one-step delay): {}", l.join(" -> "));
+        log::warn!(
+            "algebraic loop (broken by a one-step delay): {}",
+            l.join(" -> ")
+        );
     }
     Ok(wiring)
 }
@@ -47,13 +54,19 @@ pub fn default_settings(system: &System, fmus: &[Fmu]) -> Settings {
     }
     s.start_time = e.start_time.unwrap_or(0.0);
     s.stop_time = e.stop_time.unwrap_or(s.start_time + 1.0);
-    s.step_size = e.step_size.unwrap_or_else(|| fmpy_step(s.stop_time - s.start_time));
+    s.step_size = e
+        .step_size
+        .unwrap_or_else(|| fmpy_step(s.stop_time - s.start_time));
     s
 }
 
 /// fmpy's default step for a run of `span` seconds.
 pub fn fmpy_step(span: f64) -> f64 {
-    if span > 0.0 { 10f64.powf(span.log10().round() - 3.0) } else { 1e-3 }
+    if span > 0.0 {
+        10f64.powf(span.log10().round() - 3.0)
+    } else {
+        1e-3
+    }
 }
 
 /// Builds and executes the run; `progress` sees each recorded time.

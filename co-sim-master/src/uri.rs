@@ -29,7 +29,10 @@ mod tests {
 
     #[test]
     fn spaces_and_non_ascii_are_encoded() {
-        assert_eq!(file_uri(Path::new("/tmp/a b/ü%")), "file:///tmp/a%20b/%C3%BC%25");
+        assert_eq!(
+            file_uri(Path::new("/tmp/a b/ü%")),
+            "file:///tmp/a%20b/%C3%BC%25"
+        );
         assert_eq!(file_uri(Path::new("/x/resources")), "file:///x/resources");
     }
 }

@@ -6,7 +6,9 @@ use crate::fmu::Fmu;
 use crate::graph::strongly_connected;
 use crate::output::Value;
 use crate::system::{Origin, System};
-use model_description::{BaseType, Causality, Initial, ModelDescription, ScalarVariable, Variability, VariableKind};
+use model_description::{
+    BaseType, Causality, Initial, ModelDescription, ScalarVariable, Variability, VariableKind,
+};
 use std::collections::HashMap;
 
 /// A problem in the system description, located in its file.
@@ -65,7 +67,12 @@ pub struct Wiring {
 }
 
 /// Looks up `variable` of component `slot`.
-pub fn lookup(system: &System, fmus: &[Fmu], slot: usize, variable: &str) -> Result<VarRef, String> {
+pub fn lookup(
+    system: &System,
+    fmus: &[Fmu],
+    slot: usize,
+    variable: &str,
+) -> Result<VarRef, String> {
     let (Some(component), Some(fmu)) = (system.components.get(slot), fmus.get(slot)) else {
         return Err(format!("no component #{slot}"));
     };
@@ -73,7 +80,11 @@ pub fn lookup(system: &System, fmus: &[Fmu], slot: usize, variable: &str) -> Res
     let v = md
         .variable_by_name(variable)
         .ok_or_else(|| format!("{} has no variable {variable:?}", component.name))?;
-    let index = md.model_variables.iter().position(|x| std::ptr::eq(x, v)).unwrap_or(0);
+    let index = md
+        .model_variables
+        .iter()
+        .position(|x| std::ptr::eq(x, v))
+        .unwrap_or(0);
     Ok(VarRef {
         slot,
         name: variable.to_owned(),
@@ -90,11 +101,21 @@ pub fn lookup(system: &System, fmus: &[Fmu], slot: usize, variable: &str) -> Res
 
 /// The variable's unit, or its declared type's.
 fn real_unit(md: &ModelDescription, v: &ScalarVariable) -> Option<String> {
-    let VariableKind::Real { declared_type, attributes, .. } = &v.kind else { return None };
+    let VariableKind::Real {
+        declared_type,
+        attributes,
+        ..
+    } = &v.kind
+    else {
+        return None;
+    };
     if let Some(u) = &attributes.unit {
         return Some(u.clone());
     }
-    let t = md.type_definitions.iter().find(|t| Some(&t.name) == declared_type.as_ref())?;
+    let t = md
+        .type_definitions
+        .iter()
+        .find(|t| Some(&t.name) == declared_type.as_ref())?;
     match &t.kind {
         model_description::TypeKind::Real(a) => a.unit.clone(),
         _ => None,
@@ -108,7 +129,12 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
     check_connectors(system, fmus, &mut problems);
     let mut fed: HashMap<(usize, u32), &Origin> = HashMap::new();
     for c in &system.connections {
-        let mut bad = |message: String| problems.push(Problem { origin: c.origin.clone(), message });
+        let mut bad = |message: String| {
+            problems.push(Problem {
+                origin: c.origin.clone(),
+                message,
+            })
+        };
         let ends = (
             system.component_index(&c.start_element),
             system.component_index(&c.end_element),
@@ -135,9 +161,17 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
         match check_connection(&from, &to, c.linear, fmus) {
             Ok((factor, offset)) => {
                 if let Some(first) = fed.insert((e, to.vr), &c.origin) {
-                    bad(format!("{} is already driven by the connection at {first}", to.qualified));
+                    bad(format!(
+                        "{} is already driven by the connection at {first}",
+                        to.qualified
+                    ));
                 }
-                wiring.wires.push(Wire { from, to, factor, offset });
+                wiring.wires.push(Wire {
+                    from,
+                    to,
+                    factor,
+                    offset,
+                });
             }
             Err(messages) => messages.into_iter().for_each(&mut bad),
         }
@@ -159,7 +193,10 @@ fn check_connection(
     fmus: &[Fmu],
 ) -> Result<(f64, f64), Vec<String>> {
     let mut errors = Vec::new();
-    if !matches!(from.causality, Causality::Output | Causality::CalculatedParameter) {
+    if !matches!(
+        from.causality,
+        Causality::Output | Causality::CalculatedParameter
+    ) {
         errors.push(format!(
             "{} has causality {:?}; a connection starts at an output or calculatedParameter",
             from.qualified, from.causality
@@ -178,11 +215,16 @@ fn check_connection(
         ));
     }
     if linear.is_some() && from.base != BaseType::Real {
-        errors.push(format!("LinearTransformation on non-Real connection {} -> {}", from.qualified, to.qualified));
+        errors.push(format!(
+            "LinearTransformation on non-Real connection {} -> {}",
+            from.qualified, to.qualified
+        ));
     }
     let conversion = match linear {
         Some(l) => Some(l),
-        None => unit_conversion(from, to, fmus).map_err(|e| errors.push(e)).ok(),
+        None => unit_conversion(from, to, fmus)
+            .map_err(|e| errors.push(e))
+            .ok(),
     };
     match (errors.is_empty(), conversion) {
         (true, Some(c)) => Ok(c),
@@ -193,7 +235,9 @@ fn check_connection(
 /// `(factor, offset)` turning a value in `from`'s unit into `to`'s, via the SI base units of the two
 /// FMUs' UnitDefinitions (value_SI = factor * value + offset, FMI 2.0 Section 2.2.2).
 fn unit_conversion(from: &VarRef, to: &VarRef, fmus: &[Fmu]) -> Result<(f64, f64), String> {
-    let (Some(uf), Some(ut)) = (&from.unit, &to.unit) else { return Ok((1.0, 0.0)) };
+    let (Some(uf), Some(ut)) = (&from.unit, &to.unit) else {
+        return Ok((1.0, 0.0));
+    };
     if uf == ut {
         return Ok((1.0, 0.0));
     }
@@ -206,8 +250,15 @@ fn unit_conversion(from: &VarRef, to: &VarRef, fmus: &[Fmu]) -> Result<(f64, f64
             .base_unit
             .clone()
     };
-    let mismatch = || format!("unit mismatch: {} is in {uf:?} but {} is in {ut:?}, and no conversion is defined", from.qualified, to.qualified);
-    let (Some(bf), Some(bt)) = (base(from.slot, uf), base(to.slot, ut)) else { return Err(mismatch()) };
+    let mismatch = || {
+        format!(
+            "unit mismatch: {} is in {uf:?} but {} is in {ut:?}, and no conversion is defined",
+            from.qualified, to.qualified
+        )
+    };
+    let (Some(bf), Some(bt)) = (base(from.slot, uf), base(to.slot, ut)) else {
+        return Err(mismatch());
+    };
     let exps = |b: &model_description::BaseUnit| {
         [b.kg, b.m, b.s, b.a, b.k, b.mol, b.cd, b.rad].map(|e| e.unwrap_or(0))
     };
@@ -223,7 +274,12 @@ fn unit_conversion(from: &VarRef, to: &VarRef, fmus: &[Fmu]) -> Result<(f64, f64
 fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<Problem>) {
     for (slot, component) in system.components.iter().enumerate() {
         for c in &component.connectors {
-            let mut bad = |message: String| problems.push(Problem { origin: c.origin.clone(), message });
+            let mut bad = |message: String| {
+                problems.push(Problem {
+                    origin: c.origin.clone(),
+                    message,
+                })
+            };
             let v = match lookup(system, fmus, slot, &c.name) {
                 Ok(v) => v,
                 Err(e) => {
@@ -239,16 +295,25 @@ fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<Problem>) 
                 _ => None,
             };
             if expected.is_some_and(|k| k != v.causality) {
-                bad(format!("connector {} has kind {:?} but the FMU says causality {:?}", v.qualified, c.kind, v.causality));
+                bad(format!(
+                    "connector {} has kind {:?} but the FMU says causality {:?}",
+                    v.qualified, c.kind, v.causality
+                ));
             }
             if let Some(t) = &c.type_name {
                 if format!("{:?}", v.base) != *t {
-                    bad(format!("connector {} has type {t} but the FMU variable is {:?}", v.qualified, v.base));
+                    bad(format!(
+                        "connector {} has type {t} but the FMU variable is {:?}",
+                        v.qualified, v.base
+                    ));
                 }
             }
             if let (Some(cu), Some(vu)) = (&c.unit, &v.unit) {
                 if cu != vu {
-                    bad(format!("connector {} has unit {cu:?} but the FMU variable has {vu:?}", v.qualified));
+                    bad(format!(
+                        "connector {} has unit {cu:?} but the FMU variable has {vu:?}",
+                        v.qualified
+                    ));
                 }
             }
         }
@@ -257,7 +322,12 @@ fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<Problem>) 
 
 fn resolve_starts(system: &System, fmus: &[Fmu], wiring: &mut Wiring, problems: &mut Vec<Problem>) {
     for s in &system.start_values {
-        let mut bad = |message: String| problems.push(Problem { origin: s.origin.clone(), message });
+        let mut bad = |message: String| {
+            problems.push(Problem {
+                origin: s.origin.clone(),
+                message,
+            })
+        };
         let Some(slot) = system.component_index(&s.element) else {
             bad(format!("unknown element {:?}", s.element));
             continue;
@@ -290,10 +360,14 @@ fn resolve_starts(system: &System, fmus: &[Fmu], wiring: &mut Wiring, problems: 
 pub fn parse_value(base: BaseType, text: &str) -> Result<Value, String> {
     let t = text.trim();
     match base {
-        BaseType::Real => t.parse::<f64>().map(Value::Real).map_err(|_| format!("{t:?} is not a Real")),
-        BaseType::Integer | BaseType::Enumeration => {
-            t.parse::<i32>().map(Value::Integer).map_err(|_| format!("{t:?} is not an Integer"))
-        }
+        BaseType::Real => t
+            .parse::<f64>()
+            .map(Value::Real)
+            .map_err(|_| format!("{t:?} is not a Real")),
+        BaseType::Integer | BaseType::Enumeration => t
+            .parse::<i32>()
+            .map(Value::Integer)
+            .map_err(|_| format!("{t:?} is not an Integer")),
         BaseType::Boolean => match t {
             "true" | "1" => Ok(Value::Boolean(true)),
             "false" | "0" => Ok(Value::Boolean(false)),
@@ -314,7 +388,10 @@ fn gauss_seidel_order(n: usize, wires: &[Wire]) -> Vec<usize> {
             }
         }
     }
-    strongly_connected(n, &edges).into_iter().flatten().collect()
+    strongly_connected(n, &edges)
+        .into_iter()
+        .flatten()
+        .collect()
 }
 
 /// Cycles of direct feedthrough: output -> (connection) -> input -> (ModelStructure dependency) -> output.
@@ -341,7 +418,9 @@ fn algebraic_loops(fmus: &[Fmu], wires: &[Wire]) -> Vec<Vec<String>> {
         }
     }
     for w in wires {
-        let Some(&input) = ids.get(&(w.to.slot, w.to.index)) else { continue };
+        let Some(&input) = ids.get(&(w.to.slot, w.to.index)) else {
+            continue;
+        };
         for ((slot, index), &output) in &ids {
             if *slot == w.to.slot && output_depends_on(fmus, *slot, *index, w.to.index) {
                 if let Some(e) = edges.get_mut(input) {
@@ -353,14 +432,29 @@ fn algebraic_loops(fmus: &[Fmu], wires: &[Wire]) -> Vec<Vec<String>> {
     strongly_connected(names.len(), &edges)
         .into_iter()
         .filter(|c| c.len() > 1)
-        .map(|c| c.into_iter().filter_map(|i| names.get(i).cloned()).collect())
+        .map(|c| {
+            c.into_iter()
+                .filter_map(|i| names.get(i).cloned())
+                .collect()
+        })
         .collect()
 }
 
 fn output_depends_on(fmus: &[Fmu], slot: usize, output: u32, input: u32) -> bool {
-    let Some(fmu) = fmus.get(slot) else { return false };
-    let Some(unknown) = fmu.description.model_structure.outputs.iter().find(|u| u.index == output) else {
+    let Some(fmu) = fmus.get(slot) else {
         return false;
     };
-    unknown.dependencies.as_ref().is_none_or(|d| d.contains(&input))
+    let Some(unknown) = fmu
+        .description
+        .model_structure
+        .outputs
+        .iter()
+        .find(|u| u.index == output)
+    else {
+        return false;
+    };
+    unknown
+        .dependencies
+        .as_ref()
+        .is_none_or(|d| d.contains(&input))
 }

@@ -1,6 +1,11 @@
 //! The `cosim` command line: help with exit codes, info, validate, --strict, --input, output interval
 //! and variables, non-Real variables in the CSV.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod common;
 
 use common::{c_fmu, column, read_csv, run_cosim, CFmu};
@@ -10,7 +15,13 @@ use std::ffi::OsStr;
 fn help_documents_the_exit_codes() {
     let out = common::cosim(false).arg("--help").output().unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
-    for code in ["0  success", "3  FMU refused", "4  system description refused", "5  run stopped on fmi2Discard", "6  an FMU returned fmi2Error"] {
+    for code in [
+        "0  success",
+        "3  FMU refused",
+        "4  system description refused",
+        "5  run stopped on fmi2Discard",
+        "6  an FMU returned fmi2Error",
+    ] {
         assert!(text.contains(code), "{code} missing in --help:\n{text}");
     }
 }
@@ -22,14 +33,24 @@ fn info_and_validate() {
     let out = common::cosim(false).arg("info").arg(&fmu).output().unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success());
-    assert!(text.contains("modelIdentifier cosim_test_fmu") && text.contains("t_event"), "{text}");
+    assert!(
+        text.contains("modelIdentifier cosim_test_fmu") && text.contains("t_event"),
+        "{text}"
+    );
     let (code, stderr) = run_cosim(false, &[OsStr::new("validate"), fmu.as_os_str()]);
     assert_eq!(code, 0, "our test FMU is valid: {stderr}");
     // pythonfmu's descriptions lack InitialUnknowns: a problem, so validate and --strict fail.
     let py = common::thirdparty("SpringMass");
     let (code, stderr) = run_cosim(false, &[OsStr::new("validate"), py.as_os_str()]);
     assert_eq!(code, 3, "{stderr}");
-    let (code, stderr) = run_cosim(true, &[OsStr::new("run-single"), py.as_os_str(), "--strict".as_ref()]);
+    let (code, stderr) = run_cosim(
+        true,
+        &[
+            OsStr::new("run-single"),
+            py.as_os_str(),
+            "--strict".as_ref(),
+        ],
+    );
     assert_eq!(code, 3, "{stderr}");
     assert!(stderr.contains("--strict"), "{stderr}");
 }
@@ -41,10 +62,25 @@ fn input_file_output_interval_and_variables() {
     let input = dir.path().join("in.csv");
     std::fs::write(&input, "\"time\",\"u\"\n0,0\n1,10\n").unwrap();
     let csv = dir.path().join("o.csv");
-    let (code, stderr) = run_cosim(false, &[
-        OsStr::new("run-single"), fmu.as_os_str(), "--stop-time".as_ref(), "1".as_ref(), "--step".as_ref(), "0.01".as_ref(),
-        "--output-interval".as_ref(), "0.05".as_ref(), "--output-variables".as_ref(), "y".as_ref(), "--input".as_ref(), input.as_os_str(), "-o".as_ref(), csv.as_os_str(),
-    ]);
+    let (code, stderr) = run_cosim(
+        false,
+        &[
+            OsStr::new("run-single"),
+            fmu.as_os_str(),
+            "--stop-time".as_ref(),
+            "1".as_ref(),
+            "--step".as_ref(),
+            "0.01".as_ref(),
+            "--output-interval".as_ref(),
+            "0.05".as_ref(),
+            "--output-variables".as_ref(),
+            "y".as_ref(),
+            "--input".as_ref(),
+            input.as_os_str(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+        ],
+    );
     assert_eq!(code, 0, "{stderr}");
     let r = read_csv(&csv);
     assert_eq!(r.0, vec!["time", "y"]);
@@ -52,7 +88,12 @@ fn input_file_output_interval_and_variables() {
     assert_eq!(t.len(), 21, "a row every 5 steps: {t:?}");
     // The input is applied at t_k for the step to t_k+1 (as fmpy does); y = u.
     for k in 1..t.len() {
-        assert!((y[k] - 10.0 * (t[k] - 0.01)).abs() < 1e-9, "row {k}: t {} y {}", t[k], y[k]);
+        assert!(
+            (y[k] - 10.0 * (t[k] - 0.01)).abs() < 1e-9,
+            "row {k}: t {} y {}",
+            t[k],
+            y[k]
+        );
     }
 }
 
@@ -61,16 +102,39 @@ fn integer_boolean_string_columns() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("t.csv");
     let fmu = common::thirdparty("Types");
-    let (code, stderr) = run_cosim(true, &[
-        OsStr::new("run-single"), fmu.as_os_str(), "--stop-time".as_ref(), "0.003".as_ref(), "--step".as_ref(), "0.001".as_ref(),
-        "--set".as_ref(), "i_in=3".as_ref(), "--set".as_ref(), "b_in=true".as_ref(), "--set".as_ref(), "s_in=a \"quoted\", text".as_ref(), "-o".as_ref(), csv.as_os_str(),
-    ]);
+    let (code, stderr) = run_cosim(
+        true,
+        &[
+            OsStr::new("run-single"),
+            fmu.as_os_str(),
+            "--stop-time".as_ref(),
+            "0.003".as_ref(),
+            "--step".as_ref(),
+            "0.001".as_ref(),
+            "--set".as_ref(),
+            "i_in=3".as_ref(),
+            "--set".as_ref(),
+            "b_in=true".as_ref(),
+            "--set".as_ref(),
+            "s_in=a \"quoted\", text".as_ref(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+        ],
+    );
     assert_eq!(code, 0, "{stderr}");
     let text = std::fs::read_to_string(&csv).unwrap();
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines[0], "\"time\",\"count\",\"i_out\",\"b_out\",\"s_out\"");
     assert_eq!(lines[3], "0.002,2,8,0,\"a \"\"quoted\"\", text!!\"");
-    let (code, stderr) = run_cosim(true, &[OsStr::new("run-single"), fmu.as_os_str(), "--set".as_ref(), "i_in=x".as_ref()]);
+    let (code, stderr) = run_cosim(
+        true,
+        &[
+            OsStr::new("run-single"),
+            fmu.as_os_str(),
+            "--set".as_ref(),
+            "i_in=x".as_ref(),
+        ],
+    );
     assert_eq!(code, 4, "{stderr}");
     assert!(stderr.contains("\"x\" is not an Integer"), "{stderr}");
 }
@@ -79,7 +143,13 @@ fn integer_boolean_string_columns() {
 fn no_progress_bar_when_piped() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = c_fmu(dir.path(), "Quiet", &CFmu::default());
-    let (code, stderr) = run_cosim(false, &[OsStr::new("run-single"), fmu.as_os_str(), "-q".as_ref()]);
+    let (code, stderr) = run_cosim(
+        false,
+        &[OsStr::new("run-single"), fmu.as_os_str(), "-q".as_ref()],
+    );
     assert_eq!(code, 0);
-    assert!(stderr.is_empty(), "piped and -q: nothing on stderr, got {stderr:?}");
+    assert!(
+        stderr.is_empty(),
+        "piped and -q: nothing on stderr, got {stderr:?}"
+    );
 }

@@ -1,18 +1,36 @@
 //! Ends and faults (issue 5): fmi2Discard with rollback, fmi2Discard without FMU-state support,
 //! fmi2Discard + fmi2Terminated, fmi2Error; each with the rows before it on disk and the right exit code.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod common;
 
 use common::{c_fmu, column, read_csv, run_cosim, CFmu};
 use std::path::Path;
 
-fn run(fmu: &Path, dir: &Path, extra: &[&str]) -> (i32, String, (Vec<String>, Vec<Vec<f64>>), serde_json::Value) {
+fn run(fmu: &Path, dir: &Path, extra: &[&str]) -> common::Outcome {
     let csv = dir.join("out.csv");
     let summary = dir.join("summary.json");
-    let mut args: Vec<std::ffi::OsString> = vec!["run-single".into(), fmu.into(), "--stop-time".into(), "1".into(), "--step".into(), "0.1".into(), "-o".into(), csv.clone().into(), "--summary".into(), summary.clone().into()];
+    let mut args: Vec<std::ffi::OsString> = vec![
+        "run-single".into(),
+        fmu.into(),
+        "--stop-time".into(),
+        "1".into(),
+        "--step".into(),
+        "0.1".into(),
+        "-o".into(),
+        csv.clone().into(),
+        "--summary".into(),
+        summary.clone().into(),
+    ];
     args.extend(extra.iter().map(Into::into));
     let (code, stderr) = run_cosim(false, &args);
-    let json = std::fs::read_to_string(&summary).map(|s| serde_json::from_str(&s).unwrap()).unwrap_or(serde_json::Value::Null);
+    let json = std::fs::read_to_string(&summary)
+        .map(|s| serde_json::from_str(&s).unwrap())
+        .unwrap_or(serde_json::Value::Null);
     (code, stderr, read_csv(&csv), json)
 }
 
@@ -21,7 +39,18 @@ fn discard_with_state_support_rolls_back_and_completes() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = c_fmu(dir.path(), "Discarding", &CFmu::default());
     // mode 1: a step across t = 0.55 longer than 0.03 s is discarded; h = 0.1 -> 0.05 -> 0.025 passes.
-    let (code, stderr, csv, json) = run(&fmu, dir.path(), &["--set", "mode=1", "--set", "t_event=0.55", "--set", "max_step=0.03"]);
+    let (code, stderr, csv, json) = run(
+        &fmu,
+        dir.path(),
+        &[
+            "--set",
+            "mode=1",
+            "--set",
+            "t_event=0.55",
+            "--set",
+            "max_step=0.03",
+        ],
+    );
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(json["end"]["kind"], "completed");
     // [0.5, 0.6] is refused, then its first half [0.5, 0.55] (0.05 > 0.03); [0.5, 0.525] and
@@ -30,22 +59,53 @@ fn discard_with_state_support_rolls_back_and_completes() {
     let t = column(&csv, "time");
     assert_eq!(t.len(), 11, "rows only at the base grid");
     let y = column(&csv, "y");
-    assert!((y[10] - 1.0).abs() < 1e-12, "the FMU reached the stop time: {y:?}");
+    assert!(
+        (y[10] - 1.0).abs() < 1e-12,
+        "the FMU reached the stop time: {y:?}"
+    );
     let rejected = column(&csv, "rejected");
-    assert!(rejected[10] >= 2.0, "the FMU saw discarded attempts: {rejected:?}");
+    assert!(
+        rejected[10] >= 2.0,
+        "the FMU saw discarded attempts: {rejected:?}"
+    );
 }
 
 #[test]
 fn discard_without_state_support_stops_cleanly_with_rows_on_disk() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = c_fmu(dir.path(), "NoState", &CFmu { can_get_and_set_state: false, ..CFmu::default() });
-    let (code, stderr, csv, json) = run(&fmu, dir.path(), &["--set", "mode=1", "--set", "t_event=0.55", "--set", "max_step=0.03"]);
+    let fmu = c_fmu(
+        dir.path(),
+        "NoState",
+        &CFmu {
+            can_get_and_set_state: false,
+            ..CFmu::default()
+        },
+    );
+    let (code, stderr, csv, json) = run(
+        &fmu,
+        dir.path(),
+        &[
+            "--set",
+            "mode=1",
+            "--set",
+            "t_event=0.55",
+            "--set",
+            "max_step=0.03",
+        ],
+    );
     assert_eq!(code, 5, "{stderr}");
-    assert!(stderr.contains("NoState") && stderr.contains("fmi2Discard"), "{stderr}");
+    assert!(
+        stderr.contains("NoState") && stderr.contains("fmi2Discard"),
+        "{stderr}"
+    );
     assert_eq!(json["end"]["kind"], "discarded");
     assert_eq!(json["end"]["time"], 0.5);
     let t = column(&csv, "time");
-    assert_eq!(t.last().copied(), Some(0.5), "every row before the fault is on disk: {t:?}");
+    assert_eq!(
+        t.last().copied(),
+        Some(0.5),
+        "every row before the fault is on disk: {t:?}"
+    );
     assert_eq!(t.len(), 6);
 }
 
@@ -54,7 +114,20 @@ fn retries_are_bounded() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = c_fmu(dir.path(), "Stubborn", &CFmu::default());
     // max_step 1e-9 cannot be reached with 2 halvings: stop after the bounded retries.
-    let (code, stderr, csv, json) = run(&fmu, dir.path(), &["--set", "mode=1", "--set", "t_event=0.55", "--set", "max_step=1e-9", "--max-retries", "2"]);
+    let (code, stderr, csv, json) = run(
+        &fmu,
+        dir.path(),
+        &[
+            "--set",
+            "mode=1",
+            "--set",
+            "t_event=0.55",
+            "--set",
+            "max_step=1e-9",
+            "--max-retries",
+            "2",
+        ],
+    );
     assert_eq!(code, 5, "{stderr}");
     assert!(stderr.contains("2 step halvings"), "{stderr}");
     assert_eq!(json["end"]["kind"], "discarded");
@@ -65,7 +138,11 @@ fn retries_are_bounded() {
 fn discard_with_terminated_is_a_normal_end_at_the_last_successful_time() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = c_fmu(dir.path(), "Ends", &CFmu::default());
-    let (code, stderr, csv, json) = run(&fmu, dir.path(), &["--set", "mode=3", "--set", "t_event=0.45"]);
+    let (code, stderr, csv, json) = run(
+        &fmu,
+        dir.path(),
+        &["--set", "mode=3", "--set", "t_event=0.45"],
+    );
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(json["end"]["kind"], "terminated-by-model");
     let t = column(&csv, "time");
@@ -78,14 +155,28 @@ fn discard_with_terminated_is_a_normal_end_at_the_last_successful_time() {
 fn error_stops_and_reports_the_fmu_with_its_log() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = c_fmu(dir.path(), "Broken", &CFmu::default());
-    let (code, stderr, csv, json) = run(&fmu, dir.path(), &["--set", "mode=2", "--set", "t_event=0.35"]);
+    let (code, stderr, csv, json) = run(
+        &fmu,
+        dir.path(),
+        &["--set", "mode=2", "--set", "t_event=0.35"],
+    );
     assert_eq!(code, 6, "{stderr}");
-    assert!(stderr.contains("Broken: fmi2DoStep returned Error at t = 0.30000000000000004"), "{stderr}");
+    assert!(
+        stderr.contains("Broken: fmi2DoStep returned Error at t = 0.30000000000000004"),
+        "{stderr}"
+    );
     // The message went through the variadic logger: formatted by the C shim.
-    assert!(stderr.contains("failing at t = 0.35 as configured (mode 2, on purpose)"), "{stderr}");
+    assert!(
+        stderr.contains("failing at t = 0.35 as configured (mode 2, on purpose)"),
+        "{stderr}"
+    );
     assert_eq!(json["end"]["kind"], "failed");
     assert_eq!(json["end"]["log"][0]["category"], "logStatusError");
-    assert_eq!(column(&csv, "time").len(), 4, "rows 0, 0.1, 0.2, 0.3 are on disk");
+    assert_eq!(
+        column(&csv, "time").len(),
+        4,
+        "rows 0, 0.1, 0.2, 0.3 are on disk"
+    );
 }
 
 #[test]
@@ -95,7 +186,19 @@ fn pythonfmu_discard_is_its_terminate_request() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("d.csv");
     let fmu = common::thirdparty("Discard");
-    let (code, stderr) = common::run_cosim(true, &[std::ffi::OsStr::new("run-single"), fmu.as_os_str(), "--stop-time".as_ref(), "1".as_ref(), "--step".as_ref(), "0.1".as_ref(), "-o".as_ref(), csv.as_os_str()]);
+    let (code, stderr) = common::run_cosim(
+        true,
+        &[
+            std::ffi::OsStr::new("run-single"),
+            fmu.as_os_str(),
+            "--stop-time".as_ref(),
+            "1".as_ref(),
+            "--step".as_ref(),
+            "0.1".as_ref(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+        ],
+    );
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.contains("ended the simulation"), "{stderr}");
     let t = column(&read_csv(&csv), "time");
@@ -107,9 +210,25 @@ fn pythonfmu_exception_is_reported_with_the_fmu_log() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("f.csv");
     let fmu = common::thirdparty("Fails");
-    let (code, stderr) = common::run_cosim(true, &[std::ffi::OsStr::new("run-single"), fmu.as_os_str(), "--stop-time".as_ref(), "1".as_ref(), "--step".as_ref(), "0.1".as_ref(), "-o".as_ref(), csv.as_os_str(), "--fmu-logging".as_ref()]);
+    let (code, stderr) = common::run_cosim(
+        true,
+        &[
+            std::ffi::OsStr::new("run-single"),
+            fmu.as_os_str(),
+            "--stop-time".as_ref(),
+            "1".as_ref(),
+            "--step".as_ref(),
+            "0.1".as_ref(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+            "--fmu-logging".as_ref(),
+        ],
+    );
     assert_eq!(code, 6, "{stderr}");
     assert!(stderr.contains("Fails: fmi2DoStep returned"), "{stderr}");
-    assert!(stderr.contains("the model broke on purpose at t_fail"), "{stderr}");
+    assert!(
+        stderr.contains("the model broke on purpose at t_fail"),
+        "{stderr}"
+    );
     assert_eq!(column(&read_csv(&csv), "time").len(), 4);
 }

@@ -1,5 +1,10 @@
 //! Loading real third-party (pythonfmu) FMUs into the Rust process and driving them through the FMI API.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod common;
 
 use co_sim_master::{Fmu, LoadOptions};
@@ -43,10 +48,22 @@ fn instance_handle_is_send() {
 fn refused(root: &Path, fmu: &Path) -> (i32, String) {
     let tmp = root.join("tmp");
     std::fs::create_dir_all(&tmp).unwrap();
-    let out = common::cosim(false).env("TMPDIR", &tmp).arg("validate").arg(fmu).output().unwrap();
+    let out = common::cosim(false)
+        .env("TMPDIR", &tmp)
+        .arg("validate")
+        .arg(fmu)
+        .output()
+        .unwrap();
     // The private extraction directory is gone, and nothing else was created next to it.
-    assert_eq!(std::fs::read_dir(&tmp).unwrap().count(), 0, "extraction directory left behind");
-    (out.status.code().unwrap(), String::from_utf8_lossy(&out.stderr).into_owned())
+    assert_eq!(
+        std::fs::read_dir(&tmp).unwrap().count(),
+        0,
+        "extraction directory left behind"
+    );
+    (
+        out.status.code().unwrap(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 fn md() -> String {
@@ -57,10 +74,19 @@ fn md() -> String {
 fn zip_slip_is_refused_and_nothing_lands_outside() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = dir.path().join("slip.fmu");
-    write_zip(&fmu, &[("modelDescription.xml", md().as_bytes()), ("../evil.txt", b"pwned")]);
+    write_zip(
+        &fmu,
+        &[
+            ("modelDescription.xml", md().as_bytes()),
+            ("../evil.txt", b"pwned"),
+        ],
+    );
     let (code, stderr) = refused(dir.path(), &fmu);
     assert_eq!(code, 3, "{stderr}");
-    assert!(stderr.contains("\"../evil.txt\" refused") && stderr.contains("'..'"), "{stderr}");
+    assert!(
+        stderr.contains("\"../evil.txt\" refused") && stderr.contains("'..'"),
+        "{stderr}"
+    );
     assert!(!dir.path().join("evil.txt").exists());
 }
 
@@ -70,10 +96,16 @@ fn absolute_path_is_refused() {
     let target = dir.path().join("abs-evil.txt");
     let fmu = dir.path().join("abs.fmu");
     let name = target.to_str().unwrap().to_owned();
-    write_zip(&fmu, &[("modelDescription.xml", md().as_bytes()), (&name, b"pwned")]);
+    write_zip(
+        &fmu,
+        &[("modelDescription.xml", md().as_bytes()), (&name, b"pwned")],
+    );
     let (code, stderr) = refused(dir.path(), &fmu);
     assert_eq!(code, 3, "{stderr}");
-    assert!(stderr.contains("absolute path") && stderr.contains(&name), "{stderr}");
+    assert!(
+        stderr.contains("absolute path") && stderr.contains(&name),
+        "{stderr}"
+    );
     assert!(!target.exists());
 }
 
@@ -86,11 +118,15 @@ fn symlink_is_refused() {
     let opts = zip::write::SimpleFileOptions::default();
     zip.start_file("modelDescription.xml", opts).unwrap();
     zip.write_all(md().as_bytes()).unwrap();
-    zip.add_symlink("resources/passwd", "/etc/passwd", opts).unwrap();
+    zip.add_symlink("resources/passwd", "/etc/passwd", opts)
+        .unwrap();
     zip.finish().unwrap();
     let (code, stderr) = refused(dir.path(), &fmu);
     assert_eq!(code, 3, "{stderr}");
-    assert!(stderr.contains("\"resources/passwd\" refused: symbolic links"), "{stderr}");
+    assert!(
+        stderr.contains("\"resources/passwd\" refused: symbolic links"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -98,8 +134,14 @@ fn missing_binary_is_named() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = dir.path().join("nobin.fmu");
     write_zip(&fmu, &[("modelDescription.xml", md().as_bytes())]);
-    let err = co_sim_master::Fmu::load(&fmu, &Default::default()).err().expect("must be refused");
-    assert!(err.to_string().contains("missing binary binaries/linux64/cosim_test_fmu.so"), "{err}");
+    let err = co_sim_master::Fmu::load(&fmu, &Default::default())
+        .err()
+        .expect("must be refused");
+    assert!(
+        err.to_string()
+            .contains("missing binary binaries/linux64/cosim_test_fmu.so"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -110,7 +152,10 @@ fn broken_xml_is_refused_with_its_line() {
     write_zip(&fmu, &[("modelDescription.xml", xml.as_bytes())]);
     let (code, stderr) = refused(dir.path(), &fmu);
     assert_eq!(code, 3, "{stderr}");
-    assert!(stderr.contains("modelDescription.xml") && stderr.contains("line"), "{stderr}");
+    assert!(
+        stderr.contains("modelDescription.xml") && stderr.contains("line"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -129,10 +174,19 @@ fn oversized_entries_and_totals_are_refused() {
     let fmu = dir.path().join("big.fmu");
     let big = vec![b'x'; 4096];
     write_zip(&fmu, &[("a.bin", &big), ("b.bin", &big)]);
-    let per_entry = Limits { max_entry_bytes: 1000, ..Limits::default() };
+    let per_entry = Limits {
+        max_entry_bytes: 1000,
+        ..Limits::default()
+    };
     let e = archive::unpack(&fmu, &per_entry).err().unwrap().to_string();
-    assert!(e.contains("\"a.bin\" refused: larger than the limit"), "{e}");
-    let total = Limits { max_total_bytes: 6000, ..Limits::default() };
+    assert!(
+        e.contains("\"a.bin\" refused: larger than the limit"),
+        "{e}"
+    );
+    let total = Limits {
+        max_total_bytes: 6000,
+        ..Limits::default()
+    };
     let e = archive::unpack(&fmu, &total).err().unwrap().to_string();
     assert!(e.contains("\"b.bin\" refused"), "{e}");
     assert!(archive::unpack(&fmu, &Limits::default()).is_ok());
@@ -141,31 +195,62 @@ fn oversized_entries_and_totals_are_refused() {
 #[test]
 fn every_missing_fmi_function_is_listed() {
     // libm is a shared library but no FMU: all mandatory functions are missing, in one error.
-    let err = Library::open(Path::new("libm.so.6"), true).err().expect("not an FMU").to_string();
-    for f in ["fmi2Instantiate", "fmi2DoStep", "fmi2GetReal", "fmi2GetStringStatus", "fmi2GetFMUstate", "fmi2CancelStep"] {
+    let err = Library::open(Path::new("libm.so.6"), true)
+        .err()
+        .expect("not an FMU")
+        .to_string();
+    for f in [
+        "fmi2Instantiate",
+        "fmi2DoStep",
+        "fmi2GetReal",
+        "fmi2GetStringStatus",
+        "fmi2GetFMUstate",
+        "fmi2CancelStep",
+    ] {
         assert!(err.contains(f), "{f} not listed: {err}");
     }
     // The state functions are mandatory only for FMUs that declare canGetAndSetFMUstate.
-    let err = Library::open(Path::new("libm.so.6"), false).err().unwrap().to_string();
+    let err = Library::open(Path::new("libm.so.6"), false)
+        .err()
+        .unwrap()
+        .to_string();
     assert!(!err.contains("fmi2GetFMUstate"), "{err}");
 }
 
 #[test]
 fn once_per_process_is_honoured() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = c_fmu(dir.path(), "Once", &CFmu { once_per_process: true, ..CFmu::default() });
+    let fmu = c_fmu(
+        dir.path(),
+        "Once",
+        &CFmu {
+            once_per_process: true,
+            ..CFmu::default()
+        },
+    );
     let fmu = co_sim_master::Fmu::load(&fmu, &Default::default()).unwrap();
     let first = fmu.instantiate("a", false).unwrap();
-    let e = fmu.instantiate("b", false).err().expect("second instance refused").to_string();
+    let e = fmu
+        .instantiate("b", false)
+        .err()
+        .expect("second instance refused")
+        .to_string();
     assert!(e.contains("canBeInstantiatedOnlyOncePerProcess"), "{e}");
     drop(first);
-    assert!(fmu.instantiate("c", false).is_ok(), "free releases the slot");
+    assert!(
+        fmu.instantiate("c", false).is_ok(),
+        "free releases the slot"
+    );
 }
 
 #[test]
 fn fmu_state_get_set_free() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = co_sim_master::Fmu::load(&c_fmu(dir.path(), "State", &CFmu::default()), &Default::default()).unwrap();
+    let fmu = co_sim_master::Fmu::load(
+        &c_fmu(dir.path(), "State", &CFmu::default()),
+        &Default::default(),
+    )
+    .unwrap();
     let mut i = fmu.instantiate("s", false).unwrap();
     i.set_integer(&[0], &[1]).unwrap(); // mode 1: y = time
     i.setup_experiment(None, 0.0, None).unwrap();
@@ -200,7 +285,8 @@ fn integer_boolean_string_through_the_api() {
     i.do_step(0.0, 0.5, true).unwrap();
     i.do_step(0.5, 0.5, true).unwrap();
     let mut ints = [0; 2];
-    i.get_integer(&[vr("count"), vr("i_out")], &mut ints).unwrap();
+    i.get_integer(&[vr("count"), vr("i_out")], &mut ints)
+        .unwrap();
     assert_eq!(ints, [2, 42]);
     let mut b = [true];
     i.get_boolean(&[vr("b_out")], &mut b).unwrap();

@@ -1,7 +1,12 @@
 //! SSP systems end to end: the split two-mass spring against the analytic solution, Gauss-Seidel vs
 //! Jacobi on a feedthrough chain, unit conversion, LinearTransformation, step multiples, the integer
 //! time base, zipped .ssp, and connection checks that report every problem with file and line.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 mod common;
 
 use common::{c_fmu, column, read_csv, run_cosim, CFmu};
@@ -27,7 +32,10 @@ fn experiment(stop: f64, step: f64) -> String {
 }
 
 fn component(name: &str, source: &Path, extra: &str) -> String {
-    format!("      <ssd:Component name=\"{name}\" source=\"{}\">{extra}</ssd:Component>\n", source.display())
+    format!(
+        "      <ssd:Component name=\"{name}\" source=\"{}\">{extra}</ssd:Component>\n",
+        source.display()
+    )
 }
 
 fn connection(from: &str, to: &str, extra: &str) -> String {
@@ -49,16 +57,29 @@ fn int_param(name: &str, value: i32) -> String {
 }
 
 /// Runs `cosim run` on `text` written to dir/system.ssd: (code, stderr, csv, summary).
-fn run(dir: &Path, text: &str, python: bool, extra: &[&str]) -> (i32, String, (Vec<String>, Vec<Vec<f64>>), serde_json::Value) {
+fn run(dir: &Path, text: &str, python: bool, extra: &[&str]) -> common::Outcome {
     let ssd = dir.join("system.ssd");
     std::fs::write(&ssd, text).unwrap();
     let csv = dir.join("out.csv");
     let summary = dir.join("summary.json");
-    let mut args: Vec<std::ffi::OsString> = vec!["run".into(), ssd.into(), "-o".into(), csv.clone().into(), "--summary".into(), summary.clone().into()];
+    let mut args: Vec<std::ffi::OsString> = vec![
+        "run".into(),
+        ssd.into(),
+        "-o".into(),
+        csv.clone().into(),
+        "--summary".into(),
+        summary.clone().into(),
+    ];
     args.extend(extra.iter().map(Into::into));
     let (code, stderr) = run_cosim(python, &args);
-    let json = std::fs::read_to_string(&summary).map(|s| serde_json::from_str(&s).unwrap()).unwrap_or(serde_json::Value::Null);
-    let csv = if csv.exists() { read_csv(&csv) } else { (Vec::new(), Vec::new()) };
+    let json = std::fs::read_to_string(&summary)
+        .map(|s| serde_json::from_str(&s).unwrap())
+        .unwrap_or(serde_json::Value::Null);
+    let csv = if csv.exists() {
+        read_csv(&csv)
+    } else {
+        (Vec::new(), Vec::new())
+    };
     (code, stderr, csv, json)
 }
 
@@ -77,8 +98,14 @@ fn two_masses_split_across_two_fmus_match_the_analytic_solution() {
     let left_x0 = "<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version=\"1.0\" name=\"l\"><ssv:Parameters><ssv:Parameter name=\"x0\"><ssv:Real value=\"1\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>";
     let right_x0 = "<ssd:ParameterBindings><ssd:ParameterBinding source=\"right.ssv\"/></ssd:ParameterBindings>";
     let text = ssd(
-        &[component("left", &fmu, left_x0), component("right", &fmu, right_x0)],
-        &[connection("left.x", "right.x_other", ""), connection("right.x", "left.x_other", "")],
+        &[
+            component("left", &fmu, left_x0),
+            component("right", &fmu, right_x0),
+        ],
+        &[
+            connection("left.x", "right.x_other", ""),
+            connection("right.x", "left.x_other", ""),
+        ],
         &experiment(2.0, 1e-3),
     );
     let (code, stderr, csv, json) = run(dir.path(), &text, true, &[]);
@@ -88,14 +115,23 @@ fn two_masses_split_across_two_fmus_match_the_analytic_solution() {
     let t = column(&csv, "time");
     let (x1, x2) = (column(&csv, "left.x"), column(&csv, "right.x"));
     assert_eq!(t.len(), 2001);
-    let err = t.iter().zip(x1.iter().zip(&x2)).map(|(t, (a, b))| (a - (w * t).cos()).abs().max((b + (w * t).cos()).abs())).fold(0.0, f64::max);
+    let err = t
+        .iter()
+        .zip(x1.iter().zip(&x2))
+        .map(|(t, (a, b))| (a - (w * t).cos()).abs().max((b + (w * t).cos()).abs()))
+        .fold(0.0, f64::max);
     // The Jacobi coupling holds the other mass's position over each 1 ms step: error O(h).
     eprintln!("two masses: max error vs analytic {err:.3e}");
     assert!(err < 5e-3, "max error {err}");
     // Both outputs depend on every input (no `dependencies` in pythonfmu's description): a loop, by name.
     let loops = json["algebraic_loops"].as_array().unwrap();
     assert_eq!(loops.len(), 1, "{json}");
-    let names: Vec<&str> = loops[0].as_array().unwrap().iter().map(|v| v.as_str().unwrap()).collect();
+    let names: Vec<&str> = loops[0]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
     for n in ["left.x", "right.x_other", "right.x", "left.x_other"] {
         assert!(names.contains(&n), "{names:?}");
     }
@@ -107,7 +143,11 @@ fn chain(dir: &Path) -> String {
     let src = c_fmu(dir, "Clock", &CFmu::default());
     let pass = c_fmu(dir, "Pass", &CFmu::default());
     ssd(
-        &[component("b", &pass, ""), component("a", &pass, ""), component("src", &src, &int_param("mode", 1))],
+        &[
+            component("b", &pass, ""),
+            component("a", &pass, ""),
+            component("src", &src, &int_param("mode", 1)),
+        ],
         &[connection("a.y", "b.u", ""), connection("src.y", "a.u", "")],
         &experiment(1.0, 0.1),
     )
@@ -126,50 +166,108 @@ fn gauss_seidel_removes_the_jacobi_one_step_delay_per_link() {
     let (ja, jb) = (column(&jacobi, "a.y"), column(&jacobi, "b.y"));
     let (ga, gb) = (column(&gs, "a.y"), column(&gs, "b.y"));
     for k in 2..t.len() {
-        assert!((ga[k] - t[k]).abs() < 1e-12 && (gb[k] - t[k]).abs() < 1e-12, "GS has no delay at {k}");
-        assert!((ja[k] - (t[k] - h)).abs() < 1e-9, "Jacobi: one step per link, a at {k}: {}", ja[k]);
-        assert!((jb[k] - (t[k] - 2.0 * h)).abs() < 1e-9, "Jacobi: two links, b at {k}: {}", jb[k]);
+        assert!(
+            (ga[k] - t[k]).abs() < 1e-12 && (gb[k] - t[k]).abs() < 1e-12,
+            "GS has no delay at {k}"
+        );
+        assert!(
+            (ja[k] - (t[k] - h)).abs() < 1e-9,
+            "Jacobi: one step per link, a at {k}: {}",
+            ja[k]
+        );
+        assert!(
+            (jb[k] - (t[k] - 2.0 * h)).abs() < 1e-9,
+            "Jacobi: two links, b at {k}: {}",
+            jb[k]
+        );
     }
 }
 
 #[test]
 fn units_are_converted_and_linear_transformations_applied() {
     let dir = tempfile::tempdir().unwrap();
-    let km = c_fmu(dir.path(), "Km", &CFmu { unit: Some(("km", 1000.0)), ..CFmu::default() });
-    let m = c_fmu(dir.path(), "M", &CFmu { unit: Some(("m", 1.0)), ..CFmu::default() });
+    let km = c_fmu(
+        dir.path(),
+        "Km",
+        &CFmu {
+            unit: Some(("km", 1000.0)),
+            ..CFmu::default()
+        },
+    );
+    let m = c_fmu(
+        dir.path(),
+        "M",
+        &CFmu {
+            unit: Some(("m", 1.0)),
+            ..CFmu::default()
+        },
+    );
     let plain = c_fmu(dir.path(), "Plain", &CFmu::default());
     let text = ssd(
-        &[component("src", &km, &int_param("mode", 1)), component("meters", &m, ""), component("lin", &plain, "")],
+        &[
+            component("src", &km, &int_param("mode", 1)),
+            component("meters", &m, ""),
+            component("lin", &plain, ""),
+        ],
         &[
             connection("src.y", "meters.u", ""),
-            connection("src.y", "lin.u", "<ssc:LinearTransformation factor=\"2\" offset=\"1\"/>"),
+            connection(
+                "src.y",
+                "lin.u",
+                "<ssc:LinearTransformation factor=\"2\" offset=\"1\"/>",
+            ),
         ],
         &experiment(0.5, 0.1),
     );
     let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
-    let (src, meters, lin) = (column(&csv, "src.y"), column(&csv, "meters.y"), column(&csv, "lin.y"));
+    let (src, meters, lin) = (
+        column(&csv, "src.y"),
+        column(&csv, "meters.y"),
+        column(&csv, "lin.y"),
+    );
     for k in 1..src.len() {
         assert!((meters[k] - 1000.0 * src[k]).abs() < 1e-9, "km -> m at {k}");
-        assert!((lin[k] - (2.0 * src[k] + 1.0)).abs() < 1e-12, "factor/offset at {k}");
+        assert!(
+            (lin[k] - (2.0 * src[k] + 1.0)).abs() < 1e-12,
+            "factor/offset at {k}"
+        );
     }
 }
 
 #[test]
 fn every_connection_problem_is_reported_at_once_with_file_and_line() {
     let dir = tempfile::tempdir().unwrap();
-    let km = c_fmu(dir.path(), "Km", &CFmu { unit: Some(("km", 1000.0)), ..CFmu::default() });
-    let s = c_fmu(dir.path(), "S", &CFmu { unit: Some(("s", 1.0)), ..CFmu::default() });
+    let km = c_fmu(
+        dir.path(),
+        "Km",
+        &CFmu {
+            unit: Some(("km", 1000.0)),
+            ..CFmu::default()
+        },
+    );
+    let s = c_fmu(
+        dir.path(),
+        "S",
+        &CFmu {
+            unit: Some(("s", 1.0)),
+            ..CFmu::default()
+        },
+    );
     let plain = c_fmu(dir.path(), "Plain", &CFmu::default());
     let text = ssd(
-        &[component("a", &km, ""), component("b", &s, ""), component("c", &plain, "")],
         &[
-            connection("a.y", "b.u", ""),        // km -> s: units that cannot be converted
-            connection("nobody.y", "c.u", ""),   // unknown element
-            connection("a.nothing", "c.u", ""),  // unknown connector
-            connection("a.y", "c.y", ""),        // output -> output
+            component("a", &km, ""),
+            component("b", &s, ""),
+            component("c", &plain, ""),
+        ],
+        &[
+            connection("a.y", "b.u", ""), // km -> s: units that cannot be converted
+            connection("nobody.y", "c.u", ""), // unknown element
+            connection("a.nothing", "c.u", ""), // unknown connector
+            connection("a.y", "c.y", ""), // output -> output
             connection("a.rejected", "c.u", ""), // Integer -> Real
-            connection("a.u", "c.u", ""),        // input as a source
+            connection("a.u", "c.u", ""), // input as a source
         ],
         "",
     );
@@ -178,12 +276,45 @@ fn every_connection_problem_is_reported_at_once_with_file_and_line() {
     let file = dir.path().join("system.ssd");
     let at = |line: usize| format!("{}:{line}:", file.display());
     // Connections start on line 14 (HEAD is 6 lines, then System, Elements, 3 components, /Elements, Connections).
-    assert!(stderr.contains(&format!("{} unit mismatch: a.y is in \"km\" but b.u is in \"s\"", at(14))), "{stderr}");
-    assert!(stderr.contains(&format!("{} connection names unknown element \"nobody\"", at(15))), "{stderr}");
-    assert!(stderr.contains(&format!("{} a has no variable \"nothing\"", at(16))), "{stderr}");
-    assert!(stderr.contains(&format!("{} c.y has causality Output; a connection ends at an input", at(17))), "{stderr}");
-    assert!(stderr.contains(&format!("{} type mismatch: a.rejected is Integer but c.u is Real", at(18))), "{stderr}");
-    assert!(stderr.contains(&format!("{} a.u has causality Input; a connection starts at an output", at(19))), "{stderr}");
+    assert!(
+        stderr.contains(&format!(
+            "{} unit mismatch: a.y is in \"km\" but b.u is in \"s\"",
+            at(14)
+        )),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!(
+            "{} connection names unknown element \"nobody\"",
+            at(15)
+        )),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!("{} a has no variable \"nothing\"", at(16))),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!(
+            "{} c.y has causality Output; a connection ends at an input",
+            at(17)
+        )),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!(
+            "{} type mismatch: a.rejected is Integer but c.u is Real",
+            at(18)
+        )),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains(&format!(
+            "{} a.u has causality Input; a connection starts at an output",
+            at(19)
+        )),
+        "{stderr}"
+    );
     assert!(stderr.contains("6 problem(s)"), "{stderr}");
 }
 
@@ -193,20 +324,33 @@ fn step_multiples_and_the_integer_time_base() {
     let clock = c_fmu(dir.path(), "Clock", &CFmu::default());
     let hint = "<ssd:Annotations><ssc:Annotation type=\"com.opensimulationplatform\"><osp:StepSizeHint value=\"0.2\"/></ssc:Annotation></ssd:Annotations>";
     let text = ssd(
-        &[component("fast", &clock, &int_param("mode", 1)), component("slow", &clock, &format!("{}{hint}", int_param("mode", 1)))],
+        &[
+            component("fast", &clock, &int_param("mode", 1)),
+            component("slow", &clock, &format!("{}{hint}", int_param("mode", 1))),
+        ],
         &[],
         &experiment(100.0, 0.1),
     );
     let (code, stderr, csv, json) = run(dir.path(), &text, false, &[]);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(json["fmus"][0]["steps"], 1000);
-    assert_eq!(json["fmus"][1]["steps"], 500, "the slow FMU steps every second base step");
+    assert_eq!(
+        json["fmus"][1]["steps"], 500,
+        "the slow FMU steps every second base step"
+    );
     let t = column(&csv, "time");
     for (k, tk) in t.iter().enumerate() {
-        assert_eq!(*tk, k as f64 * 0.1, "t_k = t0 + k h exactly, no accumulated drift (k = {k})");
+        assert_eq!(
+            *tk,
+            k as f64 * 0.1,
+            "t_k = t0 + k h exactly, no accumulated drift (k = {k})"
+        );
     }
     let slow = column(&csv, "slow.y");
-    assert_eq!(slow[3], 0.2, "held between its steps: at t_3 the slow FMU is at t_2");
+    assert_eq!(
+        slow[3], 0.2,
+        "held between its steps: at t_3 the slow FMU is at t_2"
+    );
     assert_eq!(slow[4], 0.4);
 }
 
@@ -214,13 +358,39 @@ fn step_multiples_and_the_integer_time_base() {
 fn zipped_ssp_runs_with_sources_inside_the_package() {
     let dir = tempfile::tempdir().unwrap();
     let clock = c_fmu(dir.path(), "Clock", &CFmu::default());
-    let text = ssd(&[component("c", Path::new("resources/Clock.fmu"), &int_param("mode", 1))], &[], &experiment(0.3, 0.1));
+    let text = ssd(
+        &[component(
+            "c",
+            Path::new("resources/Clock.fmu"),
+            &int_param("mode", 1),
+        )],
+        &[],
+        &experiment(0.3, 0.1),
+    );
     let ssp = dir.path().join("sys.ssp");
-    common::write_zip(&ssp, &[("SystemStructure.ssd", text.as_bytes()), ("resources/Clock.fmu", &std::fs::read(&clock).unwrap())]);
+    common::write_zip(
+        &ssp,
+        &[
+            ("SystemStructure.ssd", text.as_bytes()),
+            ("resources/Clock.fmu", &std::fs::read(&clock).unwrap()),
+        ],
+    );
     let csv = dir.path().join("o.csv");
-    let (code, stderr) = run_cosim(false, &[std::ffi::OsStr::new("run"), ssp.as_os_str(), "-o".as_ref(), csv.as_os_str()]);
+    let (code, stderr) = run_cosim(
+        false,
+        &[
+            std::ffi::OsStr::new("run"),
+            ssp.as_os_str(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+        ],
+    );
     assert_eq!(code, 0, "{stderr}");
-    assert_eq!(column(&read_csv(&csv), "c.y").last().copied(), Some(0.3), "the last step ends exactly at the stop time");
+    assert_eq!(
+        column(&read_csv(&csv), "c.y").last().copied(),
+        Some(0.3),
+        "the last step ends exactly at the stop time"
+    );
 }
 
 #[test]
@@ -244,8 +414,15 @@ fn omsimulator_step_annotation_and_default_experiment_are_read() {
 fn malformed_ssd_names_file_and_line() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("bad.ssd");
-    std::fs::write(&path, format!("{HEAD}  <ssd:System name=\"s\">\n    <ssd:Elements>\n  </ssd:System>\n")).unwrap();
-    let e = co_sim_master::ssp::read_ssd(&path).err().unwrap().to_string();
+    std::fs::write(
+        &path,
+        format!("{HEAD}  <ssd:System name=\"s\">\n    <ssd:Elements>\n  </ssd:System>\n"),
+    )
+    .unwrap();
+    let e = co_sim_master::ssp::read_ssd(&path)
+        .err()
+        .unwrap()
+        .to_string();
     assert!(e.starts_with(&format!("{}:", path.display())), "{e}");
     assert!(e.contains(":9:") || e.contains(":8:"), "{e}");
 }

@@ -113,8 +113,11 @@ struct Failure(u8, String);
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    init_log(if cli.quiet { log::LevelFilter::Error } else {
-        [log::LevelFilter::Info, log::LevelFilter::Debug, log::LevelFilter::Trace][usize::from(cli.verbose.min(2))]
+    init_log(match (cli.quiet, cli.verbose) {
+        (true, _) => log::LevelFilter::Error,
+        (false, 0) => log::LevelFilter::Info,
+        (false, 1) => log::LevelFilter::Debug,
+        (false, _) => log::LevelFilter::Trace,
     });
     for lib in &cli.preload {
         if let Err(e) = co_sim_master::fmi2::preload_global(lib) {
@@ -138,17 +141,33 @@ fn main() -> ExitCode {
 }
 
 fn info(path: &Path) -> Result<(), Failure> {
-    let (md, problems, _dir) = fmu::inspect(path, &Default::default()).map_err(|e| Failure(3, e.to_string()))?;
+    let (md, problems, _dir) =
+        fmu::inspect(path, &Default::default()).map_err(|e| Failure(3, e.to_string()))?;
     println!("Model name:        {}", md.model_name);
     println!("FMI version:       {}", md.fmi_version);
     println!("GUID:              {}", md.guid);
-    println!("Generation tool:   {}", md.generation_tool.as_deref().unwrap_or("-"));
+    println!(
+        "Generation tool:   {}",
+        md.generation_tool.as_deref().unwrap_or("-")
+    );
     if let Some(cs) = &md.co_simulation {
         let flag = |b: Option<bool>| if b.unwrap_or(false) { "yes" } else { "no" };
-        println!("Co-Simulation:     modelIdentifier {}", cs.common.model_identifier);
-        println!("  variable step:   {}", flag(cs.can_handle_variable_communication_step_size));
-        println!("  get/set state:   {}", flag(cs.common.can_get_and_set_fmu_state));
-        println!("  once per process:{}", flag(cs.common.can_be_instantiated_only_once_per_process));
+        println!(
+            "Co-Simulation:     modelIdentifier {}",
+            cs.common.model_identifier
+        );
+        println!(
+            "  variable step:   {}",
+            flag(cs.can_handle_variable_communication_step_size)
+        );
+        println!(
+            "  get/set state:   {}",
+            flag(cs.common.can_get_and_set_fmu_state)
+        );
+        println!(
+            "  once per process:{}",
+            flag(cs.common.can_be_instantiated_only_once_per_process)
+        );
     } else {
         println!("Co-Simulation:     no");
     }
@@ -158,7 +177,10 @@ fn info(path: &Path) -> Result<(), Failure> {
             de.start_time, de.stop_time, de.step_size, de.tolerance
         );
     }
-    println!("\n{:<32} {:<8} {:<20} {:<12} {:<12} {}", "Variable", "VR", "Causality", "Variability", "Type", "Start");
+    println!(
+        "\n{:<32} {:<8} {:<20} {:<12} {:<12} Start",
+        "Variable", "VR", "Causality", "Variability", "Type"
+    );
     for v in &md.model_variables {
         println!(
             "{:<32} {:<8} {:<20} {:<12} {:<12} {}",
@@ -186,7 +208,8 @@ fn start_text(kind: &model_description::VariableKind) -> String {
 }
 
 fn validate(path: &Path) -> Result<(), Failure> {
-    let (_, problems, _dir) = fmu::inspect(path, &Default::default()).map_err(|e| Failure(3, e.to_string()))?;
+    let (_, problems, _dir) =
+        fmu::inspect(path, &Default::default()).map_err(|e| Failure(3, e.to_string()))?;
     if problems.is_empty() {
         println!("{}: no problems found", path.display());
         return Ok(());
@@ -194,36 +217,88 @@ fn validate(path: &Path) -> Result<(), Failure> {
     for p in &problems {
         println!("{}", p.message);
     }
-    Err(Failure(3, format!("{}: {} problem(s)", path.display(), problems.len())))
+    Err(Failure(
+        3,
+        format!("{}: {} problem(s)", path.display(), problems.len()),
+    ))
 }
 
 fn run_single(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
-    let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "fmu".into());
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "fmu".into());
     let mut system = System::single(path.to_path_buf(), &name);
     for s in &args.set {
-        let (var, value) = s.split_once('=').ok_or_else(|| Failure(4, format!("--set {s:?}: expected VAR=VALUE")))?;
-        system.start_values.push(StartValue { element: name.clone(), variable: var.to_owned(), value: value.to_owned(), origin: Origin::default() });
+        let (var, value) = s
+            .split_once('=')
+            .ok_or_else(|| Failure(4, format!("--set {s:?}: expected VAR=VALUE")))?;
+        system.start_values.push(StartValue {
+            element: name.clone(),
+            variable: var.to_owned(),
+            value: value.to_owned(),
+            origin: Origin::default(),
+        });
     }
     simulate(&system, args, quiet)
 }
 
 fn run_system(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
-    let (mut system, _unpacked) = co_sim_master::ssp::read_system(path).map_err(|e| Failure(4, e.to_string()))?;
+    let (mut system, _unpacked) =
+        co_sim_master::ssp::read_system(path).map_err(|e| Failure(4, e.to_string()))?;
     for s in &args.set {
-        let (target, value) = s.split_once('=').ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
-        let (element, var) = target.split_once('.').ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
-        system.start_values.push(StartValue { element: element.to_owned(), variable: var.to_owned(), value: value.to_owned(), origin: Origin::default() });
+        let (target, value) = s
+            .split_once('=')
+            .ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
+        let (element, var) = target
+            .split_once('.')
+            .ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
+        system.start_values.push(StartValue {
+            element: element.to_owned(),
+            variable: var.to_owned(),
+            value: value.to_owned(),
+            origin: Origin::default(),
+        });
     }
     simulate(&system, args, quiet)
 }
 
-fn settings(system: &System, fmus: &[co_sim_master::Fmu], args: &RunArgs) -> Result<Settings, Failure> {
+fn settings(
+    system: &System,
+    fmus: &[co_sim_master::Fmu],
+    args: &RunArgs,
+) -> Result<Settings, Failure> {
     let mut s = session::default_settings(system, fmus);
-    if let Some(t) = args.start_time { s.start_time = t; }
-    if let Some(t) = args.stop_time { s.stop_time = t; }
-    s.step_size = match args.step { Some(h) => h, None if args.stop_time.is_some() && system.experiment.step_size.is_none() && fmus.iter().all(|f| f.description.default_experiment.as_ref().and_then(|d| d.step_size).is_none()) => session::fmpy_step(s.stop_time - s.start_time), None => s.step_size };
+    if let Some(t) = args.start_time {
+        s.start_time = t;
+    }
+    if let Some(t) = args.stop_time {
+        s.stop_time = t;
+    }
+    s.step_size = match args.step {
+        Some(h) => h,
+        None if args.stop_time.is_some()
+            && system.experiment.step_size.is_none()
+            && fmus.iter().all(|f| {
+                f.description
+                    .default_experiment
+                    .as_ref()
+                    .and_then(|d| d.step_size)
+                    .is_none()
+            }) =>
+        {
+            session::fmpy_step(s.stop_time - s.start_time)
+        }
+        None => s.step_size,
+    };
     if !(s.step_size > 0.0 && s.stop_time >= s.start_time) {
-        return Err(Failure(2, format!("need step > 0 and stop >= start (step {}, start {}, stop {})", s.step_size, s.start_time, s.stop_time)));
+        return Err(Failure(
+            2,
+            format!(
+                "need step > 0 and stop >= start (step {}, start {}, stop {})",
+                s.step_size, s.start_time, s.stop_time
+            ),
+        ));
     }
     s.algorithm = match (args.algorithm, system.algorithm_hint.as_deref()) {
         (AlgorithmArg::GaussSeidel, _) => Algorithm::GaussSeidel,
@@ -232,7 +307,11 @@ fn settings(system: &System, fmus: &[co_sim_master::Fmu], args: &RunArgs) -> Res
     if let Some(dt) = args.output_interval {
         let every = (dt / s.step_size).round();
         if every < 1.0 || ((every * s.step_size) - dt).abs() > 1e-9 * dt.abs().max(1.0) {
-            log::warn!("output interval {dt} is not a multiple of the step {}: using {}", s.step_size, every.max(1.0) * s.step_size);
+            log::warn!(
+                "output interval {dt} is not a multiple of the step {}: using {}",
+                s.step_size,
+                every.max(1.0) * s.step_size
+            );
         }
         s.output_every = every.max(1.0) as u64;
     }
@@ -244,24 +323,45 @@ fn settings(system: &System, fmus: &[co_sim_master::Fmu], args: &RunArgs) -> Res
 }
 
 fn simulate(system: &System, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
-    let options = LoadOptions { strict: args.strict, ..Default::default() };
+    let options = LoadOptions {
+        strict: args.strict,
+        ..Default::default()
+    };
     let fmus = session::load_fmus(system, &options).map_err(|e| Failure(3, e.to_string()))?;
     let wiring = session::check(system, &fmus).map_err(|e| Failure(4, e.to_string()))?;
     let settings = settings(system, &fmus, args)?;
     let table = match &args.input {
-        Some(p) => Some(co_sim_master::input::InputTable::read(p).map_err(|e| Failure(4, e.to_string()))?),
+        Some(p) => {
+            Some(co_sim_master::input::InputTable::read(p).map_err(|e| Failure(4, e.to_string()))?)
+        }
         None => None,
     };
-    let recording = Recording { variables: args.output_variables.clone(), csv: args.output.as_deref(), inputs: table.as_ref() };
+    let recording = Recording {
+        variables: args.output_variables.clone(),
+        csv: args.output.as_deref(),
+        inputs: table.as_ref(),
+    };
     let bar = progress_bar(&settings, quiet);
     let mut tick = |t: f64| {
         if let Some(b) = &bar {
             b.set_position(((t - settings.start_time) * 1000.0) as u64);
         }
     };
-    let summary = session::execute(system, &fmus, &wiring, settings.clone(), &recording, &mut tick).map_err(|e| match e {
-        SessionError::Build(co_sim_master::master::BuildError::Call(c)) => Failure(6, c.to_string()),
-        SessionError::Build(co_sim_master::master::BuildError::Output { .. }) => Failure(1, e.to_string()),
+    let summary = session::execute(
+        system,
+        &fmus,
+        &wiring,
+        settings.clone(),
+        &recording,
+        &mut tick,
+    )
+    .map_err(|e| match e {
+        SessionError::Build(co_sim_master::master::BuildError::Call(c)) => {
+            Failure(6, c.to_string())
+        }
+        SessionError::Build(co_sim_master::master::BuildError::Output { .. }) => {
+            Failure(1, e.to_string())
+        }
         other => Failure(4, other.to_string()),
     })?;
     if let Some(b) = bar {
@@ -275,7 +375,9 @@ fn progress_bar(s: &Settings, quiet: bool) -> Option<indicatif::ProgressBar> {
         return None;
     }
     let bar = indicatif::ProgressBar::new(((s.stop_time - s.start_time) * 1000.0) as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed_precise} ETA {eta}") {
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {percent:>3}% {elapsed_precise} ETA {eta}",
+    ) {
         bar.set_style(style);
     }
     Some(bar)
@@ -288,7 +390,11 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
     }
     log::info!(
         "{} steps to t = {} in {:.3} s wall ({:.1}x real time), {} rows",
-        summary.steps, summary.final_time, summary.wall_seconds, summary.real_time_factor, summary.rows
+        summary.steps,
+        summary.final_time,
+        summary.wall_seconds,
+        summary.real_time_factor,
+        summary.rows
     );
     match &summary.end {
         End::Completed => Ok(()),
@@ -296,8 +402,18 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
             log::info!("{instance} ended the simulation at t = {time} (fmi2Terminated)");
             Ok(())
         }
-        End::Discarded { instance, time, reason } => Err(Failure(5, format!("{instance} at t = {time}: {reason}"))),
-        End::Failed { instance, function, status, time, log } => {
+        End::Discarded {
+            instance,
+            time,
+            reason,
+        } => Err(Failure(5, format!("{instance} at t = {time}: {reason}"))),
+        End::Failed {
+            instance,
+            function,
+            status,
+            time,
+            log,
+        } => {
             let mut m = format!("{instance}: {function} returned {status} at t = {time}");
             if !log.is_empty() {
                 m.push_str("\nlast messages of the FMU:");
@@ -307,7 +423,10 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
             }
             Err(Failure(6, m))
         }
-        End::OutputError { message, time } => Err(Failure(1, format!("writing results at t = {time}: {message}"))),
+        End::OutputError { message, time } => Err(Failure(
+            1,
+            format!("writing results at t = {time}: {message}"),
+        )),
     }
 }
 

@@ -144,7 +144,8 @@ pub type GetRealOutputDerivatives = unsafe extern "C" fn(
 ) -> Fmi2StatusRaw;
 pub type DoStep =
     unsafe extern "C" fn(Fmi2Component, Fmi2Real, Fmi2Real, Fmi2Boolean) -> Fmi2StatusRaw;
-pub type GetStatus = unsafe extern "C" fn(Fmi2Component, c_int, *mut Fmi2StatusRaw) -> Fmi2StatusRaw;
+pub type GetStatus =
+    unsafe extern "C" fn(Fmi2Component, c_int, *mut Fmi2StatusRaw) -> Fmi2StatusRaw;
 pub type GetRealStatus = unsafe extern "C" fn(Fmi2Component, c_int, *mut Fmi2Real) -> Fmi2StatusRaw;
 pub type GetIntegerStatus =
     unsafe extern "C" fn(Fmi2Component, c_int, *mut Fmi2Integer) -> Fmi2StatusRaw;

@@ -153,7 +153,11 @@ impl Instance {
     fn check(&self, function: &'static str, raw: ffi::Fmi2StatusRaw) -> Result<Status, CallError> {
         let status = Status::from_raw(raw);
         if status.is_failure() {
-            Err(CallError::Failed { instance: self.name.clone(), function, status })
+            Err(CallError::Failed {
+                instance: self.name.clone(),
+                function,
+                status,
+            })
         } else {
             Ok(status)
         }
@@ -171,9 +175,17 @@ impl Instance {
         }
     }
 
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<Status, CallError> {
+    pub fn set_debug_logging(
+        &mut self,
+        on: bool,
+        categories: &[&str],
+    ) -> Result<Status, CallError> {
         const F: &str = "fmi2SetDebugLogging";
-        let f = self.library.functions.set_debug_logging.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .set_debug_logging
+            .ok_or_else(|| missing(&self.name, F))?;
         let owned = categories
             .iter()
             .map(|c| c_string(&self.name, F, c))
@@ -191,7 +203,11 @@ impl Instance {
         stop_time: Option<f64>,
     ) -> Result<Status, CallError> {
         const F: &str = "fmi2SetupExperiment";
-        let f = self.library.functions.setup_experiment.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .setup_experiment
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: plain values.
         let raw = unsafe {
             f(
@@ -245,7 +261,11 @@ impl Instance {
     /// fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint).
     pub fn do_step(&mut self, t: f64, h: f64, no_set_prior: bool) -> Result<Status, CallError> {
         const F: &str = "fmi2DoStep";
-        let f = self.library.functions.do_step.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .do_step
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: plain values.
         let raw = unsafe { f(self.raw(), t, h, i32::from(no_set_prior)) };
         self.check(F, raw)
@@ -254,7 +274,11 @@ impl Instance {
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<Status, CallError> {
         const F: &str = "fmi2GetReal";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.get_real.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_real
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: both slices have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check(F, raw)
@@ -263,7 +287,11 @@ impl Instance {
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<Status, CallError> {
         const F: &str = "fmi2SetReal";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.set_real.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .set_real
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: both slices have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check(F, raw)
@@ -272,7 +300,11 @@ impl Instance {
     pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<Status, CallError> {
         const F: &str = "fmi2GetInteger";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.get_integer.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_integer
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: both slices have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check(F, raw)
@@ -281,7 +313,11 @@ impl Instance {
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, CallError> {
         const F: &str = "fmi2SetInteger";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.set_integer.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .set_integer
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: both slices have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check(F, raw)
@@ -291,7 +327,11 @@ impl Instance {
     pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<Status, CallError> {
         const F: &str = "fmi2GetBoolean";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.get_boolean.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_boolean
+            .ok_or_else(|| missing(&self.name, F))?;
         let mut ints = vec![0; vrs.len()];
         // SAFETY: both buffers have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), ints.as_mut_ptr()) };
@@ -304,7 +344,11 @@ impl Instance {
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<Status, CallError> {
         const F: &str = "fmi2SetBoolean";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.set_boolean.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .set_boolean
+            .ok_or_else(|| missing(&self.name, F))?;
         let ints: Vec<i32> = values.iter().map(|b| i32::from(*b)).collect();
         // SAFETY: both buffers have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
@@ -314,7 +358,11 @@ impl Instance {
     /// Strings are copied out at once: the FMU's pointers are valid only until its next call.
     pub fn get_string(&mut self, vrs: &[u32]) -> Result<(Status, Vec<String>), CallError> {
         const F: &str = "fmi2GetString";
-        let f = self.library.functions.get_string.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_string
+            .ok_or_else(|| missing(&self.name, F))?;
         let mut ptrs: Vec<*const c_char> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: both buffers have vrs.len() elements.
         let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), ptrs.as_mut_ptr()) };
@@ -336,7 +384,11 @@ impl Instance {
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<Status, CallError> {
         const F: &str = "fmi2SetString";
         self.lengths(F, vrs.len(), values.len())?;
-        let f = self.library.functions.set_string.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .set_string
+            .ok_or_else(|| missing(&self.name, F))?;
         let owned = values
             .iter()
             .map(|s| c_string(&self.name, F, s))
@@ -350,7 +402,11 @@ impl Instance {
     /// fmi2GetFMUstate. Pass the previous state to have the FMU overwrite it in place (no allocation).
     pub fn get_state(&mut self, reuse: Option<FmuState>) -> Result<FmuState, CallError> {
         const F: &str = "fmi2GetFMUstate";
-        let f = self.library.functions.get_fmu_state.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_fmu_state
+            .ok_or_else(|| missing(&self.name, F))?;
         let mut state = reuse.map_or(std::ptr::null_mut(), |s| s.0);
         // SAFETY: state is NULL or a state this instance returned earlier.
         let raw = unsafe { f(self.raw(), &mut state) };
@@ -360,7 +416,11 @@ impl Instance {
 
     pub fn set_state(&mut self, state: &FmuState) -> Result<Status, CallError> {
         const F: &str = "fmi2SetFMUstate";
-        let f = self.library.functions.set_fmu_state.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .set_fmu_state
+            .ok_or_else(|| missing(&self.name, F))?;
         // SAFETY: a state this instance returned.
         let raw = unsafe { f(self.raw(), state.0) };
         self.check(F, raw)
@@ -368,7 +428,11 @@ impl Instance {
 
     pub fn free_state(&mut self, state: FmuState) -> Result<Status, CallError> {
         const F: &str = "fmi2FreeFMUstate";
-        let f = self.library.functions.free_fmu_state.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .free_fmu_state
+            .ok_or_else(|| missing(&self.name, F))?;
         let mut s = state.0;
         // SAFETY: a state this instance returned; the FMU sets it to NULL.
         let raw = unsafe { f(self.raw(), &mut s) };
@@ -378,7 +442,11 @@ impl Instance {
     /// fmi2GetBooleanStatus(fmi2Terminated): the FMU asks to end the simulation.
     pub fn terminated(&mut self) -> Result<bool, CallError> {
         const F: &str = "fmi2GetBooleanStatus";
-        let f = self.library.functions.get_boolean_status.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_boolean_status
+            .ok_or_else(|| missing(&self.name, F))?;
         let mut value = 0;
         // SAFETY: one int out-parameter.
         let raw = unsafe { f(self.raw(), ffi::FMI2_TERMINATED, &mut value) };
@@ -389,7 +457,11 @@ impl Instance {
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
     pub fn last_successful_time(&mut self) -> Result<f64, CallError> {
         const F: &str = "fmi2GetRealStatus";
-        let f = self.library.functions.get_real_status.ok_or_else(|| missing(&self.name, F))?;
+        let f = self
+            .library
+            .functions
+            .get_real_status
+            .ok_or_else(|| missing(&self.name, F))?;
         let mut value = f64::NAN;
         // SAFETY: one double out-parameter.
         let raw = unsafe { f(self.raw(), ffi::FMI2_LAST_SUCCESSFUL_TIME, &mut value) };
@@ -399,7 +471,10 @@ impl Instance {
 }
 
 fn missing(instance: &str, function: &'static str) -> CallError {
-    CallError::Missing { instance: instance.to_owned(), function }
+    CallError::Missing {
+        instance: instance.to_owned(),
+        function,
+    }
 }
 
 impl Drop for Instance {

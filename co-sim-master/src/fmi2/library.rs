@@ -111,7 +111,10 @@ pub enum LibraryError {
     #[error("cannot load {path}: {message}")]
     Open { path: PathBuf, message: String },
     #[error("{path} lacks mandatory FMI 2.0 functions: {}", missing.join(", "))]
-    MissingFunctions { path: PathBuf, missing: Vec<&'static str> },
+    MissingFunctions {
+        path: PathBuf,
+        missing: Vec<&'static str>,
+    },
 }
 
 /// A loaded FMU binary. Instances keep it alive through an `Arc`.
@@ -136,9 +139,16 @@ impl Library {
         let functions = unsafe { Functions::resolve(&lib) };
         let missing = missing_mandatory(&functions, needs_state);
         if !missing.is_empty() {
-            return Err(LibraryError::MissingFunctions { path: path.to_path_buf(), missing });
+            return Err(LibraryError::MissingFunctions {
+                path: path.to_path_buf(),
+                missing,
+            });
         }
-        Ok(Library { functions, path: path.to_path_buf(), _lib: lib })
+        Ok(Library {
+            functions,
+            path: path.to_path_buf(),
+            _lib: lib,
+        })
     }
 }
 
@@ -162,7 +172,10 @@ pub fn preload_global(path: &Path) -> Result<(), LibraryError> {
     use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_NOW};
     // SAFETY: as for `Library::open`: loading runs trusted initialisers.
     let lib = unsafe { UnixLibrary::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }.map_err(|e| {
-        LibraryError::Open { path: path.to_path_buf(), message: e.to_string() }
+        LibraryError::Open {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        }
     })?;
     // Never unloaded: its symbols must stay resolvable for every FMU loaded later.
     std::mem::forget(lib);

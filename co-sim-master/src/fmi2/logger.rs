@@ -21,7 +21,11 @@ pub struct LogRecord {
 
 impl std::fmt::Display for LogRecord {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "[{}] {} {}: {}", self.instance, self.status, self.category, self.message)
+        write!(
+            f,
+            "[{}] {} {}: {}",
+            self.instance, self.status, self.category, self.message
+        )
     }
 }
 
@@ -95,7 +99,11 @@ unsafe extern "C" fn sink(
         let env = unsafe { &*(env as *const LogEnv) };
         let record = unsafe {
             LogRecord {
-                instance: if instance.is_null() { env.instance.clone() } else { text(instance) },
+                instance: if instance.is_null() {
+                    env.instance.clone()
+                } else {
+                    text(instance)
+                },
                 status: Status::from_raw(status),
                 category: text(category),
                 message: text(message),

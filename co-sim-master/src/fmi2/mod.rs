@@ -7,7 +7,7 @@ pub mod library;
 pub mod logger;
 pub mod status;
 
-pub use instance::{FmuState, InstantiateArgs, Instance};
+pub use instance::{FmuState, Instance, InstantiateArgs};
 pub use library::{preload_global, Library, LibraryError};
 pub use logger::LogRecord;
 pub use status::{CallError, Status};

@@ -53,11 +53,22 @@ impl std::fmt::Display for Status {
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum CallError {
     #[error("{instance}: {function} returned {status}")]
-    Failed { instance: String, function: &'static str, status: Status },
+    Failed {
+        instance: String,
+        function: &'static str,
+        status: Status,
+    },
     #[error("{instance}: the FMU does not export {function}")]
-    Missing { instance: String, function: &'static str },
+    Missing {
+        instance: String,
+        function: &'static str,
+    },
     #[error("{instance}: {function}: {message}")]
-    Usage { instance: String, function: &'static str, message: String },
+    Usage {
+        instance: String,
+        function: &'static str,
+        message: String,
+    },
 }
 
 impl CallError {

@@ -75,7 +75,13 @@ impl Run {
             let slot = slots.get_mut(w.to.slot);
             if let (Some(from), Some(slot)) = (from, slot) {
                 let to = slot.inputs.place(&w.to);
-                slot.links.push(Link { source: w.from.slot, from, to, factor: w.factor, offset: w.offset });
+                slot.links.push(Link {
+                    source: w.from.slot,
+                    from,
+                    to,
+                    factor: w.factor,
+                    offset: w.offset,
+                });
             }
         }
         let recorder = recorder(system, fmus, &mut outputs, recording)?;
@@ -88,7 +94,16 @@ impl Run {
             Algorithm::GaussSeidel => wiring.gauss_seidel_order.clone(),
             Algorithm::Jacobi => (0..slots.len()).collect(),
         };
-        Ok(Run::new(slots, outputs, order, settings, recorder, signals, rollback, recording.inputs.cloned()))
+        Ok(Run::new(
+            slots,
+            outputs,
+            order,
+            settings,
+            recorder,
+            signals,
+            rollback,
+            recording.inputs.cloned(),
+        ))
     }
 }
 
@@ -101,7 +116,10 @@ fn recorder(
     let names: Vec<(usize, String)> = match &recording.variables {
         Some(list) => list
             .iter()
-            .map(|n| split_name(system, n).ok_or_else(|| BuildError::Setup(format!("unknown variable {n:?} to record"))))
+            .map(|n| {
+                split_name(system, n)
+                    .ok_or_else(|| BuildError::Setup(format!("unknown variable {n:?} to record")))
+            })
             .collect::<Result<_, _>>()?,
         None => fmus
             .iter()
@@ -127,10 +145,12 @@ fn recorder(
         headers.push(column_name(system, slot, &variable));
     }
     let writer = match recording.csv {
-        Some(path) => Some(CsvWriter::create(path, &headers).map_err(|e| BuildError::Output {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?),
+        Some(path) => Some(
+            CsvWriter::create(path, &headers).map_err(|e| BuildError::Output {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?,
+        ),
         None => None,
     };
     Ok(Recorder::new(columns, headers, writer))
@@ -144,21 +164,38 @@ fn input_signals(
 ) -> Result<Vec<InputSignal>, BuildError> {
     let mut signals = Vec::new();
     for (column, name) in table.names.iter().enumerate() {
-        let (slot, variable) = split_name(system, name)
-            .ok_or_else(|| BuildError::Setup(format!("input column {name:?} names no component")))?;
+        let (slot, variable) = split_name(system, name).ok_or_else(|| {
+            BuildError::Setup(format!("input column {name:?} names no component"))
+        })?;
         let v = wiring::lookup(system, fmus, slot, &variable).map_err(BuildError::Setup)?;
         if v.causality != Causality::Input {
-            return Err(BuildError::Setup(format!("input column {name:?} is not an input variable")));
+            return Err(BuildError::Setup(format!(
+                "input column {name:?} is not an input variable"
+            )));
         }
         if v.base == BaseType::String {
-            return Err(BuildError::Setup(format!("input column {name:?}: String inputs are not read from CSV")));
+            return Err(BuildError::Setup(format!(
+                "input column {name:?}: String inputs are not read from CSV"
+            )));
         }
-        let s = slots.get_mut(slot).ok_or_else(|| BuildError::Setup(format!("no component #{slot}")))?;
-        if s.links.iter().any(|l| l.to.base == v.base && s.inputs.place(&v) == l.to) {
-            return Err(BuildError::Setup(format!("input column {name:?} drives an input that is also connected")));
+        let s = slots
+            .get_mut(slot)
+            .ok_or_else(|| BuildError::Setup(format!("no component #{slot}")))?;
+        if s.links
+            .iter()
+            .any(|l| l.to.base == v.base && s.inputs.place(&v) == l.to)
+        {
+            return Err(BuildError::Setup(format!(
+                "input column {name:?} drives an input that is also connected"
+            )));
         }
         let place = s.inputs.place(&v);
-        signals.push(InputSignal { slot, place, column, hold: v.base != BaseType::Real });
+        signals.push(InputSignal {
+            slot,
+            place,
+            column,
+            hold: v.base != BaseType::Real,
+        });
     }
     Ok(signals)
 }

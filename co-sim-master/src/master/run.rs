@@ -32,14 +32,28 @@ pub struct Recorder {
 }
 
 impl Recorder {
-    pub fn new(columns: Vec<(usize, Place)>, headers: Vec<String>, writer: Option<CsvWriter>) -> Recorder {
-        Recorder { row: Vec::with_capacity(columns.len()), columns, headers, writer, rows: 0, last: Vec::new() }
+    pub fn new(
+        columns: Vec<(usize, Place)>,
+        headers: Vec<String>,
+        writer: Option<CsvWriter>,
+    ) -> Recorder {
+        Recorder {
+            row: Vec::with_capacity(columns.len()),
+            columns,
+            headers,
+            writer,
+            rows: 0,
+            last: Vec::new(),
+        }
     }
 
     fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
         self.row.clear();
         for (slot, place) in &self.columns {
-            let v = outputs.get(*slot).and_then(|o| o.get(*place)).unwrap_or(Value::Real(f64::NAN));
+            let v = outputs
+                .get(*slot)
+                .and_then(|o| o.get(*place))
+                .unwrap_or(Value::Real(f64::NAN));
             self.row.push(v);
         }
         if let Some(w) = &mut self.writer {
@@ -92,26 +106,47 @@ impl Run {
         table: Option<InputTable>,
     ) -> Run {
         let spans = Vec::with_capacity(slots.len());
-        Run { slots, outputs, order, settings, recorder, signals, table, rollback, retries: 0, spans }
+        Run {
+            slots,
+            outputs,
+            order,
+            settings,
+            recorder,
+            signals,
+            table,
+            rollback,
+            retries: 0,
+            spans,
+        }
     }
 
     /// Number of base steps: the last one may be shorter so the run ends exactly at the stop time.
     pub fn step_count(&self) -> u64 {
         let s = &self.settings;
         let n = ((s.stop_time - s.start_time) / s.step_size - 1e-9).ceil();
-        if n.is_finite() && n > 0.0 { n as u64 } else { 0 }
+        if n.is_finite() && n > 0.0 {
+            n as u64
+        } else {
+            0
+        }
     }
 
     /// t_k = t0 + k h, and exactly the stop time for k = n.
     pub(super) fn time_of(&self, k: u64, n: u64) -> f64 {
-        if k >= n { self.settings.stop_time } else { self.settings.start_time + k as f64 * self.settings.step_size }
+        if k >= n {
+            self.settings.stop_time
+        } else {
+            self.settings.start_time + k as f64 * self.settings.step_size
+        }
     }
 
     /// Writes the input-file values at time `t` into the input buffers.
     pub(super) fn apply_signals(&mut self, t: f64, slot: usize) {
         let Some(table) = &self.table else { return };
         for s in self.signals.iter().filter(|s| s.slot == slot) {
-            let (Some(x), Some(target)) = (table.value(s.column, t, s.hold), self.slots.get_mut(s.slot)) else {
+            let (Some(x), Some(target)) =
+                (table.value(s.column, t, s.hold), self.slots.get_mut(s.slot))
+            else {
                 continue;
             };
             let v = match s.place.base {
@@ -127,20 +162,33 @@ impl Run {
     /// connections) -> exit; then the outputs at t0 are read and recorded.
     pub fn initialize(&mut self, starts: &[StartSetting]) -> Result<(), (usize, CallError)> {
         for s in starts {
-            let Some(slot) = self.slots.get_mut(s.target.slot) else { continue };
-            set_one(&mut slot.instance, s.target.base, s.target.vr, &s.value).map_err(|e| (s.target.slot, e))?;
+            let Some(slot) = self.slots.get_mut(s.target.slot) else {
+                continue;
+            };
+            set_one(&mut slot.instance, s.target.base, s.target.vr, &s.value)
+                .map_err(|e| (s.target.slot, e))?;
         }
-        let (tol, t0, stop) = (self.settings.tolerance, self.settings.start_time, self.settings.stop_time);
+        let (tol, t0, stop) = (
+            self.settings.tolerance,
+            self.settings.start_time,
+            self.settings.stop_time,
+        );
         for (i, slot) in self.slots.iter_mut().enumerate() {
-            slot.instance.setup_experiment(tol, t0, Some(stop)).map_err(|e| (i, e))?;
-            slot.instance.enter_initialization_mode().map_err(|e| (i, e))?;
+            slot.instance
+                .setup_experiment(tol, t0, Some(stop))
+                .map_err(|e| (i, e))?;
+            slot.instance
+                .enter_initialization_mode()
+                .map_err(|e| (i, e))?;
         }
         for i in 0..self.slots.len() {
             self.apply_signals(t0, i);
         }
         self.fixed_point()?;
         for (i, slot) in self.slots.iter_mut().enumerate() {
-            slot.instance.exit_initialization_mode().map_err(|e| (i, e))?;
+            slot.instance
+                .exit_initialization_mode()
+                .map_err(|e| (i, e))?;
         }
         self.read_all()
     }
@@ -159,25 +207,46 @@ impl Run {
             self.read_all()?;
             let mut changed = false;
             for (i, s) in self.slots.iter_mut().enumerate() {
-                let before = (s.inputs.real.values.clone(), s.inputs.integer.values.clone(), s.inputs.boolean.values.clone(), s.inputs.string.values.clone());
+                let before = (
+                    s.inputs.real.values.clone(),
+                    s.inputs.integer.values.clone(),
+                    s.inputs.boolean.values.clone(),
+                    s.inputs.string.values.clone(),
+                );
                 s.pull(&self.outputs);
-                let after = (&s.inputs.real.values, &s.inputs.integer.values, &s.inputs.boolean.values, &s.inputs.string.values);
+                let after = (
+                    &s.inputs.real.values,
+                    &s.inputs.integer.values,
+                    &s.inputs.boolean.values,
+                    &s.inputs.string.values,
+                );
                 if (&before.0, &before.1, &before.2, &before.3) != after {
                     changed = true;
                     s.inputs.write(&mut s.instance).map_err(|e| (i, e))?;
                 }
             }
             if !changed {
-                log::debug!("initialization fixed point reached after {} pass(es)", pass + 1);
+                log::debug!(
+                    "initialization fixed point reached after {} pass(es)",
+                    pass + 1
+                );
                 return Ok(());
             }
         }
-        log::warn!("initialization: connections not consistent after {} passes", self.settings.init_iterations);
+        log::warn!(
+            "initialization: connections not consistent after {} passes",
+            self.settings.init_iterations
+        );
         Ok(())
     }
 
     pub(super) fn read_all(&mut self) -> Result<(), (usize, CallError)> {
-        for (i, (s, o)) in self.slots.iter_mut().zip(self.outputs.iter_mut()).enumerate() {
+        for (i, (s, o)) in self
+            .slots
+            .iter_mut()
+            .zip(self.outputs.iter_mut())
+            .enumerate()
+        {
             o.read(&mut s.instance).map_err(|e| (i, e))?;
         }
         Ok(())
@@ -186,7 +255,10 @@ impl Run {
     fn record(&mut self, t: f64) -> Result<(), End> {
         self.recorder
             .record(t, &self.outputs)
-            .map_err(|e| End::OutputError { message: e.to_string(), time: t })
+            .map_err(|e| End::OutputError {
+                message: e.to_string(),
+                time: t,
+            })
     }
 
     /// Initializes (with `starts`), runs to the stop time and ends the instances; `progress` sees each
@@ -212,11 +284,19 @@ impl Run {
             rows: self.recorder.rows,
             final_time,
             wall_seconds,
-            real_time_factor: if wall_seconds > 0.0 { simulated / wall_seconds } else { f64::INFINITY },
+            real_time_factor: if wall_seconds > 0.0 {
+                simulated / wall_seconds
+            } else {
+                f64::INFINITY
+            },
             fmus: self
                 .slots
                 .iter()
-                .map(|s| FmuSummary { name: s.name.clone(), busy_seconds: s.busy.as_secs_f64(), steps: s.steps })
+                .map(|s| FmuSummary {
+                    name: s.name.clone(),
+                    busy_seconds: s.busy.as_secs_f64(),
+                    steps: s.steps,
+                })
                 .collect(),
             algebraic_loops: Vec::new(),
         }
@@ -235,21 +315,40 @@ impl Run {
                     let name = self.slot_name(slot);
                     return match self.record(time) {
                         Err(end) => (end, k, time),
-                        Ok(()) => (End::TerminatedByModel { instance: name, time }, k, time),
+                        Ok(()) => (
+                            End::TerminatedByModel {
+                                instance: name,
+                                time,
+                            },
+                            k,
+                            time,
+                        ),
                     };
                 }
                 Err(Fault::Discard { slot }) => {
                     let reason = if self.rollback {
-                        format!("fmi2Discard persists after {} step halvings", self.settings.max_retries)
+                        format!(
+                            "fmi2Discard persists after {} step halvings",
+                            self.settings.max_retries
+                        )
                     } else {
-                        "fmi2Discard, and not every FMU can get and set its state to retry".to_owned()
+                        "fmi2Discard, and not every FMU can get and set its state to retry"
+                            .to_owned()
                     };
-                    return (End::Discarded { instance: self.slot_name(slot), time: t, reason }, k, t);
+                    return (
+                        End::Discarded {
+                            instance: self.slot_name(slot),
+                            time: t,
+                            reason,
+                        },
+                        k,
+                        t,
+                    );
                 }
                 Err(Fault::Failed { slot, error }) => return (self.failure(slot, error, t), k, t),
             }
             let t_next = self.time_of(k + 1, n);
-            if (k + 1) % every == 0 || k + 1 == n {
+            if (k + 1).is_multiple_of(every) || k + 1 == n {
                 if let Err(end) = self.record(t_next) {
                     return (end, k + 1, t_next);
                 }
@@ -260,24 +359,43 @@ impl Run {
     }
 
     fn slot_name(&self, slot: usize) -> String {
-        self.slots.get(slot).map(|s| s.name.clone()).unwrap_or_default()
+        self.slots
+            .get(slot)
+            .map(|s| s.name.clone())
+            .unwrap_or_default()
     }
 
     fn failure(&self, slot: usize, error: CallError, time: f64) -> End {
         let (function, status) = match &error {
-            CallError::Failed { function, status, .. } => (function.to_string(), status.to_string()),
+            CallError::Failed {
+                function, status, ..
+            } => (function.to_string(), status.to_string()),
             CallError::Missing { function, .. } => (function.to_string(), "missing".into()),
-            CallError::Usage { function, message, .. } => (function.to_string(), message.clone()),
+            CallError::Usage {
+                function, message, ..
+            } => (function.to_string(), message.clone()),
         };
-        let log = self.slots.get(slot).map(|s| s.instance.log()).unwrap_or_default();
-        End::Failed { instance: self.slot_name(slot), function, status, time, log }
+        let log = self
+            .slots
+            .get(slot)
+            .map(|s| s.instance.log())
+            .unwrap_or_default();
+        End::Failed {
+            instance: self.slot_name(slot),
+            function,
+            status,
+            time,
+            log,
+        }
     }
 
     /// fmi2Terminate for every instance that may still take it (not after Fatal); saved states freed.
     /// The instances themselves are freed when the run is dropped.
     fn finish(&mut self, end: &End) {
         let fatal = match end {
-            End::Failed { instance, status, .. } if status == Status::Fatal.as_str() => Some(instance.clone()),
+            End::Failed {
+                instance, status, ..
+            } if status == Status::Fatal.as_str() => Some(instance.clone()),
             _ => None,
         };
         for s in &mut self.slots {
@@ -303,7 +421,9 @@ fn set_one(
 ) -> Result<Status, CallError> {
     match (base, value) {
         (BaseType::Real, Value::Real(x)) => instance.set_real(&[vr], &[*x]),
-        (BaseType::Integer | BaseType::Enumeration, Value::Integer(x)) => instance.set_integer(&[vr], &[*x]),
+        (BaseType::Integer | BaseType::Enumeration, Value::Integer(x)) => {
+            instance.set_integer(&[vr], &[*x])
+        }
         (BaseType::Boolean, Value::Boolean(x)) => instance.set_boolean(&[vr], &[*x]),
         (_, Value::String(x)) => instance.set_string(&[vr], &[x.as_str()]),
         _ => Err(CallError::Usage {

@@ -58,9 +58,19 @@ pub enum End {
     /// An FMU returned fmi2Discard with fmi2Terminated = true: a normal end at its last successful time.
     TerminatedByModel { instance: String, time: f64 },
     /// fmi2Discard that could not be resolved (no FMU-state support, or retries exhausted).
-    Discarded { instance: String, time: f64, reason: String },
+    Discarded {
+        instance: String,
+        time: f64,
+        reason: String,
+    },
     /// fmi2Error or fmi2Fatal.
-    Failed { instance: String, function: String, status: String, time: f64, log: Vec<LogRecord> },
+    Failed {
+        instance: String,
+        function: String,
+        status: String,
+        time: f64,
+        log: Vec<LogRecord>,
+    },
     /// The result file could not be written.
     OutputError { message: String, time: f64 },
 }

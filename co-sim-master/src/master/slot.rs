@@ -51,7 +51,10 @@ impl Values {
             BaseType::Boolean => self.boolean.slot_of(v.vr),
             BaseType::String => self.string.slot_of(v.vr),
         };
-        Place { base: v.base, index }
+        Place {
+            base: v.base,
+            index,
+        }
     }
 
     pub fn get(&self, p: Place) -> Option<Value> {
@@ -61,7 +64,11 @@ impl Values {
                 self.integer.values.get(p.index).map(|x| Value::Integer(*x))
             }
             BaseType::Boolean => self.boolean.values.get(p.index).map(|x| Value::Boolean(*x)),
-            BaseType::String => self.string.values.get(p.index).map(|x| Value::String(x.clone())),
+            BaseType::String => self
+                .string
+                .values
+                .get(p.index)
+                .map(|x| Value::String(x.clone())),
         }
     }
 
@@ -107,16 +114,27 @@ impl Values {
     /// Writes one value into its place; false if the types disagree.
     pub fn put(&mut self, p: Place, value: &Value) -> bool {
         match (p.base, value) {
-            (BaseType::Real, Value::Real(x)) => self.real.values.get_mut(p.index).map(|v| *v = *x).is_some(),
-            (BaseType::Integer | BaseType::Enumeration, Value::Integer(x)) => {
-                self.integer.values.get_mut(p.index).map(|v| *v = *x).is_some()
+            (BaseType::Real, Value::Real(x)) => {
+                self.real.values.get_mut(p.index).map(|v| *v = *x).is_some()
             }
-            (BaseType::Boolean, Value::Boolean(x)) => {
-                self.boolean.values.get_mut(p.index).map(|v| *v = *x).is_some()
-            }
-            (BaseType::String, Value::String(x)) => {
-                self.string.values.get_mut(p.index).map(|v| v.clone_from(x)).is_some()
-            }
+            (BaseType::Integer | BaseType::Enumeration, Value::Integer(x)) => self
+                .integer
+                .values
+                .get_mut(p.index)
+                .map(|v| *v = *x)
+                .is_some(),
+            (BaseType::Boolean, Value::Boolean(x)) => self
+                .boolean
+                .values
+                .get_mut(p.index)
+                .map(|v| *v = *x)
+                .is_some(),
+            (BaseType::String, Value::String(x)) => self
+                .string
+                .values
+                .get_mut(p.index)
+                .map(|v| v.clone_from(x))
+                .is_some(),
             _ => false,
         }
     }
@@ -151,12 +169,15 @@ impl Slot {
     /// Fills this slot's inputs from the sources' output buffers (`outputs[source]`).
     pub fn pull(&mut self, all_outputs: &[Values]) {
         for link in &self.links {
-            let Some(src) = all_outputs.get(link.source) else { continue };
+            let Some(src) = all_outputs.get(link.source) else {
+                continue;
+            };
             match link.from.base {
                 BaseType::Real => {
-                    if let (Some(x), Some(y)) =
-                        (src.real.values.get(link.from.index), self.inputs.real.values.get_mut(link.to.index))
-                    {
+                    if let (Some(x), Some(y)) = (
+                        src.real.values.get(link.from.index),
+                        self.inputs.real.values.get_mut(link.to.index),
+                    ) {
                         *y = link.factor * *x + link.offset;
                     }
                 }

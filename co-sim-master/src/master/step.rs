@@ -13,11 +13,17 @@ impl Run {
         let mut spans = std::mem::take(&mut self.spans);
         spans.clear();
         for &i in &self.order {
-            let Some(slot) = self.slots.get(i) else { continue };
-            if k % slot.multiple == 0 {
+            let Some(slot) = self.slots.get(i) else {
+                continue;
+            };
+            if k.is_multiple_of(slot.multiple) {
                 let t = self.time_of(k, n);
                 let end = self.time_of(k.saturating_add(slot.multiple).min(n), n);
-                spans.push(Span { slot: i, t, h: end - t });
+                spans.push(Span {
+                    slot: i,
+                    t,
+                    h: end - t,
+                });
             }
         }
         let result = self.advance(&spans, 0);
@@ -29,9 +35,15 @@ impl Run {
     /// A component stepping every m base steps shows its outputs when its step ends (after base step
     /// k + m - 1), never earlier: the others see its held outputs in between, as in libcosim.
     fn publish_slow(&mut self, k: u64, n: u64) -> Result<(), Fault> {
-        for (i, (slot, out)) in self.slots.iter_mut().zip(self.outputs.iter_mut()).enumerate() {
-            if slot.multiple > 1 && ((k + 1) % slot.multiple == 0 || k + 1 == n) {
-                out.read(&mut slot.instance).map_err(|error| Fault::Failed { slot: i, error })?;
+        for (i, (slot, out)) in self
+            .slots
+            .iter_mut()
+            .zip(self.outputs.iter_mut())
+            .enumerate()
+        {
+            if slot.multiple > 1 && ((k + 1).is_multiple_of(slot.multiple) || k + 1 == n) {
+                out.read(&mut slot.instance)
+                    .map_err(|error| Fault::Failed { slot: i, error })?;
             }
         }
         Ok(())
@@ -53,7 +65,14 @@ impl Run {
                     spans.first().map_or(f64::NAN, |s| s.t)
                 );
                 let first: Vec<Span> = spans.iter().map(|s| Span { h: s.h / 2.0, ..*s }).collect();
-                let second: Vec<Span> = spans.iter().map(|s| Span { t: s.t + s.h / 2.0, h: s.h / 2.0, ..*s }).collect();
+                let second: Vec<Span> = spans
+                    .iter()
+                    .map(|s| Span {
+                        t: s.t + s.h / 2.0,
+                        h: s.h / 2.0,
+                        ..*s
+                    })
+                    .collect();
                 self.advance(&first, depth + 1)?;
                 self.advance(&second, depth + 1)
             }
@@ -63,9 +82,17 @@ impl Run {
 
     fn save(&mut self, spans: &[Span]) -> Result<(), Fault> {
         for s in spans {
-            let Some(slot) = self.slots.get_mut(s.slot) else { continue };
+            let Some(slot) = self.slots.get_mut(s.slot) else {
+                continue;
+            };
             let reuse = slot.state.take();
-            let state = slot.instance.get_state(reuse).map_err(|error| Fault::Failed { slot: s.slot, error })?;
+            let state = slot
+                .instance
+                .get_state(reuse)
+                .map_err(|error| Fault::Failed {
+                    slot: s.slot,
+                    error,
+                })?;
             slot.state = Some(state);
         }
         Ok(())
@@ -73,9 +100,16 @@ impl Run {
 
     fn restore(&mut self, spans: &[Span]) -> Result<(), Fault> {
         for s in spans {
-            let Some(slot) = self.slots.get_mut(s.slot) else { continue };
+            let Some(slot) = self.slots.get_mut(s.slot) else {
+                continue;
+            };
             if let Some(state) = &slot.state {
-                slot.instance.set_state(state).map_err(|error| Fault::Failed { slot: s.slot, error })?;
+                slot.instance
+                    .set_state(state)
+                    .map_err(|error| Fault::Failed {
+                        slot: s.slot,
+                        error,
+                    })?;
             }
         }
         Ok(())
@@ -87,9 +121,13 @@ impl Run {
             Algorithm::GaussSeidel => {
                 for s in spans {
                     self.apply_signals(s.t, s.slot);
-                    let Some(slot) = self.slots.get_mut(s.slot) else { continue };
+                    let Some(slot) = self.slots.get_mut(s.slot) else {
+                        continue;
+                    };
                     slot.pull(&self.outputs);
-                    let Some(out) = self.outputs.get_mut(s.slot) else { continue };
+                    let Some(out) = self.outputs.get_mut(s.slot) else {
+                        continue;
+                    };
                     let status = step_slot(slot, out, s.t, s.h, no_set_prior);
                     self.judge(s.slot, status)?;
                 }
@@ -115,19 +153,37 @@ impl Run {
     fn step_all(&mut self, spans: &[Span], no_set_prior: bool) -> Vec<Result<Status, CallError>> {
         let parallel = self.settings.parallel && spans.len() > 1;
         let mut results: Vec<(usize, Result<Status, CallError>)> = Vec::with_capacity(spans.len());
-        let pairs = self.slots.iter_mut().zip(self.outputs.iter_mut()).enumerate();
+        let pairs = self
+            .slots
+            .iter_mut()
+            .zip(self.outputs.iter_mut())
+            .enumerate();
         let work: Vec<(usize, &mut Slot, &mut Values, &Span)> = pairs
-            .filter_map(|(i, (slot, out))| spans.iter().find(|s| s.slot == i).map(|s| (i, slot, out, s)))
+            .filter_map(|(i, (slot, out))| {
+                spans
+                    .iter()
+                    .find(|s| s.slot == i)
+                    .map(|s| (i, slot, out, s))
+            })
             .collect();
         if parallel {
             std::thread::scope(|scope| {
                 let handles: Vec<_> = work
                     .into_iter()
-                    .map(|(i, slot, out, s)| (i, scope.spawn(move || step_slot(slot, out, s.t, s.h, no_set_prior))))
+                    .map(|(i, slot, out, s)| {
+                        (
+                            i,
+                            scope.spawn(move || step_slot(slot, out, s.t, s.h, no_set_prior)),
+                        )
+                    })
                     .collect();
                 for (i, h) in handles {
                     let r = h.join().unwrap_or_else(|_| {
-                        Err(CallError::Usage { instance: String::new(), function: "fmi2DoStep", message: "stepping thread panicked".into() })
+                        Err(CallError::Usage {
+                            instance: String::new(),
+                            function: "fmi2DoStep",
+                            message: "stepping thread panicked".into(),
+                        })
                     });
                     results.push((i, r));
                 }
@@ -153,9 +209,14 @@ impl Run {
     fn judge(&mut self, slot: usize, status: Result<Status, CallError>) -> Result<(), Fault> {
         match status {
             Ok(Status::Discard) => {
-                let Some(s) = self.slots.get_mut(slot) else { return Err(Fault::Discard { slot }) };
+                let Some(s) = self.slots.get_mut(slot) else {
+                    return Err(Fault::Discard { slot });
+                };
                 let terminated = s.instance.terminated();
-                log::debug!("{}: fmi2Discard; fmi2GetBooleanStatus(fmi2Terminated) = {terminated:?}", s.name);
+                log::debug!(
+                    "{}: fmi2Discard; fmi2GetBooleanStatus(fmi2Terminated) = {terminated:?}",
+                    s.name
+                );
                 match terminated {
                     Ok(true) => {
                         let time = s.instance.last_successful_time().unwrap_or(f64::NAN);
@@ -171,7 +232,13 @@ impl Run {
 }
 
 /// Set inputs, fmi2DoStep, get outputs (only after a successful step), timing the FMU's share.
-fn step_slot(slot: &mut Slot, out: &mut Values, t: f64, h: f64, no_set_prior: bool) -> Result<Status, CallError> {
+fn step_slot(
+    slot: &mut Slot,
+    out: &mut Values,
+    t: f64,
+    h: f64,
+    no_set_prior: bool,
+) -> Result<Status, CallError> {
     let started = Instant::now();
     let result = (|| {
         slot.inputs.write(&mut slot.instance)?;

@@ -32,7 +32,10 @@ fn local(name: &str) -> String {
 
 impl Element {
     pub fn attr(&self, name: &str) -> Option<&str> {
-        self.attributes.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+        self.attributes
+            .iter()
+            .find(|(k, _)| k == name)
+            .map(|(_, v)| v.as_str())
     }
 
     pub fn child(&self, name: &str) -> Option<&Element> {
@@ -45,7 +48,13 @@ impl Element {
 
     /// The first element named `name` anywhere below this one (depth first).
     pub fn find(&self, name: &str) -> Option<&Element> {
-        self.children.iter().find_map(|c| if c.name == name { Some(c) } else { c.find(name) })
+        self.children.iter().find_map(|c| {
+            if c.name == name {
+                Some(c)
+            } else {
+                c.find(name)
+            }
+        })
     }
 
     /// `Annotation` children of `<Annotations>` with this `type`.
@@ -58,17 +67,33 @@ impl Element {
 
 fn line_of(xml: &str, pos: usize) -> usize {
     let end = pos.min(xml.len());
-    xml.as_bytes().get(..end).map_or(0, |b| b.iter().filter(|c| **c == b'\n').count()) + 1
+    xml.as_bytes()
+        .get(..end)
+        .map_or(0, |b| b.iter().filter(|c| **c == b'\n').count())
+        + 1
 }
 
 fn element(xml: &str, file: &str, e: &BytesStart<'_>, pos: usize) -> Result<Element, XmlError> {
-    let mut el = Element { name: local(e.name().into_inner()), line: line_of(xml, pos), ..Element::default() };
+    let mut el = Element {
+        name: local(e.name().into_inner()),
+        line: line_of(xml, pos),
+        ..Element::default()
+    };
     for a in e.attributes() {
-        let a = a.map_err(|err| XmlError { file: file.to_owned(), line: el.line, message: err.to_string() })?;
+        let a = a.map_err(|err| XmlError {
+            file: file.to_owned(),
+            line: el.line,
+            message: err.to_string(),
+        })?;
         let value = a
             .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-            .map_err(|err| XmlError { file: file.to_owned(), line: el.line, message: err.to_string() })?;
-        el.attributes.push((local(a.key.into_inner()), value.into_owned()));
+            .map_err(|err| XmlError {
+                file: file.to_owned(),
+                line: el.line,
+                message: err.to_string(),
+            })?;
+        el.attributes
+            .push((local(a.key.into_inner()), value.into_owned()));
     }
     Ok(el)
 }
@@ -77,7 +102,11 @@ fn element(xml: &str, file: &str, e: &BytesStart<'_>, pos: usize) -> Result<Elem
 pub fn parse(xml: &str, file: &str) -> Result<Element, XmlError> {
     let mut reader = Reader::from_str(xml);
     let mut stack: Vec<Element> = Vec::new();
-    let err = |pos: usize, message: String| XmlError { file: file.to_owned(), line: line_of(xml, pos), message };
+    let err = |pos: usize, message: String| XmlError {
+        file: file.to_owned(),
+        line: line_of(xml, pos),
+        message,
+    };
     loop {
         let pos = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
         match reader.read_event() {
@@ -91,13 +120,20 @@ pub fn parse(xml: &str, file: &str) -> Result<Element, XmlError> {
                 }
             }
             Ok(Event::End(_)) => {
-                let Some(done) = stack.pop() else { return Err(err(pos, "unbalanced end tag".into())) };
+                let Some(done) = stack.pop() else {
+                    return Err(err(pos, "unbalanced end tag".into()));
+                };
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(done),
                     None => return Ok(done),
                 }
             }
-            Ok(Event::Eof) => return Err(err(pos, "unexpected end of file (no complete root element)".into())),
+            Ok(Event::Eof) => {
+                return Err(err(
+                    pos,
+                    "unexpected end of file (no complete root element)".into(),
+                ))
+            }
             Ok(_) => {}
         }
     }
@@ -110,7 +146,11 @@ mod tests {
 
     #[test]
     fn lines_and_prefixes() {
-        let root = parse("<?xml version=\"1.0\"?>\n<a:Root x=\"1&amp;2\">\n  <b:Child/>\n</a:Root>", "f.ssd").unwrap();
+        let root = parse(
+            "<?xml version=\"1.0\"?>\n<a:Root x=\"1&amp;2\">\n  <b:Child/>\n</a:Root>",
+            "f.ssd",
+        )
+        .unwrap();
         assert_eq!(root.name, "Root");
         assert_eq!(root.attr("x"), Some("1&2"));
         assert_eq!(root.children[0].name, "Child");

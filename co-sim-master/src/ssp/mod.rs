@@ -48,11 +48,17 @@ pub fn read_system(path: &Path) -> Result<(System, Option<Unpacked>), SspError> 
 
 /// Reads one `.ssd` file.
 pub fn read_ssd(path: &Path) -> Result<System, SspError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SspError::Io(path.display().to_string(), e.to_string()))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| SspError::Io(path.display().to_string(), e.to_string()))?;
     let file = path.display().to_string();
     let root = dom::parse(&text, &file)?;
     let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
-    Reader { file: path.to_path_buf(), base, problems: Vec::new() }.system(&root)
+    Reader {
+        file: path.to_path_buf(),
+        base,
+        problems: Vec::new(),
+    }
+    .system(&root)
 }
 
 struct Reader {
@@ -62,12 +68,19 @@ struct Reader {
 }
 
 fn number(s: Option<&str>) -> Option<Result<f64, String>> {
-    s.map(|v| v.trim().parse::<f64>().map_err(|_| format!("{v:?} is not a number")))
+    s.map(|v| {
+        v.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("{v:?} is not a number"))
+    })
 }
 
 impl Reader {
     fn origin(&self, e: &Element) -> Origin {
-        Origin { file: self.file.clone(), line: e.line }
+        Origin {
+            file: self.file.clone(),
+            line: e.line,
+        }
     }
 
     fn problem(&mut self, e: &Element, message: String) {
@@ -89,14 +102,23 @@ impl Reader {
 
     fn system(mut self, root: &Element) -> Result<System, SspError> {
         if root.name != "SystemStructureDescription" {
-            self.problem(root, format!("root element is <{}>, expected <ssd:SystemStructureDescription>", root.name));
+            self.problem(
+                root,
+                format!(
+                    "root element is <{}>, expected <ssd:SystemStructureDescription>",
+                    root.name
+                ),
+            );
             return Err(SspError::Invalid(self.problems));
         }
         let Some(sys) = root.child("System") else {
             self.problem(root, "no <ssd:System>".into());
             return Err(SspError::Invalid(self.problems));
         };
-        let mut system = System { name: sys.attr("name").unwrap_or("system").to_owned(), ..System::default() };
+        let mut system = System {
+            name: sys.attr("name").unwrap_or("system").to_owned(),
+            ..System::default()
+        };
         if let Some(elements) = sys.child("Elements") {
             for e in &elements.children {
                 match e.name.as_str() {
@@ -106,7 +128,10 @@ impl Reader {
                             system.start_values.extend(starts);
                         }
                     }
-                    other => self.problem(e, format!("<{other}> elements are not supported (only FMU components)")),
+                    other => self.problem(
+                        e,
+                        format!("<{other}> elements are not supported (only FMU components)"),
+                    ),
                 }
             }
         }
@@ -138,17 +163,31 @@ impl Reader {
         };
         if let Some(t) = e.attr("type") {
             if t != "application/x-fmu-sharedlibrary" {
-                self.problem(e, format!("component {name:?} has type {t:?}; only FMUs are supported"));
+                self.problem(
+                    e,
+                    format!("component {name:?} has type {t:?}; only FMUs are supported"),
+                );
             }
         }
-        let source = self.base.join(source.strip_prefix("file:").unwrap_or(source));
+        let source = self
+            .base
+            .join(source.strip_prefix("file:").unwrap_or(source));
         let mut connectors = Vec::new();
-        for c in e.child("Connectors").into_iter().flat_map(|c| c.children_named("Connector")) {
+        for c in e
+            .child("Connectors")
+            .into_iter()
+            .flat_map(|c| c.children_named("Connector"))
+        {
             let Some(cname) = c.attr("name") else {
                 self.problem(c, "<ssd:Connector> without name".into());
                 continue;
             };
-            let ty = c.children.iter().find(|t| matches!(t.name.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration"));
+            let ty = c.children.iter().find(|t| {
+                matches!(
+                    t.name.as_str(),
+                    "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
+                )
+            });
             connectors.push(Connector {
                 name: cname.to_owned(),
                 kind: c.attr("kind").unwrap_or("").to_owned(),
@@ -161,20 +200,40 @@ impl Reader {
             Some(b) => self.bindings(b, Some(name)),
             None => Vec::new(),
         };
-        let component = Component { name: name.to_owned(), source, step_multiple: 1, connectors, origin: self.origin(e) };
+        let component = Component {
+            name: name.to_owned(),
+            source,
+            step_multiple: 1,
+            connectors,
+            origin: self.origin(e),
+        };
         Some((component, starts))
     }
 
     fn connection(&mut self, c: &Element) -> Option<Connection> {
-        let attrs = ["startElement", "startConnector", "endElement", "endConnector"].map(|a| c.attr(a));
+        let attrs = [
+            "startElement",
+            "startConnector",
+            "endElement",
+            "endConnector",
+        ]
+        .map(|a| c.attr(a));
         let [Some(se), Some(sc), Some(ee), Some(ec)] = attrs else {
             self.problem(c, "<ssd:Connection> needs startElement, startConnector, endElement and endConnector (connections to the system's own connectors are not supported)".into());
             return None;
         };
         let linear = c.child("LinearTransformation").map(|l| {
-            (self.num(l, "factor").unwrap_or(1.0), self.num(l, "offset").unwrap_or(0.0))
+            (
+                self.num(l, "factor").unwrap_or(1.0),
+                self.num(l, "offset").unwrap_or(0.0),
+            )
         });
-        for other in ["MapTransformation", "BooleanMappingTransformation", "IntegerMappingTransformation", "EnumerationMappingTransformation"] {
+        for other in [
+            "MapTransformation",
+            "BooleanMappingTransformation",
+            "IntegerMappingTransformation",
+            "EnumerationMappingTransformation",
+        ] {
             if let Some(m) = c.child(other) {
                 self.problem(m, format!("<ssc:{other}> is not supported"));
             }
@@ -209,12 +268,18 @@ impl Reader {
                 (None, Some(values)) => match values.child("ParameterSet") {
                     Some(set) => ssv::parameters(set, &self.file),
                     None => {
-                        self.problem(values, "<ssd:ParameterValues> without <ssv:ParameterSet>".into());
+                        self.problem(
+                            values,
+                            "<ssd:ParameterValues> without <ssv:ParameterSet>".into(),
+                        );
                         continue;
                     }
                 },
                 (None, None) => {
-                    self.problem(binding, "<ssd:ParameterBinding> has neither source nor ParameterValues".into());
+                    self.problem(
+                        binding,
+                        "<ssd:ParameterBinding> has neither source nor ParameterValues".into(),
+                    );
                     continue;
                 }
             };
@@ -237,7 +302,12 @@ impl Reader {
                         }
                     },
                 };
-                out.push(StartValue { element: el, variable: var, value: p.value, origin: p.origin });
+                out.push(StartValue {
+                    element: el,
+                    variable: var,
+                    value: p.value,
+                    origin: p.origin,
+                });
             }
         }
         out
@@ -250,7 +320,9 @@ impl Reader {
             ex.stop_time = self.num(de, "stopTime");
             for a in de.annotations("com.opensimulationplatform") {
                 if let Some(f) = a.find("FixedStepAlgorithm") {
-                    ex.step_size = self.num(f, "baseStepSize").or_else(|| self.num(f, "stepSize"));
+                    ex.step_size = self
+                        .num(f, "baseStepSize")
+                        .or_else(|| self.num(f, "stepSize"));
                 }
             }
         }
@@ -266,21 +338,41 @@ impl Reader {
 
     /// osp:StepSizeHint per component -> step multiple of the base step (rounded, at least 1).
     fn step_multiples(&mut self, system: &mut System, sys: &Element) {
-        let Some(elements) = sys.child("Elements") else { return };
+        let Some(elements) = sys.child("Elements") else {
+            return;
+        };
         for e in elements.children_named("Component") {
-            let Some(hint_el) = e.annotations("com.opensimulationplatform").find_map(|a| a.find("StepSizeHint")) else {
+            let Some(hint_el) = e
+                .annotations("com.opensimulationplatform")
+                .find_map(|a| a.find("StepSizeHint"))
+            else {
                 continue;
             };
-            let Some(hint) = self.num(hint_el, "value") else { continue };
+            let Some(hint) = self.num(hint_el, "value") else {
+                continue;
+            };
             let Some(base) = system.experiment.step_size else {
-                self.problem(hint_el, "osp:StepSizeHint without a base step (osp:FixedStepAlgorithm baseStepSize)".into());
+                self.problem(
+                    hint_el,
+                    "osp:StepSizeHint without a base step (osp:FixedStepAlgorithm baseStepSize)"
+                        .into(),
+                );
                 continue;
             };
             let multiple = (hint / base).round().max(1.0);
             if ((multiple * base) - hint).abs() > 1e-9 * hint.abs().max(1e-300) {
-                log::warn!("{}:{}: step size hint {hint} rounded to {} x base step {base}", self.file.display(), hint_el.line, multiple);
+                log::warn!(
+                    "{}:{}: step size hint {hint} rounded to {} x base step {base}",
+                    self.file.display(),
+                    hint_el.line,
+                    multiple
+                );
             }
-            if let Some(c) = system.components.iter_mut().find(|c| Some(c.name.as_str()) == e.attr("name")) {
+            if let Some(c) = system
+                .components
+                .iter_mut()
+                .find(|c| Some(c.name.as_str()) == e.attr("name"))
+            {
                 c.step_multiple = multiple as u64;
             }
         }

@@ -19,31 +19,68 @@ pub enum SsvError {
     Xml(#[from] dom::XmlError),
 }
 
-pub fn read_file(path: &Path) -> Result<Result<Vec<Parameter>, Vec<(Origin, String)>>, SsvError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SsvError::Io(path.display().to_string(), e.to_string()))?;
+/// The parameters, or every problem found in them (file and line).
+pub type Parameters = Result<Vec<Parameter>, Vec<(Origin, String)>>;
+
+/// Reads a `.ssv` file; the outer error is for unreadable or malformed XML.
+pub fn read_file(path: &Path) -> Result<Parameters, SsvError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| SsvError::Io(path.display().to_string(), e.to_string()))?;
     let root = dom::parse(&text, &path.display().to_string())?;
     if root.name != "ParameterSet" {
-        let o = Origin { file: path.to_path_buf(), line: root.line };
-        return Ok(Err(vec![(o, format!("root element is <{}>, expected <ssv:ParameterSet>", root.name))]));
+        let o = Origin {
+            file: path.to_path_buf(),
+            line: root.line,
+        };
+        return Ok(Err(vec![(
+            o,
+            format!(
+                "root element is <{}>, expected <ssv:ParameterSet>",
+                root.name
+            ),
+        )]));
     }
     Ok(parameters(&root, path))
 }
 
 /// The parameters of a `<ssv:ParameterSet>`; all malformed ones reported.
-pub fn parameters(set: &Element, file: &Path) -> Result<Vec<Parameter>, Vec<(Origin, String)>> {
+pub fn parameters(set: &Element, file: &Path) -> Parameters {
     let mut out = Vec::new();
     let mut problems = Vec::new();
-    for p in set.child("Parameters").into_iter().flat_map(|ps| ps.children_named("Parameter")) {
-        let origin = Origin { file: file.to_path_buf(), line: p.line };
+    for p in set
+        .child("Parameters")
+        .into_iter()
+        .flat_map(|ps| ps.children_named("Parameter"))
+    {
+        let origin = Origin {
+            file: file.to_path_buf(),
+            line: p.line,
+        };
         let Some(name) = p.attr("name") else {
             problems.push((origin, "<ssv:Parameter> without name".into()));
             continue;
         };
-        let typed = p.children.iter().find(|t| matches!(t.name.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration"));
+        let typed = p.children.iter().find(|t| {
+            matches!(
+                t.name.as_str(),
+                "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
+            )
+        });
         match typed.and_then(|t| t.attr("value")) {
-            Some(v) => out.push(Parameter { name: name.to_owned(), value: v.to_owned(), origin }),
-            None => problems.push((origin, format!("parameter {name:?} has no typed value (ssv:Real value=...)"))),
+            Some(v) => out.push(Parameter {
+                name: name.to_owned(),
+                value: v.to_owned(),
+                origin,
+            }),
+            None => problems.push((
+                origin,
+                format!("parameter {name:?} has no typed value (ssv:Real value=...)"),
+            )),
         }
     }
-    if problems.is_empty() { Ok(out) } else { Err(problems) }
+    if problems.is_empty() {
+        Ok(out)
+    } else {
+        Err(problems)
+    }
 }

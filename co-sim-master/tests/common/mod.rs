@@ -5,7 +5,13 @@
 //! [`co_sim_master::fmi2::preload_global`]. The library is found from the Python named by `ACTS_PYTHON`
 //! (its version, `LIBDIR`, then the dynamic loader's cache). The embedded interpreter uses that
 //! library's own prefix for the standard library; pythonfmu itself is shipped inside each FMU.
-#![allow(dead_code, clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    dead_code,
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -14,14 +20,20 @@ use std::sync::OnceLock;
 fn env_dir(var: &str) -> PathBuf {
     match std::env::var_os(var) {
         Some(v) => PathBuf::from(v),
-        None => panic!("environment variable {var} is not set: run the tests with `cargo xtask test`"),
+        None => {
+            panic!("environment variable {var} is not set: run the tests with `cargo xtask test`")
+        }
     }
 }
 
 /// A pythonfmu test FMU built from tests/python/thirdparty/<name>.py.
 pub fn thirdparty(name: &str) -> PathBuf {
     let p = env_dir("ACTS_THIRDPARTY_FMUS").join(format!("{name}.fmu"));
-    assert!(p.is_file(), "{} missing: run the tests with `cargo xtask test`", p.display());
+    assert!(
+        p.is_file(),
+        "{} missing: run the tests with `cargo xtask test`",
+        p.display()
+    );
     p
 }
 
@@ -63,7 +75,9 @@ pub fn libpython() -> &'static Path {
 /// Makes libpython global in this test process (once).
 pub fn preload_python() {
     static DONE: OnceLock<()> = OnceLock::new();
-    DONE.get_or_init(|| co_sim_master::fmi2::preload_global(libpython()).expect("preload libpython"));
+    DONE.get_or_init(|| {
+        co_sim_master::fmi2::preload_global(libpython()).expect("preload libpython")
+    });
 }
 
 /// The `cosim` binary built for this test run; `python`: preload libpython for pythonfmu FMUs.
@@ -85,22 +99,36 @@ pub struct CFmu<'a> {
 
 impl Default for CFmu<'_> {
     fn default() -> Self {
-        CFmu { can_get_and_set_state: true, once_per_process: false, unit: None }
+        CFmu {
+            can_get_and_set_state: true,
+            once_per_process: false,
+            unit: None,
+        }
     }
 }
 
 /// The C test FMU's shared library.
 pub fn c_fmu_so() -> &'static str {
-    option_env!("COSIM_TEST_FMU_SO").expect("build.rs did not build the C test FMU (is a C compiler installed?)")
+    // build.rs sets it whenever the C compiler succeeded; a missing C compiler is a build failure here.
+    env!("COSIM_TEST_FMU_SO")
 }
 
 /// Packages the C test FMU into `dir/<name>.fmu`.
 pub fn c_fmu(dir: &Path, name: &str, options: &CFmu<'_>) -> PathBuf {
     let path = dir.join(format!("{name}.fmu"));
-    write_zip(&path, &[
-        ("modelDescription.xml", c_fmu_description(name, options).as_bytes()),
-        ("binaries/linux64/cosim_test_fmu.so", &std::fs::read(c_fmu_so()).unwrap()),
-    ]);
+    write_zip(
+        &path,
+        &[
+            (
+                "modelDescription.xml",
+                c_fmu_description(name, options).as_bytes(),
+            ),
+            (
+                "binaries/linux64/cosim_test_fmu.so",
+                &std::fs::read(c_fmu_so()).unwrap(),
+            ),
+        ],
+    );
     path
 }
 
@@ -153,29 +181,54 @@ pub fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
     use std::io::Write;
     let mut zip = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
     for (name, data) in entries {
-        zip.start_file(*name, zip::write::SimpleFileOptions::default()).unwrap();
+        zip.start_file(*name, zip::write::SimpleFileOptions::default())
+            .unwrap();
         zip.write_all(data).unwrap();
     }
     zip.finish().unwrap();
 }
 
-/// Reads a result CSV: (header, rows of numbers; booleans as 0/1, strings unparsed -> NaN).
-pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+/// A result CSV: header and rows of numbers (booleans 0/1, strings NaN).
+pub type Csv = (Vec<String>, Vec<Vec<f64>>);
+
+/// A finished run: exit code, stderr, result CSV, JSON summary (Null if none was written).
+pub type Outcome = (i32, String, Csv, serde_json::Value);
+
+/// Reads a result CSV.
+pub fn read_csv(path: &Path) -> Csv {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(|h| h.trim_matches('"').to_owned()).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| c.parse().unwrap_or(f64::NAN)).collect()).collect();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|h| h.trim_matches('"').to_owned())
+        .collect();
+    let rows = lines
+        .map(|l| {
+            l.split(',')
+                .map(|c| c.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
     (header, rows)
 }
 
 /// Column `name` of a CSV read by [`read_csv`].
-pub fn column(csv: &(Vec<String>, Vec<Vec<f64>>), name: &str) -> Vec<f64> {
-    let j = csv.0.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {:?}", csv.0));
+pub fn column(csv: &Csv, name: &str) -> Vec<f64> {
+    let j = csv
+        .0
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {:?}", csv.0));
     csv.1.iter().map(|r| r[j]).collect()
 }
 
 /// Runs `cosim` with these arguments: (exit code, stderr).
 pub fn run_cosim<S: AsRef<std::ffi::OsStr>>(python: bool, args: &[S]) -> (i32, String) {
     let out = cosim(python).args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
