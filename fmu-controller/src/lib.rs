@@ -1,4 +1,5 @@
 //! The shared controller component library (paper Sections 3-4, Appendices A-B).
+pub mod tension;
 pub mod model;
 pub mod control;
 pub mod haptic;

@@ -1,0 +1,138 @@
+//! Mean time per tension-distribution solve (Eq. 38-42) for the active-set solver and Clarabel
+//! (full and reduced form), at (n, m) = (6, 8) and (6, 12), on the same random feasible problems.
+//! After criterion's report, prints each solver's mean time as a ratio to Clarabel (full form)
+//! measured in the same run.
+//!
+//! Run: `cargo bench -p fmu-controller --bench tension`.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use criterion::{BenchmarkId, Criterion};
+use fmu_controller::tension::{Solver, Status, TensionDistribution};
+use nalgebra::{DMatrix, DVector, Vector3};
+
+const SOLVERS: [Solver; 3] = [Solver::ActiveSet, Solver::Clarabel, Solver::ClarabelReduced];
+const PROBLEMS: usize = 64;
+
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+struct Case {
+    w: DMatrix<f64>,
+    w_r: Vec<f64>,
+    t_min: Vec<f64>,
+    t_max: Vec<f64>,
+}
+
+/// Random upward cables on a 1 x 1 x 0.4 m payload, bounds 0.1..10 N (paper Section 5), and
+/// w_r = W t* for t* in the box with some entries on the bounds (so bounds are active).
+fn random_case(rng: &mut Rng, m: usize) -> Case {
+    let mut w = DMatrix::zeros(6, m);
+    for i in 0..m {
+        let el = rng.uniform(20f64.to_radians(), 80f64.to_radians());
+        let az = rng.uniform(0.0, std::f64::consts::TAU);
+        let n_i = Vector3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
+        let b_i = Vector3::new(
+            rng.uniform(-0.5, 0.5),
+            rng.uniform(-0.5, 0.5),
+            rng.uniform(-0.2, 0.2),
+        );
+        w.fixed_view_mut::<3, 1>(0, i).copy_from(&n_i);
+        w.fixed_view_mut::<3, 1>(3, i).copy_from(&b_i.cross(&n_i));
+    }
+    let (t_min, t_max) = (vec![0.1; m], vec![10.0; m]);
+    let t_star = DVector::from_iterator(
+        m,
+        (0..m).map(|_| match rng.uniform(0.0, 1.0) {
+            x if x < 0.2 => 0.1,
+            x if x < 0.4 => 10.0,
+            _ => rng.uniform(0.1, 10.0),
+        }),
+    );
+    let w_r = (&w * t_star).as_slice().to_vec();
+    Case {
+        w,
+        w_r,
+        t_min,
+        t_max,
+    }
+}
+
+fn solve_all(td: &mut TensionDistribution, cases: &[Case]) {
+    for c in cases {
+        let r = td.solve(black_box(&c.w), black_box(&c.w_r), &c.t_min, &c.t_max, 0.5);
+        assert_eq!(r.status, Status::Optimal);
+        black_box(r.tensions);
+    }
+}
+
+/// Mean seconds per solve over `rounds` passes through `cases` (for the ratio table).
+fn mean_solve_time(td: &mut TensionDistribution, cases: &[Case], rounds: usize) -> f64 {
+    solve_all(td, cases);
+    let start = Instant::now();
+    for _ in 0..rounds {
+        solve_all(td, cases);
+    }
+    start.elapsed().as_secs_f64() / (rounds * cases.len()) as f64
+}
+
+fn main() {
+    let mut criterion = Criterion::default().configure_from_args();
+    let mut rng = Rng(42);
+    let sizes = [8, 12];
+    let sets: Vec<Vec<Case>> = sizes
+        .iter()
+        .map(|&m| (0..PROBLEMS).map(|_| random_case(&mut rng, m)).collect())
+        .collect();
+
+    let mut group = criterion.benchmark_group("tension_distribution");
+    for (&m, cases) in sizes.iter().zip(&sets) {
+        for solver in SOLVERS {
+            let mut td = TensionDistribution::new(m, solver).unwrap();
+            let id = BenchmarkId::new(format!("{solver:?}"), format!("n6_m{m}"));
+            // One iteration = one pass over the problem set; criterion reports the pass time.
+            group.bench_function(id, |b| b.iter(|| solve_all(&mut td, cases)));
+        }
+    }
+    group.finish();
+
+    println!("\nmean time per solve, same run ({PROBLEMS} problems, alpha = 0.5):");
+    println!(
+        "{:<8} {:<16} {:>12} {:>18}",
+        "(n, m)", "solver", "us/solve", "ratio to Clarabel"
+    );
+    for (&m, cases) in sizes.iter().zip(&sets) {
+        let times: Vec<f64> = SOLVERS
+            .iter()
+            .map(|&s| mean_solve_time(&mut TensionDistribution::new(m, s).unwrap(), cases, 20))
+            .collect();
+        let clarabel = times[1];
+        for (solver, t) in SOLVERS.iter().zip(&times) {
+            let name = format!("{solver:?}");
+            let size = format!("(6, {m})");
+            println!(
+                "{size:<8} {name:<16} {:>12.2} {:>18.3}",
+                t * 1e6,
+                t / clarabel
+            );
+        }
+    }
+    criterion.final_summary();
+}
