@@ -184,6 +184,18 @@ fn gauss_seidel_removes_the_jacobi_one_step_delay_per_link() {
 }
 
 #[test]
+fn parallel_stepping_gives_the_same_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = chain(dir.path());
+    let (code, stderr, sequential, _) = run(dir.path(), &text, false, &[]);
+    assert_eq!(code, 0, "{stderr}");
+    let (code, stderr, parallel, json) = run(dir.path(), &text, false, &["--parallel"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(json["settings"]["parallel"], true);
+    assert_eq!(sequential, parallel);
+}
+
+#[test]
 fn units_are_converted_and_linear_transformations_applied() {
     let dir = tempfile::tempdir().unwrap();
     let km = c_fmu(

@@ -140,18 +140,34 @@ impl Run {
                         slot.pull(&self.outputs);
                     }
                 }
-                let statuses = self.step_all(spans, no_set_prior);
-                for (s, status) in spans.iter().zip(statuses) {
-                    self.judge(s.slot, status)?;
+                if self.settings.parallel && spans.len() > 1 {
+                    let statuses = self.step_parallel(spans, no_set_prior);
+                    for (s, status) in spans.iter().zip(statuses) {
+                        self.judge(s.slot, status)?;
+                    }
+                } else {
+                    // Every input was pulled above, so stepping and judging one by one is still Jacobi.
+                    for s in spans {
+                        let (Some(slot), Some(out)) =
+                            (self.slots.get_mut(s.slot), self.outputs.get_mut(s.slot))
+                        else {
+                            continue;
+                        };
+                        let status = step_slot(slot, out, s.t, s.h, no_set_prior);
+                        self.judge(s.slot, status)?;
+                    }
                 }
                 Ok(())
             }
         }
     }
 
-    /// Steps the spans' components (on threads when `parallel`); statuses in span order.
-    fn step_all(&mut self, spans: &[Span], no_set_prior: bool) -> Vec<Result<Status, CallError>> {
-        let parallel = self.settings.parallel && spans.len() > 1;
+    /// Steps the spans' components on scoped threads, one per component; statuses in span order.
+    fn step_parallel(
+        &mut self,
+        spans: &[Span],
+        no_set_prior: bool,
+    ) -> Vec<Result<Status, CallError>> {
         let mut results: Vec<(usize, Result<Status, CallError>)> = Vec::with_capacity(spans.len());
         let pairs = self
             .slots
@@ -166,33 +182,27 @@ impl Run {
                     .map(|s| (i, slot, out, s))
             })
             .collect();
-        if parallel {
-            std::thread::scope(|scope| {
-                let handles: Vec<_> = work
-                    .into_iter()
-                    .map(|(i, slot, out, s)| {
-                        (
-                            i,
-                            scope.spawn(move || step_slot(slot, out, s.t, s.h, no_set_prior)),
-                        )
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = work
+                .into_iter()
+                .map(|(i, slot, out, s)| {
+                    (
+                        i,
+                        scope.spawn(move || step_slot(slot, out, s.t, s.h, no_set_prior)),
+                    )
+                })
+                .collect();
+            for (i, h) in handles {
+                let r = h.join().unwrap_or_else(|_| {
+                    Err(CallError::Usage {
+                        instance: String::new(),
+                        function: "fmi2DoStep",
+                        message: "stepping thread panicked".into(),
                     })
-                    .collect();
-                for (i, h) in handles {
-                    let r = h.join().unwrap_or_else(|_| {
-                        Err(CallError::Usage {
-                            instance: String::new(),
-                            function: "fmi2DoStep",
-                            message: "stepping thread panicked".into(),
-                        })
-                    });
-                    results.push((i, r));
-                }
-            });
-        } else {
-            for (i, slot, out, s) in work {
-                results.push((i, step_slot(slot, out, s.t, s.h, no_set_prior)));
+                });
+                results.push((i, r));
             }
-        }
+        });
         spans
             .iter()
             .map(|s| {
