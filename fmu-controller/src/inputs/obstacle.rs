@@ -160,12 +160,25 @@ impl ObstacleAvoidance {
         rho: f64,
     ) -> (Vector3<f64>, f64) {
         let pot = &self.params.potential;
+        let sp = self.spheres.params();
+        // A sphere enclosing all of C_i: the distance is 1-Lipschitz, so no sphere of C_i is
+        // closer to an obstacle than this one; obstacles beyond delta_max of it are skipped.
+        let bound_centre = xi + n * (0.5 * rho);
+        let bound_radius = 0.5 * rho + sp.cable_radius.max(sp.quad_radius);
         let mut sum = Vector3::zeros();
         let mut min = f64::INFINITY;
-        for s in self.spheres.cable(*xi, *n, rho) {
-            let (v, clearance) = repulsion(&self.obstacles, pot, &s.centre, s.radius);
-            sum += n.cross(&v) * (s.lever / (rho * rho));
-            min = min.min(clearance);
+        for o in &self.obstacles {
+            let bound = o.sphere_proximity(&bound_centre, bound_radius).distance;
+            if bound >= pot.delta_max {
+                min = min.min(bound);
+                continue;
+            }
+            for s in self.spheres.cable(*xi, *n, rho) {
+                let prox = o.sphere_proximity(&s.centre, s.radius);
+                let v = prox.direction * -pot.value(prox.distance);
+                sum += n.cross(&v) * (s.lever / (rho * rho));
+                min = min.min(prox.distance);
+            }
         }
         (sum / self.spheres.cable_set_size() as f64, min)
     }
@@ -221,8 +234,9 @@ impl ObstacleAvoidance {
         &self.omega_dot
     }
 
-    /// Smallest clearance delta_jk (m) over all spheres and obstacles at the last update
-    /// (infinite without obstacles).
+    /// Smallest clearance delta_jk (m) over all spheres and obstacles at the last update: exact
+    /// when below delta_max, otherwise a lower bound (a cable far from every obstacle is checked
+    /// through one enclosing sphere); infinite without obstacles.
     pub fn min_clearance(&self) -> f64 {
         self.min_clearance
     }

@@ -36,7 +36,7 @@
 //! unit length. In absence of obstacles the elevation and azimuth errors obey e_dot = -k e, so N_ref
 //! converges to N_des.
 
-use nalgebra::{Matrix3, Rotation3, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 use super::spherical::{angle_accelerations, angle_rates, angles, d_direction_d_eta, direction};
 use crate::input_shaper::RangeSample;
@@ -173,6 +173,17 @@ fn tracking(
     (omega, omega_dot, eta_ref, alpha_ref)
 }
 
+/// Rodrigues: `exp([phi]_x) n` for the rotation vector `phi` (rad).
+fn rotate(n: &Vector3<f64>, phi: &Vector3<f64>) -> Vector3<f64> {
+    let angle = phi.norm();
+    if angle < 1e-12 {
+        return n + phi.cross(n);
+    }
+    let k = phi / angle;
+    let (s, c) = angle.sin_cos();
+    n * c + k.cross(n) * s + k * (k.dot(n) * (1.0 - c))
+}
+
 /// Eq. 29-30 for m cables.
 #[derive(Clone, Debug)]
 pub struct InternalMotionGenerator {
@@ -269,8 +280,8 @@ impl InternalMotionGenerator {
                 eta_ref_p,
                 alpha_ref_p,
             };
-            let rotation = Rotation3::new(omega * p.t_s + omega_dot * (0.5 * p.t_s * p.t_s));
-            *n = (rotation * *n).try_normalize(1e-9).unwrap_or(*n);
+            let phi = omega * p.t_s + omega_dot * (0.5 * p.t_s * p.t_s);
+            *n = rotate(n, &phi).try_normalize(1e-9).unwrap_or(*n);
         }
         &self.out
     }

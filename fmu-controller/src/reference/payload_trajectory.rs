@@ -7,7 +7,7 @@
 //! `R(k+1) = exp([omega_ref T + omega_dot_ref T^2/2]_x) R(k)`, and reported as W R_P and as
 //! roll-pitch-yaw v_ref = (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi).
 
-use nalgebra::{Matrix3, Rotation3, Vector3, Vector6};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3, Vector6};
 
 use crate::input_shaper::{Saturation, Tracker, TrackingParams, TrackingState};
 use crate::model::rotation::rpy_from_rotation;
@@ -58,6 +58,9 @@ fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
 pub struct PayloadTrajectory {
     translation: Tracker,
     rotation: Tracker,
+    /// W R_P,ref(k) as a unit quaternion (renormalised each step; cheaper and more robust than
+    /// re-orthonormalising a matrix) and as the matrix reported.
+    q: UnitQuaternion<f64>,
     r: Matrix3<f64>,
     t_s: f64,
 }
@@ -72,10 +75,13 @@ impl PayloadTrajectory {
         if params.translation.t_s != params.rotation.t_s {
             return Err("payload trajectory: both shapers need the same sample time".into());
         }
+        // One-off projection of r_0 onto SO(3) (it may come from measured, noisy data).
+        let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&r_0));
         Ok(PayloadTrajectory {
             translation: Tracker::new(params.translation, TrackingState::at_rest(p_0))?,
             rotation: Tracker::new(params.rotation, TrackingState::at_rest(Vector3::zeros()))?,
-            r: Rotation3::from_matrix(&r_0).into_inner(),
+            q,
+            r: q.to_rotation_matrix().into_inner(),
             t_s: params.translation.t_s,
         })
     }
@@ -106,9 +112,10 @@ impl PayloadTrajectory {
             saturation_rot: rot.saturation,
         };
         let t = self.t_s;
-        let step = Rotation3::new(rot.v_ref * t + rot.a_ref * (0.5 * t * t));
-        // Re-orthonormalise so that round-off does not accumulate over long runs.
-        self.r = Rotation3::from_matrix(&(step.matrix() * self.r)).into_inner();
+        let step = UnitQuaternion::from_scaled_axis(rot.v_ref * t + rot.a_ref * (0.5 * t * t));
+        // Renormalise so that round-off does not accumulate over long runs.
+        self.q = UnitQuaternion::new_normalize((step * self.q).into_inner());
+        self.r = self.q.to_rotation_matrix().into_inner();
         out
     }
 }
