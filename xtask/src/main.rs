@@ -11,6 +11,7 @@ mod demo;
 mod describe;
 mod dist;
 mod docs_html;
+mod files;
 mod process;
 mod python;
 mod roundtrip;

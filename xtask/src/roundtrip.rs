@@ -14,13 +14,7 @@ use crate::Result;
 pub fn rewrite_descriptions(dir: &Path) -> Result<Vec<PathBuf>> {
     let out = dir.join("roundtrip");
     std::fs::create_dir_all(&out)?;
-    let mut fmus: Vec<PathBuf> = std::fs::read_dir(dir)?
-        .map(|e| e.map(|e| e.path()))
-        .collect::<std::io::Result<Vec<_>>>()?
-        .into_iter()
-        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
-        .collect();
-    fmus.sort();
+    let fmus = crate::files::with_extension(dir, "fmu")?;
     let mut written = Vec::new();
     for fmu in fmus {
         let xml = description_of(&fmu)?;
