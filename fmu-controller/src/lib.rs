@@ -6,3 +6,4 @@ pub mod haptic;
 pub mod input_shaper;
 pub mod inputs;
 pub mod reference;
+pub mod shared;

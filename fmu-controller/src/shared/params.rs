@@ -1,0 +1,137 @@
+//! Parameters of the shared controller. Defaults: the paper's Section 5 where it gives a value
+//! (masses, controller inertia, tension bounds, alpha = 0.5), acts_interface's nominal formation for
+//! the geometry, and our own tuning for the gains it does not give.
+
+use acts_interface::geometry as nominal;
+use nalgebra::Vector3;
+
+use crate::control::{JointSpaceGains, TaskSpaceGains};
+use crate::haptic::HapticController;
+use crate::input_shaper::{RangeParams, TrackingParams};
+use crate::model::SystemParams;
+use crate::tension::{Solver, DEFAULT_ALPHA};
+
+/// Everything the importer may set before initialisation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SharedParams {
+    pub system: SystemParams,
+    /// ^P alpha_i (rad): azimuths of the desired configuration N_des (constant, Section 4.2.1).
+    pub azimuths: Vec<f64>,
+    /// ^P eta_des(t_0) (rad): initial desired elevation of every cable.
+    pub eta_0: f64,
+    /// alpha of Eq. 39.
+    pub alpha: f64,
+    pub solver: Solver,
+    pub task: TaskSpaceGains,
+    pub joint: JointSpaceGains,
+    pub haptic: HapticController,
+    /// Eq. 48 for the translational channel (V in m/s, A in m/s^2).
+    pub shaper_trn: TrackingParams,
+    /// Eq. 48 for the rotational channel (V in rad/s, A in rad/s^2).
+    pub shaper_rot: TrackingParams,
+    /// Eq. 49 for the elevation channel.
+    pub shaper_eta: RangeParams,
+    /// Controller sample time T (s): the shapers' grid.
+    pub t_s: f64,
+}
+
+/// Default controller sample time (s): 500 Hz, the plant's step (../shared/NOTES.md).
+pub const DEFAULT_SAMPLE_TIME: f64 = 0.002;
+
+impl SharedParams {
+    /// The nominal system with m cables.
+    pub fn nominal(m: usize) -> Self {
+        let t_s = DEFAULT_SAMPLE_TIME;
+        SharedParams {
+            system: SystemParams::nominal(m),
+            azimuths: (0..m).map(|i| nominal::nominal_azimuth(i, m)).collect(),
+            eta_0: nominal::ELEVATION_NOMINAL,
+            alpha: DEFAULT_ALPHA,
+            solver: Solver::ActiveSet,
+            task: TaskSpaceGains::default(),
+            joint: JointSpaceGains::default(),
+            haptic: HapticController::default(),
+            shaper_trn: TrackingParams {
+                t_s,
+                ..TrackingParams::default()
+            },
+            shaper_rot: TrackingParams {
+                v_max: 0.3,
+                a_max: 0.5,
+                t_s,
+                ..TrackingParams::default()
+            },
+            shaper_eta: RangeParams {
+                eta_min: nominal::ELEVATION_MIN,
+                eta_max: nominal::ELEVATION_MAX,
+                t_s,
+                ..RangeParams::default()
+            },
+            t_s,
+        }
+    }
+
+    /// Number of cables m.
+    pub fn m(&self) -> usize {
+        self.system.m()
+    }
+
+    /// Checks what the blocks would otherwise silently misuse.
+    pub fn validate(&self) -> Result<(), String> {
+        let m = self.m();
+        if self.system.rho.len() != m || self.azimuths.len() != m {
+            return Err(format!(
+                "shared controller: {m} cables but {} lengths and {} azimuths",
+                self.system.rho.len(),
+                self.azimuths.len()
+            ));
+        }
+        if !(self.t_s.is_finite() && self.t_s > 0.0) {
+            return Err(format!(
+                "shared controller: sample time T must be > 0, got {}",
+                self.t_s
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.alpha) {
+            return Err(format!(
+                "tension distribution: alpha must be in [0, 1], got {}",
+                self.alpha
+            ));
+        }
+        let s = &self.system;
+        if !(0.0 <= s.t_min && s.t_min < s.t_max) {
+            return Err(format!(
+                "tension bounds: need 0 <= t_min < t_max, got {} and {} N",
+                s.t_min, s.t_max
+            ));
+        }
+        if !(s.payload.mass > 0.0 && s.quad.mass > 0.0) || s.quad.inertia.min() <= 0.0 {
+            return Err("masses and quadrotor inertia must be > 0".into());
+        }
+        if s.rho.iter().any(|r| !(r.is_finite() && *r > 0.0)) {
+            return Err("cable lengths must be > 0".into());
+        }
+        if !(self.shaper_eta.eta_min <= self.eta_0 && self.eta_0 <= self.shaper_eta.eta_max) {
+            return Err(format!(
+                "eta_0 = {} rad is outside [eta_min, eta_max]",
+                self.eta_0
+            ));
+        }
+        self.shaper_trn.validate()?;
+        self.shaper_rot.validate()?;
+        self.shaper_eta.validate()
+    }
+
+    /// Sets the sample time of every shaper with the controller's.
+    pub fn set_sample_time(&mut self, t_s: f64) {
+        self.t_s = t_s;
+        self.shaper_trn.t_s = t_s;
+        self.shaper_rot.t_s = t_s;
+        self.shaper_eta.t_s = t_s;
+    }
+
+    /// ^P b_i as stored (m).
+    pub fn attachment(&self, i: usize) -> Vector3<f64> {
+        self.system.b.get(i).copied().unwrap_or_else(Vector3::zeros)
+    }
+}

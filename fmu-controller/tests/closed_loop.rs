@@ -1,0 +1,363 @@
+//! Closed loop without rapier: SharedControllerFmu, driven through its FMI variable accessors,
+//! flies an ideal model of the system, Eq. 16 (payload) and Eq. 23-24 (quadrotors) coupled by taut
+//! inextensible cables (Assumption 2), whose tensions are the constraint forces.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+use std::collections::HashMap;
+
+use acts_interface::{signals as sig, Geometry, M};
+use fmi_export::{Access, Context, LogLevel, Model, Variable};
+use fmu_controller::model::kinematics::wrench_column;
+use fmu_controller::model::rotation::{attitude_error, quaternion_from_rotation, skew};
+use fmu_controller::model::{PayloadParams, QuadParams, SystemParams};
+use fmu_controller::shared::SharedControllerFmu;
+use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3, Vector6};
+
+/// The ideal plant: state, parameters, and the constraint-force solve.
+struct Plant {
+    sys: SystemParams,
+    p: Vector3<f64>,
+    r: Matrix3<f64>,
+    x_dot: Vector6<f64>,
+    a: Vec<Vector3<f64>>,
+    v: Vec<Vector3<f64>>,
+    rq: Vec<Matrix3<f64>>,
+    wq: Vec<Vector3<f64>>,
+    /// Last constraint tensions (N).
+    t: Vec<f64>,
+}
+
+impl Plant {
+    fn nominal(p: Vector3<f64>) -> Self {
+        let g = Geometry::nominal(M);
+        let a = g
+            .anchors_in_payload_frame()
+            .into_iter()
+            .map(|a| p + Vector3::from(a))
+            .collect();
+        Plant {
+            sys: SystemParams::nominal(M),
+            p,
+            r: Matrix3::identity(),
+            x_dot: Vector6::zeros(),
+            a,
+            v: vec![Vector3::zeros(); M],
+            rq: vec![Matrix3::identity(); M],
+            wq: vec![Vector3::zeros(); M],
+            t: vec![0.0; M],
+        }
+    }
+
+    fn payload(&self) -> &PayloadParams {
+        &self.sys.payload
+    }
+
+    fn quad(&self) -> &QuadParams {
+        &self.sys.quad
+    }
+
+    /// Tensions that keep every |a_i - p - b_i| = rho_i (with Baumgarte drift correction), and the
+    /// resulting accelerations, for thrusts `f` (N, F_W).
+    fn accelerations(&mut self, f: &[Vector3<f64>]) -> (Vector6<f64>, Vec<Vector3<f64>>) {
+        let (g, mq) = (self.sys.g, self.quad().mass);
+        let pl = self.payload().clone();
+        let b_inv = pl.inertia_matrix(&self.r).try_inverse().unwrap();
+        let h = pl.gravity(&self.r, g) - pl.coriolis(&self.r, &self.x_dot);
+        let omega: Vector3<f64> = self.x_dot.fixed_rows::<3>(3).into_owned();
+        let mut w = DMatrix::zeros(6, M);
+        let mut rhs = DVector::zeros(M);
+        for i in 0..M {
+            let b = self.r * self.sys.b[i];
+            let l = self.a[i] - self.p - b;
+            let n = l.normalize();
+            let l_dot = self.v[i] - self.x_dot.fixed_rows::<3>(0) - omega.cross(&b);
+            let col = wrench_column(&n, &b);
+            w.set_column(i, &col);
+            let u = f[i] / mq - Vector3::z() * g;
+            let c = omega.cross(&omega.cross(&b));
+            let (err, err_dot) = (l.norm() - self.sys.rho[i], n.dot(&l_dot));
+            let baumgarte = -400.0 * err - 40.0 * err_dot;
+            rhs[i] = n.dot(&u) - (col.transpose() * b_inv * h)[0] - n.dot(&c)
+                + l_dot.norm_squared() / l.norm()
+                - baumgarte;
+        }
+        let a_mat = DMatrix::identity(M, M) / mq
+            + w.transpose() * DMatrix::from_column_slice(6, 6, b_inv.as_slice()) * &w;
+        let t = a_mat.lu().solve(&rhs).unwrap();
+        self.t.copy_from_slice(t.as_slice());
+        let wt = &w * &t;
+        let x_ddot = b_inv * (Vector6::from_column_slice(wt.as_slice()) + h);
+        let a_ddot = (0..M)
+            .map(|i| {
+                let n = (self.a[i] - self.p - self.r * self.sys.b[i]).normalize();
+                f[i] / mq - Vector3::z() * g - n * t[i] / mq
+            })
+            .collect();
+        (x_ddot, a_ddot)
+    }
+
+    /// Semi-implicit Euler over dt with thrusts and torques held.
+    fn advance(&mut self, thrust: &[f64], torque: &[Vector3<f64>], dt: f64) {
+        let f: Vec<_> = (0..M)
+            .map(|i| self.rq[i] * Vector3::z() * thrust[i])
+            .collect();
+        let (x_ddot, a_ddot) = self.accelerations(&f);
+        self.x_dot += x_ddot * dt;
+        let omega: Vector3<f64> = self.x_dot.fixed_rows::<3>(3).into_owned();
+        self.p += self.x_dot.fixed_rows::<3>(0) * dt;
+        self.r = (Rotation3::new(omega * dt) * Rotation3::from_matrix(&self.r)).into_inner();
+        let quad = self.quad().clone();
+        for i in 0..M {
+            self.v[i] += a_ddot[i] * dt;
+            self.a[i] += self.v[i] * dt;
+            let wd = quad.angular_acceleration(&self.wq[i], &torque[i]);
+            self.wq[i] += wd * dt;
+            self.rq[i] = Rotation3::from_matrix(
+                &(self.rq[i] * (Matrix3::identity() + skew(&(self.wq[i] * dt)))),
+            )
+            .into_inner();
+        }
+    }
+}
+
+/// The FMU model driven through its variable table, as an importer would.
+struct Harness {
+    fmu: SharedControllerFmu,
+    vars: Vec<Variable<SharedControllerFmu>>,
+    index: HashMap<String, usize>,
+}
+
+fn log(_: LogLevel, _: &str) {}
+
+impl Harness {
+    fn new() -> Self {
+        let ctx = Context::new("closed-loop", None, &log);
+        let fmu = SharedControllerFmu::new(&ctx).unwrap();
+        let vars = SharedControllerFmu::variables();
+        let index = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.name.clone(), i))
+            .collect();
+        Harness { fmu, vars, index }
+    }
+
+    fn set(&mut self, name: &str, x: f64) {
+        let v = &self.vars[*self
+            .index
+            .get(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))];
+        match &v.access {
+            Access::Real { set: Some(set), .. } => set(&mut self.fmu, x),
+            _ => panic!("{name} is not a settable Real"),
+        }
+    }
+
+    fn get(&self, name: &str) -> f64 {
+        match &self.vars[self.index[name]].access {
+            Access::Real { get, .. } => get(&self.fmu),
+            _ => panic!("{name} is not a Real"),
+        }
+    }
+
+    fn get_int(&self, name: &str) -> i32 {
+        match &self.vars[self.index[name]].access {
+            Access::Integer { get, .. } => get(&self.fmu),
+            _ => panic!("{name} is not an Integer"),
+        }
+    }
+
+    fn measure(&mut self, plant: &Plant) {
+        let q = quaternion_from_rotation(&plant.r);
+        for k in 0..3 {
+            self.set(&sig::payload_position(k), plant.p[k]);
+            self.set(&sig::payload_velocity(k), plant.x_dot[k]);
+            self.set(&sig::payload_angular_velocity(k), plant.x_dot[k + 3]);
+        }
+        for (k, qk) in q.iter().enumerate() {
+            self.set(&sig::payload_quaternion(k), *qk);
+        }
+        for i in 0..M {
+            let q = quaternion_from_rotation(&plant.rq[i]);
+            for k in 0..3 {
+                self.set(&sig::quad_position(i, k), plant.a[i][k]);
+                self.set(&sig::quad_velocity(i, k), plant.v[i][k]);
+                self.set(&sig::quad_body_rates(i, k), plant.wq[i][k]);
+            }
+            for (k, qk) in q.iter().enumerate() {
+                self.set(&sig::quad_quaternion(i, k), *qk);
+            }
+        }
+    }
+
+    fn commands(&self) -> (Vec<f64>, Vec<Vector3<f64>>) {
+        let thrust = (0..M).map(|i| self.get(&sig::quad_thrust(i))).collect();
+        let torque = (0..M)
+            .map(|i| {
+                Vector3::new(
+                    self.get(&sig::quad_torque(i, 0)),
+                    self.get(&sig::quad_torque(i, 1)),
+                    self.get(&sig::quad_torque(i, 2)),
+                )
+            })
+            .collect();
+        (thrust, torque)
+    }
+}
+
+/// One record per communication step.
+struct Sample {
+    t: f64,
+    p: Vector3<f64>,
+    p_ref: Vector3<f64>,
+    v: Vector3<f64>,
+    v_ref: Vector3<f64>,
+    yaw_err: f64,
+    att_err: f64,
+    eta_err: f64,
+    t_min: f64,
+    t_max: f64,
+    status: i32,
+}
+
+/// Runs the loop for `duration` s with operator commands given as a function of time.
+fn run(duration: f64, command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64)) -> Vec<Sample> {
+    let ctx = Context::new("closed-loop", None, &log);
+    let mut plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
+    let mut h = Harness::new();
+    let step = 0.002;
+    let substeps = 8;
+    h.measure(&plant);
+    h.fmu.initialize(&ctx, 0.0).unwrap();
+    let mut out = Vec::new();
+    let mut t = 0.0;
+    for k in 0..(duration / step).round() as usize {
+        t = k as f64 * step;
+        let (v, rpy, eta) = command(t);
+        for j in 0..3 {
+            h.set(&sig::hmn_velocity(j), v[j]);
+            h.set(&sig::hmn_rpy_rate(j), rpy[j]);
+        }
+        h.set(sig::HMN_ELEVATION_RATE, eta);
+        h.measure(&plant);
+        h.fmu.update_outputs(t).unwrap();
+        let (thrust, torque) = h.commands();
+        let p_ref = Vector3::new(h.get("ref.p[1]"), h.get("ref.p[2]"), h.get("ref.p[3]"));
+        let v_ref = Vector3::new(h.get("ref.v[1]"), h.get("ref.v[2]"), h.get("ref.v[3]"));
+        let rpy_ref = Vector3::new(
+            h.get("ref.rpy[1]"),
+            h.get("ref.rpy[2]"),
+            h.get("ref.rpy[3]"),
+        );
+        let r_ref = fmu_controller::model::rotation::rotation_from_rpy(&rpy_ref);
+        let eta_err = (0..M)
+            .map(|i| {
+                (h.get(&format!("cable[{}].eta", i + 1))
+                    - h.get(&format!("cable[{}].eta_des", i + 1)))
+                .abs()
+            })
+            .fold(0.0, f64::max);
+        let ts: Vec<f64> = plant.t.clone();
+        out.push(Sample {
+            t,
+            p: plant.p,
+            p_ref,
+            v: plant.x_dot.fixed_rows::<3>(0).into_owned(),
+            v_ref,
+            yaw_err: attitude_error(&r_ref, &plant.r).z.abs(),
+            att_err: attitude_error(&r_ref, &plant.r).norm(),
+            eta_err,
+            t_min: ts.iter().copied().fold(f64::INFINITY, f64::min),
+            t_max: ts.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            status: h.get_int("tension.status"),
+        });
+        for _ in 0..substeps {
+            plant.advance(&thrust, &torque, step / substeps as f64);
+        }
+        h.fmu.do_step(&ctx, t, step).unwrap();
+    }
+    let _ = t;
+    out
+}
+
+fn after(samples: &[Sample], t0: f64) -> impl Iterator<Item = &Sample> {
+    samples.iter().filter(move |s| s.t >= t0)
+}
+
+fn max_of(samples: &[Sample], t0: f64, f: impl Fn(&Sample) -> f64) -> f64 {
+    after(samples, t0).map(f).fold(0.0, f64::max)
+}
+
+#[test]
+fn hovers() {
+    let samples = run(6.0, |_| ([0.0; 3], [0.0; 3], 0.0));
+    let pos = max_of(&samples, 2.0, |s| (s.p - s.p_ref).norm());
+    let att = max_of(&samples, 2.0, |s| s.att_err).to_degrees();
+    let drift = (samples.last().unwrap().p - Vector3::new(0.0, 0.0, 2.0)).norm();
+    let slack = after(&samples, 0.5)
+        .map(|s| s.t_min)
+        .fold(f64::INFINITY, f64::min);
+    let peak = after(&samples, 0.5).map(|s| s.t_max).fold(0.0, f64::max);
+    println!("hover: position error {pos:.2e} m, attitude error {att:.3} deg, drift {drift:.2e} m, plant tensions in [{slack:.2}, {peak:.2}] N");
+    assert!(pos < 0.01, "position error {pos} m");
+    assert!(att < 0.5, "attitude error {att} deg");
+    assert!(drift < 0.01);
+    assert!(slack > 0.0, "a cable went slack ({slack} N)");
+    assert!(samples.iter().all(|s| s.status == 0));
+}
+
+#[test]
+fn follows_a_velocity_command() {
+    // 0.3 m/s along x for 5 s, then along y, then stop; V = 0.5 m/s, A = 0.5 m/s^2 in the shaper.
+    let samples = run(14.0, |t| {
+        let v = if t < 5.0 {
+            [0.3, 0.0, 0.0]
+        } else if t < 9.0 {
+            [0.0, -0.2, 0.1]
+        } else {
+            [0.0; 3]
+        };
+        (v, [0.0; 3], 0.0)
+    });
+    let track = max_of(&samples, 0.0, |s| (s.p - s.p_ref).norm());
+    // After the start transient (the quadrotors start level, not at their equilibrium tilt).
+    let vel_track = max_of(&samples, 1.0, |s| (s.v - s.v_ref).norm());
+    let cruise = after(&samples, 3.0)
+        .filter(|s| s.t < 5.0)
+        .map(|s| (s.v - Vector3::new(0.3, 0.0, 0.0)).norm())
+        .fold(0.0, f64::max);
+    let end = samples.last().unwrap();
+    println!("velocity command: |p - p_ref| <= {track:.3} m, |v - v_ref| <= {vel_track:.3} m/s, cruise error {cruise:.3} m/s, final v {:.3} m/s", end.v.norm());
+    assert!(track < 0.05, "position tracking error {track} m");
+    assert!(vel_track < 0.05, "velocity tracking error {vel_track} m/s");
+    assert!(cruise < 0.02, "cruise velocity error {cruise} m/s");
+    assert!(
+        end.v.norm() < 0.02 && (end.p.x - 1.5).abs() < 0.1,
+        "final state {:?}",
+        end.p
+    );
+    assert!(after(&samples, 0.5).all(|s| s.t_min > 0.0 && s.status == 0));
+}
+
+#[test]
+fn follows_yaw_and_elevation_commands() {
+    let samples = run(10.0, |t| {
+        let yaw = if t < 4.0 { 0.15 } else { 0.0 };
+        let eta = if (5.0..7.0).contains(&t) { 0.1 } else { 0.0 };
+        ([0.0; 3], [0.0, 0.0, yaw], eta)
+    });
+    let yaw = max_of(&samples, 0.0, |s| s.yaw_err).to_degrees();
+    let att = max_of(&samples, 0.0, |s| s.att_err).to_degrees();
+    let eta = max_of(&samples, 0.5, |s| s.eta_err).to_degrees();
+    let pos = max_of(&samples, 0.0, |s| (s.p - s.p_ref).norm());
+    println!("yaw + elevation: yaw error <= {yaw:.2} deg, attitude error <= {att:.2} deg, elevation error <= {eta:.2} deg, position error <= {pos:.3} m");
+    assert!(yaw < 2.0 && att < 3.0, "attitude tracking {att} deg");
+    assert!(eta < 3.0, "elevation tracking {eta} deg");
+    assert!(pos < 0.05);
+    assert!(after(&samples, 0.5).all(|s| s.t_min > 0.0 && s.status == 0));
+}
