@@ -121,17 +121,7 @@ fn recorder(
                     .ok_or_else(|| BuildError::Setup(format!("unknown variable {n:?} to record")))
             })
             .collect::<Result<_, _>>()?,
-        None => fmus
-            .iter()
-            .enumerate()
-            .flat_map(|(slot, f)| {
-                f.description
-                    .model_variables
-                    .iter()
-                    .filter(|v| v.causality() == Causality::Output)
-                    .map(move |v| (slot, v.name.clone()))
-            })
-            .collect(),
+        None => all_outputs(fmus),
     };
     let mut columns = Vec::with_capacity(names.len());
     let mut headers = Vec::with_capacity(names.len());
@@ -154,6 +144,29 @@ fn recorder(
         None => None,
     };
     Ok(Recorder::new(columns, headers, writer))
+}
+
+/// Every output of every component; per component Reals first, then Integers/Enumerations, Booleans,
+/// Strings (stable within a type), the column order fmpy writes.
+fn all_outputs(fmus: &[Fmu]) -> Vec<(usize, String)> {
+    let rank = |b: BaseType| match b {
+        BaseType::Real => 0,
+        BaseType::Integer | BaseType::Enumeration => 1,
+        BaseType::Boolean => 2,
+        BaseType::String => 3,
+    };
+    let mut out = Vec::new();
+    for (slot, f) in fmus.iter().enumerate() {
+        let mut vars: Vec<_> = f
+            .description
+            .model_variables
+            .iter()
+            .filter(|v| v.causality() == Causality::Output)
+            .collect();
+        vars.sort_by_key(|v| rank(v.kind.base_type()));
+        out.extend(vars.into_iter().map(|v| (slot, v.name.clone())));
+    }
+    out
 }
 
 fn input_signals(
