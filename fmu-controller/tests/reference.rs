@@ -14,8 +14,9 @@ use fmu_controller::reference::attainable::box_value;
 use fmu_controller::reference::internal_motion::PayloadAttitude;
 use fmu_controller::reference::spherical::{angle_accelerations, angle_rates, angles, direction};
 use fmu_controller::reference::{
-    anchor_reference, AttainableLp, Axis, CableReference, Dib, DibParams, InternalMotionGenerator,
-    InternalMotionParams, PayloadReference, PayloadTrajectory, PayloadTrajectoryParams, Reading,
+    anchor_reference, AttainableLp, Axis, CableReference, Dib, DibParams, Formation,
+    GeneratorParams, InitialState, InternalMotionGenerator, InternalMotionParams, ObstacleSource,
+    PayloadReference, PayloadTrajectory, PayloadTrajectoryParams, Reading, ReferenceChain,
 };
 use nalgebra::{Matrix3, Rotation3, Vector3, Vector6};
 
@@ -170,20 +171,26 @@ fn n_dot_and_n_ddot_are_the_derivatives_of_the_integrated_n_ref() {
 fn elevation_stays_within_its_range() {
     let m = 8;
     let alpha = nominal_alpha(m);
+    // T = 2 ms keeps this long run short; the bound must hold at any T.
+    let t_s = 2e-3;
     let range = RangeParams {
+        t_s,
         eta_min: geometry::ELEVATION_MIN,
         eta_max: geometry::ELEVATION_MAX,
         ..RangeParams::default()
     };
     let eta_0 = geometry::ELEVATION_NOMINAL;
     let n_0: Vec<_> = alpha.iter().map(|a| direction(eta_0, *a)).collect();
-    let params = InternalMotionParams::default();
+    let params = InternalMotionParams {
+        t_s,
+        ..InternalMotionParams::default()
+    };
     let mut gen = InternalMotionGenerator::new(params, &alpha, &n_0).unwrap();
     let mut shaper = RangeLimiter::new(range, RangeState::at_rest(eta_0)).unwrap();
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     // Push up against eta_max, then down against eta_min (rates beyond the limit), payload turning.
-    for k in 0..40_000 {
-        let cmd = if k < 20_000 { 1.0 } else { -1.0 };
+    for k in 0..5_000 {
+        let cmd = if k < 2_500 { 1.0 } else { -1.0 };
         let t = k as f64 * params.t_s;
         let eta = shaper.sample(cmd);
         for c in gen.step(&turning(t), &eta, &[], &[]) {
@@ -526,91 +533,20 @@ mod counting {
 #[global_allocator]
 static ALLOCATOR: counting::Counting = counting::Counting;
 
-/// The whole chain of Fig. 5 for one sample, as the shared controller will run it.
-struct Chain {
-    sys: SystemParams,
-    obstacles: fmu_controller::inputs::ObstacleAvoidance,
-    dib: Dib,
-    traj: PayloadTrajectory,
-    shaper: RangeLimiter,
-    internal: InternalMotionGenerator,
-    b_world: Vec<Vector3<f64>>,
-    n_ref: Vec<Vector3<f64>>,
-    n_des: Vec<Vector3<f64>>,
-    anchors: Vec<fmu_controller::reference::AnchorReference>,
-    p: Vector3<f64>,
-}
-
-impl Chain {
-    fn new(m: usize, reading: Reading) -> Self {
-        let sys = SystemParams::nominal(m);
-        let scenario = acts_interface::Scenario::default_scenario().unwrap();
-        let obstacles = fmu_controller::inputs::ObstacleAvoidance::new(
-            Default::default(),
-            &scenario.obstacles,
-            &sys.b,
-            &sys.rho,
-        )
-        .unwrap();
-        let alpha = nominal_alpha(m);
-        let eta = geometry::ELEVATION_NOMINAL;
-        let n_0: Vec<_> = alpha.iter().map(|a| direction(eta, *a)).collect();
-        // Start beside the end of a wall of the default scenario so that the avoidance is active.
-        let p_0 = Vector3::new(4.6, 0.3, 4.0);
-        Chain {
-            obstacles,
-            dib: Dib::new(dib_params(reading), m).unwrap(),
-            traj: PayloadTrajectory::new(Default::default(), p_0, Matrix3::identity()).unwrap(),
-            shaper: RangeLimiter::new(RangeParams::default(), RangeState::at_rest(eta)).unwrap(),
-            internal: InternalMotionGenerator::new(Default::default(), &alpha, &n_0).unwrap(),
-            b_world: sys.b.clone(),
-            n_ref: n_0.clone(),
-            n_des: n_0,
-            anchors: vec![Default::default(); m],
-            p: p_0,
-            sys,
-        }
-    }
-
-    fn step(&mut self, cmd: &fmu_controller::inputs::HumanCommand) -> f64 {
-        let x_prev = self.traj.attitude();
-        let human = cmd.to_inputs(&fmu_controller::model::rotation::rpy_from_rotation(x_prev));
-        let r = *x_prev;
-        for (bw, b) in self.b_world.iter_mut().zip(&self.sys.b) {
-            *bw = r * b;
-        }
-        self.obstacles.update(&self.p, &r, &self.n_ref);
-        let v = human.p_dot + self.obstacles.p_dot_obs();
-        let dib = self
-            .dib
-            .filter(&v, &human.omega, &self.n_ref, &self.n_des, &self.b_world);
-        let x = self.traj.sample(&dib.p_dot, &dib.omega);
-        self.p = x.p;
-        let eta = self.shaper.sample(human.eta_dot);
-        let att = PayloadAttitude {
-            r: x.r,
-            omega: x.omega,
-            omega_dot: x.omega_dot,
-        };
-        let cables = self.internal.step(
-            &att,
-            &eta,
-            self.obstacles.omega_obs(),
-            self.obstacles.omega_dot_obs(),
-        );
-        for ((nr, nd), c) in self.n_ref.iter_mut().zip(self.n_des.iter_mut()).zip(cables) {
-            *nr = c.n;
-            *nd = c.n_des;
-        }
-        fmu_controller::reference::anchors_into(
-            &x,
-            &self.sys.b,
-            &self.sys.rho,
-            cables,
-            &mut self.anchors,
-        );
-        dib.ratio_trn
-    }
+/// The chain of Fig. 5 in the default scenario, beside the end of a wall (avoidance active).
+fn chain(m: usize, reading: Reading) -> ReferenceChain {
+    let sys = SystemParams::nominal(m);
+    let mut params = GeneratorParams::nominal(&sys);
+    params.dib.reading = reading;
+    let formation = Formation::nominal(m);
+    let start = InitialState::at_rest(
+        &formation,
+        Vector3::new(4.6, 0.3, 4.0),
+        0.0,
+        geometry::ELEVATION_NOMINAL,
+    );
+    let scenario = acts_interface::Scenario::default_scenario().unwrap();
+    ReferenceChain::new(&params, formation, &scenario.obstacles, &start).unwrap()
 }
 
 /// No heap allocation per sample in the whole reference chain (box reading), after the first.
@@ -621,19 +557,19 @@ fn the_reference_chain_does_not_allocate_per_sample() {
         v_dot: Vector3::new(0.0, 0.0, 0.1),
         eta_dot: 0.1,
     };
-    let mut chain = Chain::new(8, Reading::Box);
-    chain.step(&cmd);
+    let mut chain = chain(8, Reading::Box);
+    chain.sample(&cmd, ObstacleSource::Reference);
     let before = counting::allocations();
     for _ in 0..500 {
-        chain.step(&cmd);
+        chain.sample(&cmd, ObstacleSource::Reference);
     }
     assert_eq!(counting::allocations() - before, 0);
     assert!(
-        chain.obstacles.min_clearance() < 1.0,
+        chain.obstacles().min_clearance() < 1.0,
         "{}",
-        chain.obstacles.min_clearance()
+        chain.obstacles().min_clearance()
     );
-    assert!(chain.obstacles.p_dot_obs().norm() > 0.0);
+    assert!(chain.obstacles().p_dot_obs().norm() > 0.0);
 }
 
 /// The LP reading re-uses its Clarabel solvers (no rebuild, which would cost hundreds of
@@ -645,13 +581,71 @@ fn the_lp_reading_reuses_its_solvers() {
         v_dot: Vector3::new(0.0, 0.0, 0.1),
         eta_dot: 0.0,
     };
-    let mut chain = Chain::new(8, Reading::Lp);
-    chain.step(&cmd);
+    let mut chain = chain(8, Reading::Lp);
+    chain.sample(&cmd, ObstacleSource::Reference);
     let first = counting::allocations();
     for _ in 0..50 {
-        chain.step(&cmd);
+        chain.sample(&cmd, ObstacleSource::Reference);
     }
     let per_sample = (counting::allocations() - first) / 50;
     println!("LP reading: {per_sample} allocations per sample");
     assert!(per_sample <= 4, "{per_sample}");
+}
+
+/// Driven straight at a wall, the reference system stops short of it: the front cables are
+/// turned up by Eq. 28, which lowers the force attainable towards the wall until the DIB blocks
+/// the command (Fig. 8); no sphere of the system comes within delta_min. The chain's outputs are
+/// consistent: anchors at rho_i from B_i along n_ref,i, N_ref unit.
+#[test]
+fn the_chain_stops_the_reference_payload_before_a_wall() {
+    let m = 8;
+    let sys = SystemParams::nominal(m);
+    let params = GeneratorParams::nominal(&sys);
+    let formation = Formation::nominal(m);
+    let start = InitialState::at_rest(
+        &formation,
+        Vector3::new(0.0, 0.0, 2.0),
+        0.0,
+        geometry::ELEVATION_NOMINAL,
+    );
+    // A wall across +x, its face at x = 4 (far above and below the system).
+    let wall = acts_interface::Obstacle::Box {
+        centre: [4.5, 0.0, 2.0],
+        half_extents: [0.5, 10.0, 10.0],
+        yaw: 0.0,
+    };
+    let mut chain = ReferenceChain::new(&params, formation.clone(), &[wall], &start).unwrap();
+    let cmd = fmu_controller::inputs::HumanCommand {
+        p_dot: Vector3::new(0.3, 0.0, 0.0),
+        ..Default::default()
+    };
+    let potential = params.obstacles.potential;
+    let r_p = params.obstacles.spheres.payload_radius;
+    let mut last = None;
+    for _ in 0..15_000 {
+        let s = chain.sample(&cmd, ObstacleSource::Reference);
+        let clearance = 4.0 - s.payload.p.x - r_p;
+        assert!(clearance > potential.delta_min, "{clearance}");
+        for ((a, c), (b, rho)) in chain
+            .anchors()
+            .iter()
+            .zip(chain.cables())
+            .zip(formation.b_p.iter().zip(&formation.rho))
+        {
+            assert!((a.chi - (s.payload.p + s.payload.r * b) - c.n * *rho).norm() < 1e-12);
+            assert!((c.n.norm() - 1.0).abs() < 1e-12);
+        }
+        last = Some(s);
+    }
+    let s = last.unwrap();
+    // At rest, stopped by the DIB.
+    assert!(s.dib.blocked_trn && s.dib.ratio_trn <= 0.92, "{:?}", s.dib);
+    assert!(s.payload.p_dot.norm() < 1e-3, "{}", s.payload.p_dot);
+    assert!(s.payload.p.x > 1.5, "{}", s.payload.p.x);
+    // The quadrotors in front were turned away from the wall: none is within delta_min of it.
+    assert!(
+        chain.obstacles().min_clearance() > potential.delta_min,
+        "{}",
+        chain.obstacles().min_clearance()
+    );
 }

@@ -11,8 +11,12 @@
 //! Eq. 27 uses `-U d` directly as the payload velocity. Below the saturation U is C1 everywhere,
 //! also at delta_max, where both the bracket and the derivative
 //! `U' = -2k (1/(delta - delta_min) - 1/(delta_max - delta_min)) / (delta - delta_min)^2` vanish.
-//! The saturation at `U_max` keeps the command finite (the pole at delta_min is not numeric); it is
-//! also what the input shaper would clip to anyway.
+//! The saturation at `U_max` keeps the command finite (the pole at delta_min is not numeric). It
+//! must stay well above the speeds the rest of the loop uses: Eq. 28 averages over the |C_i|
+//! spheres of a cable and competes with the configuration tracking of Eq. 30, so a low U_max lets
+//! a quadrotor be pushed inside delta_min (with U_max = 1 m/s it was, in the wall test of
+//! tests/reference.rs; with 10 m/s the system keeps 0.26 m). The payload's p_dot_obs is clipped to
+//! the input shaper's V in any case.
 
 /// Parameters of U, SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,13 +32,13 @@ pub struct Potential {
 }
 
 impl Default for Potential {
-    /// 0.1 m..1 m band, U(0.5 m) ~ 0.19 m/s, saturated at 1 m/s (reached 0.2 m from delta_min).
+    /// 0.1 m..1 m band, U(0.5 m) ~ 0.19 m/s, saturated at 10 m/s (reached 0.1 m from delta_min).
     fn default() -> Self {
         Potential {
             k: 0.1,
             delta_min: 0.1,
             delta_max: 1.0,
-            u_max: 1.0,
+            u_max: 10.0,
         }
     }
 }

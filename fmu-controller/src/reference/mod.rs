@@ -7,6 +7,7 @@
 //! - [`dib`]: Eq. 31, 33-34, the dynamic input boundary.
 //! - [`payload_trajectory`]: DIB output -> input shaper (Appendix A) -> x_ref, x_dot_ref, x_ddot_ref.
 //! - [`anchors`]: chi_ref, chi_dot_ref, chi_ddot_ref (Eq. 2, 4, 5).
+//! - [`generator`]: all of the above with the inputs provider, in order, one sample at a time.
 //!
 //! Every block is a discrete-time system at sample time T whose `step`/`sample` computes sample k
 //! and advances to k+1 without heap allocation (storage is sized at construction for m cables).
@@ -14,6 +15,7 @@
 pub mod anchors;
 pub mod attainable;
 pub mod dib;
+pub mod generator;
 pub mod internal_motion;
 pub mod payload_trajectory;
 pub mod spherical;
@@ -21,5 +23,8 @@ pub mod spherical;
 pub use anchors::{anchor_reference, anchors_into, AnchorReference};
 pub use attainable::{AttainableLp, Axis, Reading};
 pub use dib::{Dib, DibOutput, DibParams};
+pub use generator::{
+    ChainSample, Formation, GeneratorParams, InitialState, ObstacleSource, ReferenceChain,
+};
 pub use internal_motion::{CableReference, InternalMotionGenerator, InternalMotionParams};
 pub use payload_trajectory::{PayloadReference, PayloadTrajectory, PayloadTrajectoryParams};

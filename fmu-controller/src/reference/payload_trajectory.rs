@@ -91,6 +91,11 @@ impl PayloadTrajectory {
         &self.r
     }
 
+    /// p_ref (m) of the next sample (it does not depend on the next command).
+    pub fn position(&self) -> Vector3<f64> {
+        self.translation.state().x_ref
+    }
+
     /// Computes sample k with the DIB output (`p_dot_dib` m/s, `omega_dib` rad/s, F_W) held until
     /// k+1, then advances. As in the shaper, sample k does not depend on this call's command.
     pub fn sample(
