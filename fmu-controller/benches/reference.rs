@@ -20,8 +20,8 @@ use fmu_controller::model::SystemParams;
 use fmu_controller::reference::internal_motion::PayloadAttitude;
 use fmu_controller::reference::spherical::direction;
 use fmu_controller::reference::{
-    anchors_into, AnchorReference, Dib, DibParams, InternalMotionGenerator, PayloadTrajectory,
-    Reading,
+    anchors_into, AnchorReference, Dib, DibParams, Formation, GeneratorParams, InitialState,
+    InternalMotionGenerator, ObstacleSource, PayloadTrajectory, Reading, ReferenceChain,
 };
 use nalgebra::{Matrix3, Vector3};
 
@@ -98,10 +98,23 @@ fn bench(m: usize) {
         black_box(black_box(cmd).to_inputs(&rpy_from_rotation(&x.r)));
     });
 
+    let formation = Formation::nominal(m);
+    let start = InitialState::at_rest(&formation, p, 0.0, eta_0);
+    let mut chain = ReferenceChain::new(
+        &GeneratorParams::nominal(&sys),
+        formation,
+        &scenario.obstacles,
+        &start,
+    )
+    .unwrap();
+    let t_chain = time(n, || {
+        black_box(chain.sample(black_box(&cmd), ObstacleSource::Reference));
+    });
+
     println!(
         "m = {m:2}: obstacle avoidance {t_obs:6.2} us, DIB box {t_box:6.2} us, DIB LP {t_lp:7.1} us, \
          payload trajectory {t_traj:5.2} us, internal motion (with elevation shaper) {t_int:5.2} us, \
-         anchors {t_anchor:5.2} us, human {t_human:5.2} us; chain (box) {:6.2} us",
+         anchors {t_anchor:5.2} us, human {t_human:5.2} us; sum {:6.2} us; ReferenceChain::sample (box) {t_chain:6.2} us",
         t_obs + t_box + t_traj + t_int + t_anchor + t_human
     );
 }
