@@ -13,40 +13,53 @@ use crate::process::{cargo, run};
 use crate::workspace::{FmuCrate, Workspace};
 use crate::{describe, docs_html, Result};
 
-/// Builds and packages every FMU of the workspace; returns the archives written.
+/// One packaged FMU: where it goes, its description and the archive's bytes.
+pub struct Archive {
+    pub path: PathBuf,
+    pub md: ModelDescription,
+    pub bytes: Vec<u8>,
+}
+
+/// Builds and packages every FMU of the workspace, writes `dist/`; returns the archives written.
 pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
+    build(ws)?;
+    let archives = package_all(ws)?;
+    std::fs::create_dir_all(ws.dist_dir())?;
+    for a in &archives {
+        std::fs::write(&a.path, &a.bytes)?;
+        let (vars, size) = (a.md.model_variables.len(), a.bytes.len());
+        println!("{} ({vars} variables, {size} bytes)", a.path.display());
+    }
+    Ok(archives.into_iter().map(|a| a.path).collect())
+}
+
+/// `cargo build --release -p <every FMU crate>`, in one cargo call.
+pub fn build(ws: &Workspace) -> Result<()> {
     if ws.fmus.is_empty() {
-        return Err(
-            "no FMU crates: no workspace package has a [package.metadata.fmu] table".into(),
-        );
+        let why = "no FMU crates: no workspace package has a [package.metadata.fmu] table";
+        return Err(why.into());
     }
     let mut build = cargo();
     build.current_dir(&ws.root).args(["build", "--release"]);
     for fmu in &ws.fmus {
         build.args(["-p", &fmu.package]);
     }
-    run(&mut build)?;
-    let dist_dir = ws.dist_dir();
-    std::fs::create_dir_all(&dist_dir)?;
-    let mut written = Vec::new();
+    run(&mut build)
+}
+
+/// The archives of every built FMU library, in memory (nothing is written).
+pub fn package_all(ws: &Workspace) -> Result<Vec<Archive>> {
+    let mut archives: Vec<Archive> = Vec::new();
     for fmu in &ws.fmus {
         let library = ws.release_library(fmu);
         let (md, bytes) = package(fmu, &library).map_err(|e| format!("{}: {e}", fmu.package))?;
-        let path = dist_dir.join(format!("{}.fmu", md.model_name));
-        if written.contains(&path) {
+        let path = ws.dist_dir().join(format!("{}.fmu", md.model_name));
+        if archives.iter().any(|a| a.path == path) {
             return Err(format!("two FMU crates have the modelName {}", md.model_name).into());
         }
-        std::fs::write(&path, &bytes)?;
-        println!(
-            "{} ({} variables, {} bytes) from {}",
-            path.display(),
-            md.model_variables.len(),
-            bytes.len(),
-            fmu.package
-        );
-        written.push(path);
+        archives.push(Archive { path, md, bytes });
     }
-    Ok(written)
+    Ok(archives)
 }
 
 /// The checked description and the archive bytes of one built FMU library.

@@ -1,10 +1,11 @@
 //! `cargo xtask test`: every test of the project, on a fresh machine, in one command.
 //!
-//! Phases: the Python venv; `dist`, twice, to check the archives are reproducible; the third-party
-//! FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into `target/thirdparty-fmus/`) and their
-//! descriptions rewritten by our reader and writer (`target/thirdparty-fmus/roundtrip/`);
-//! `cargo test --workspace`; pytest on `tests/python`. The last two get `ACTS_DIST`, `ACTS_PYTHON` and
-//! `ACTS_THIRDPARTY_FMUS`, and both run even when the first fails, so one run reports every failure.
+//! Phases: the Python venv; `dist`, then the same libraries packaged again to check that the archives
+//! are reproducible; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
+//! `target/thirdparty-fmus/`) and their descriptions rewritten by our reader and writer
+//! (`target/thirdparty-fmus/roundtrip/`); `cargo test --workspace`; pytest on `tests/python`. The last
+//! two get `ACTS_DIST`, `ACTS_PYTHON` and `ACTS_THIRDPARTY_FMUS`, and both run even when the first
+//! fails, so one run reports every failure.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -71,12 +72,15 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv)> {
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(ws, fast)?;
     phase("dist");
-    let first = read_all(&dist::dist(ws)?)?;
-    phase("dist again: the archives must be byte-identical");
-    if read_all(&dist::dist(ws)?)? != first {
-        return Err("two dist runs wrote different archives: packaging is not reproducible".into());
+    let written = dist::dist(ws)?;
+    phase("dist reproducibility: package the same libraries again, byte for byte");
+    for archive in dist::package_all(ws)? {
+        if std::fs::read(&archive.path)? != archive.bytes {
+            let shown = archive.path.display();
+            return Err(format!("packaging is not reproducible: {shown} differs").into());
+        }
     }
-    println!("{} archive(s) identical", first.len());
+    println!("{} archive(s) identical", written.len());
     phase("third-party FMUs (pythonfmu)");
     let thirdparty = ws.target_dir.join("thirdparty-fmus");
     build_thirdparty(&ws.root, &venv, &thirdparty)?;
@@ -109,13 +113,6 @@ fn report<const N: usize>(outcomes: [(&'static str, Result<()>); N]) -> Vec<&'st
         }
     }
     failed
-}
-
-fn read_all(paths: &[PathBuf]) -> Result<Vec<(PathBuf, Vec<u8>)>> {
-    paths
-        .iter()
-        .map(|p| Ok((p.clone(), std::fs::read(p)?)))
-        .collect()
 }
 
 /// Builds every `tests/python/thirdparty/*.py` slave with pythonfmu into `out`, replacing old builds.
