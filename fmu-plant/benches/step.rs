@@ -3,13 +3,19 @@
 //!
 //! Measured: the plant world (rapier steps, forces, tensions), plus clearance against the default
 //! scenario's obstacles and the outputs; and the whole FMU model at this build's m.
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing, clippy::panic)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
 
 use std::hint::black_box;
 use std::time::Instant;
 
 use acts_interface::Scenario;
 use fmu_plant::clearance::Clearance;
+use fmu_plant::hover::{self, Hover};
 use fmu_plant::params::Params;
 use fmu_plant::{CablePlantFmu, Inputs, Plant, PlantConfig};
 
@@ -22,33 +28,36 @@ fn median(mut xs: Vec<f64>) -> f64 {
     xs[xs.len() / 2]
 }
 
-fn hover_inputs(cfg: &PlantConfig) -> Inputs {
-    let m = cfg.m();
-    let mut u = Inputs::zero(m);
-    // Roughly hover: the quadrotor's weight plus its share of the payload's.
-    let tau = (cfg.quad.mass + cfg.payload.mass / m as f64) * cfg.gravity;
-    u.thrust.iter_mut().for_each(|t| *t = tau);
-    u
+/// The formation hovering at its statics (quadrotors tilted along their thrust), as under a
+/// controller: cables taut, no contacts.
+fn hovering(mut cfg: PlantConfig) -> (Plant, Hover) {
+    let t = hover::static_tensions(&cfg).unwrap();
+    hover::tilt_for_statics(&mut cfg, &t);
+    let plant = Plant::new(cfg).unwrap();
+    let h = Hover::new(&plant, &t);
+    (plant, h)
 }
 
 fn bench_plant(m: usize) -> f64 {
     let scenario = Scenario::default_scenario().unwrap();
     let mut cfg = PlantConfig::nominal(m, &scenario.start);
     cfg.obstacles = scenario.obstacles;
-    let u = hover_inputs(&cfg);
     let rounds = (0..ROUNDS)
         .map(|_| {
-            let mut plant = Plant::new(cfg.clone()).unwrap();
+            let (mut plant, hover) = hovering(cfg.clone());
+            let mut u = Inputs::zero(m);
             let mut c = Clearance::new(m);
-            for _ in 0..100 {
-                plant.step(&u, H).unwrap();
-            }
             let t0 = Instant::now();
             for _ in 0..STEPS {
+                hover.inputs(&plant, &mut u);
                 plant.step(&u, H).unwrap();
                 c.update(&plant);
                 black_box(plant.cable(0));
             }
+            assert_eq!(
+                plant.state.contacts, 0,
+                "the benchmark formation touched something"
+            );
             t0.elapsed().as_secs_f64() / STEPS as f64
         })
         .collect();
@@ -63,10 +72,13 @@ fn bench_fmu() -> f64 {
     let rounds = (0..ROUNDS)
         .map(|_| {
             let mut f = CablePlantFmu::standalone(params.clone()).unwrap();
-            let u = hover_inputs(&f.plant().cfg);
-            *f.inputs_mut() = u;
+            let t = hover::static_tensions(&f.plant().cfg).unwrap();
+            let hover = Hover::new(f.plant(), &t);
+            let mut u = Inputs::zero(acts_interface::M);
             let t0 = Instant::now();
             for _ in 0..STEPS {
+                hover.inputs(f.plant(), &mut u);
+                f.inputs_mut().clone_from(&u);
                 f.advance(H).unwrap();
                 black_box(f.outputs());
             }
@@ -76,7 +88,39 @@ fn bench_fmu() -> f64 {
     median(rounds)
 }
 
+/// Plant steps alone (no obstacles, no clearance): how the cost splits over m and substeps.
+fn explore() {
+    for (m, substeps, iters) in [
+        (6, 1, 4),
+        (8, 1, 4),
+        (12, 1, 4),
+        (8, 1, 1),
+        (8, 1, 2),
+        (8, 2, 4),
+    ] {
+        let mut cfg = PlantConfig::nominal(m, &acts_interface::Start::default());
+        cfg.substeps = substeps;
+        cfg.solver_iterations = iters;
+        let (mut plant, hover) = hovering(cfg);
+        let mut u = Inputs::zero(m);
+        let t0 = Instant::now();
+        for _ in 0..STEPS {
+            hover.inputs(&plant, &mut u);
+            plant.step(&u, H).unwrap();
+        }
+        let cost = t0.elapsed().as_secs_f64() / STEPS as f64;
+        println!(
+            "m = {m:2}, substeps {substeps}, iterations {iters}: {:7.1} us",
+            cost * 1e6
+        );
+    }
+}
+
 fn main() {
+    if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
+        explore();
+        return;
+    }
     let defaults = PlantConfig::default();
     println!(
         "communication step h = {} ms, substeps = {}, solver iterations = {}",

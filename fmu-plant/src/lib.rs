@@ -6,6 +6,7 @@
 pub mod clearance;
 pub mod config;
 pub mod fmu;
+pub mod hover;
 pub mod math;
 pub mod outputs;
 pub mod params;

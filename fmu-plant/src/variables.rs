@@ -360,10 +360,7 @@ fn inputs(v: &mut Vec<V>) {
             )
             .set_real(move |s, x| put(&mut s.inputs.f_payload, k, x))
             .unit("N")
-            .describe(format!(
-                "disturbance force on the payload, {} in F_W",
-                ax
-            ))
+            .describe(format!("disturbance force on the payload, {} in F_W", ax))
             .input(),
         );
     }

@@ -153,6 +153,7 @@ fn slack_cable_reads_zero_and_snap_is_bounded() {
 #[test]
 fn clearance_next_to_box_and_cylinder() {
     let mut cfg = single(1.0);
+    cfg.quad.radius = 0.2;
     // Lift the system off the ground slab and replace it by a box and a cylinder at known places.
     let hz = cfg.payload.half_extents[2];
     cfg.payload.p0 = [0.0, 0.0, 1.0];

@@ -1,0 +1,101 @@
+//! A reference hover for tests and benchmarks: the statics of the formation (Eq. 21) and a
+//! feed-forward + PD hold of every quadrotor at its initial pose, driven by the true state.
+//! (Not the paper's controller: that is `SharedController.fmu`.)
+
+use rapier3d_f64::math::{Rotation, Vector};
+use rapier3d_f64::na;
+
+use crate::config::PlantConfig;
+use crate::math::{quat_from_rpy, rpy, vec3};
+use crate::physics::{Inputs, Plant};
+
+/// Minimum-norm cable tensions holding the payload still: W t = (0, 0, m_P g, 0, 0, 0), with the
+/// wrench matrix W of Eq. 21 (columns n_i ; b_i x n_i, b_i = R_P P_b_i). `None` if W is singular.
+pub fn static_tensions(cfg: &PlantConfig) -> Option<Vec<f64>> {
+    let m = cfg.m();
+    let r_p = quat_from_rpy(cfg.payload.rpy0);
+    let mut w = na::DMatrix::<f64>::zeros(6, m);
+    for (c, mut col) in cfg.cables.iter().zip(w.column_iter_mut()) {
+        let n = vec3(c.n0).normalize();
+        let mo = (r_p * vec3(c.attachment)).cross(n);
+        col.copy_from_slice(&[n.x, n.y, n.z, mo.x, mo.y, mo.z]);
+    }
+    let rhs =
+        na::DVector::from_column_slice(&[0.0, 0.0, cfg.payload.mass * cfg.gravity, 0.0, 0.0, 0.0]);
+    let y = (&w * w.transpose()).lu().solve(&rhs)?;
+    Some((w.transpose() * y).iter().copied().collect())
+}
+
+/// Thrust vector f_i = m_i g e3 + t_i n_i holding quadrotor i still against its cable (Eq. 23).
+pub fn hover_force(cfg: &PlantConfig, i: usize, t: f64) -> Vector {
+    let n = cfg
+        .cables
+        .get(i)
+        .map_or(Vector::Z, |c| vec3(c.n0).normalize());
+    Vector::Z * (cfg.quad.mass * cfg.gravity) + n * t
+}
+
+/// Tilts every quadrotor's initial attitude so that its body z lies along its hover thrust.
+pub fn tilt_for_statics(cfg: &mut PlantConfig, t: &[f64]) {
+    let f: Vec<Vector> = (0..cfg.m())
+        .map(|i| hover_force(cfg, i, t.get(i).copied().unwrap_or(0.0)))
+        .collect();
+    for (c, f) in cfg.cables.iter_mut().zip(f) {
+        c.quad_rpy0 = rpy(&Rotation::from_rotation_arc(Vector::Z, f.normalize()));
+    }
+}
+
+/// Feed-forward plus PD hold of each quadrotor at its initial pose: at the equilibrium the PD
+/// terms vanish, so the cables carry exactly the feed-forward tensions.
+pub struct Hover {
+    a0: Vec<Vector>,
+    f_ff: Vec<Vector>,
+    /// World torque balancing the cable's pull on the anchor below the centre of mass.
+    zeta_ff: Vec<Vector>,
+}
+
+impl Hover {
+    pub fn new(plant: &Plant, t_ff: &[f64]) -> Self {
+        let cfg = &plant.cfg;
+        let mut h = Hover {
+            a0: vec![],
+            f_ff: vec![],
+            zeta_ff: vec![],
+        };
+        for i in 0..cfg.m() {
+            let Some(q) = plant.quad(i) else { continue };
+            let t = t_ff.get(i).copied().unwrap_or(0.0);
+            let n = cfg
+                .cables
+                .get(i)
+                .map_or(Vector::Z, |c| vec3(c.n0).normalize());
+            let r = *q.rotation() * Vector::new(0.0, 0.0, -cfg.quad.anchor_offset);
+            h.a0.push(q.translation());
+            h.f_ff.push(hover_force(cfg, i, t));
+            h.zeta_ff.push(r.cross(n * t));
+        }
+        h
+    }
+
+    /// Thrust and body torques for the current true state.
+    pub fn inputs(&self, plant: &Plant, u: &mut Inputs) {
+        for (i, ((a0, f_ff), zeta_ff)) in self
+            .a0
+            .iter()
+            .zip(&self.f_ff)
+            .zip(&self.zeta_ff)
+            .enumerate()
+        {
+            let Some(q) = plant.quad(i) else { continue };
+            let rot = *q.rotation();
+            let f = *f_ff + 20.0 * (*a0 - q.translation()) - 8.0 * q.linvel();
+            let z = rot * Vector::Z;
+            let zeta_w = *zeta_ff + 0.5 * z.cross(f.normalize()) - 0.07 * q.angvel();
+            let zb = rot.inverse() * zeta_w;
+            if let (Some(tau), Some(zeta)) = (u.thrust.get_mut(i), u.torque.get_mut(i)) {
+                *tau = f.dot(z);
+                *zeta = [zb.x, zb.y, zb.z];
+            }
+        }
+    }
+}
