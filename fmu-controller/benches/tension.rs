@@ -12,7 +12,7 @@
 )]
 
 use std::hint::black_box;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use criterion::{BenchmarkId, Criterion};
 use fmu_controller::tension::{Solver, Status, TensionDistribution};
@@ -75,6 +75,30 @@ fn random_case(rng: &mut Rng, m: usize) -> Case {
     }
 }
 
+/// Consecutive controller steps: the formation and the tensions behind w_r drift slowly, so the
+/// active set rarely changes and the active-set solver's warm start pays off.
+fn sequence(rng: &mut Rng, m: usize) -> Vec<Case> {
+    let base = random_case(rng, m);
+    let drift = random_case(rng, m).w;
+    (0..PROBLEMS)
+        .map(|k| {
+            let phase = k as f64 * 0.01;
+            let w = &base.w + &drift * (0.05 * phase.sin());
+            let t_star = DVector::from_iterator(
+                m,
+                (0..m).map(|i| (5.05 + 6.0 * (phase + i as f64).sin()).clamp(0.1, 10.0)),
+            );
+            let w_r = (&w * t_star).as_slice().to_vec();
+            Case {
+                w,
+                w_r,
+                t_min: base.t_min.clone(),
+                t_max: base.t_max.clone(),
+            }
+        })
+        .collect()
+}
+
 fn solve_all(td: &mut TensionDistribution, cases: &[Case]) {
     for c in cases {
         let r = td.solve(black_box(&c.w), black_box(&c.w_r), &c.t_min, &c.t_max, 0.5);
@@ -94,42 +118,48 @@ fn mean_solve_time(td: &mut TensionDistribution, cases: &[Case], rounds: usize) 
 }
 
 fn main() {
-    let mut criterion = Criterion::default().configure_from_args();
+    let mut criterion = Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3))
+        .configure_from_args();
     let mut rng = Rng(42);
     let sizes = [8, 12];
-    let sets: Vec<Vec<Case>> = sizes
-        .iter()
-        .map(|&m| (0..PROBLEMS).map(|_| random_case(&mut rng, m)).collect())
-        .collect();
+    // (label, m, problems): independent random problems and a slowly varying sequence per size.
+    let mut sets: Vec<(&str, usize, Vec<Case>)> = Vec::new();
+    for &m in &sizes {
+        let random = (0..PROBLEMS).map(|_| random_case(&mut rng, m)).collect();
+        sets.push(("random", m, random));
+        sets.push(("sequence", m, sequence(&mut rng, m)));
+    }
 
     let mut group = criterion.benchmark_group("tension_distribution");
-    for (&m, cases) in sizes.iter().zip(&sets) {
+    for (label, m, cases) in &sets {
         for solver in SOLVERS {
-            let mut td = TensionDistribution::new(m, solver).unwrap();
-            let id = BenchmarkId::new(format!("{solver:?}"), format!("n6_m{m}"));
-            // One iteration = one pass over the problem set; criterion reports the pass time.
+            let mut td = TensionDistribution::new(*m, solver).unwrap();
+            let id = BenchmarkId::new(format!("{solver:?}"), format!("{label}_n6_m{m}"));
+            // One iteration = one pass over the PROBLEMS problems.
             group.bench_function(id, |b| b.iter(|| solve_all(&mut td, cases)));
         }
     }
     group.finish();
 
-    println!("\nmean time per solve, same run ({PROBLEMS} problems, alpha = 0.5):");
+    println!("\nmean time per solve, same run ({PROBLEMS} problems per set, alpha = 0.5):");
     println!(
-        "{:<8} {:<16} {:>12} {:>18}",
-        "(n, m)", "solver", "us/solve", "ratio to Clarabel"
+        "{:<9} {:<8} {:<16} {:>10} {:>18}",
+        "problems", "(n, m)", "solver", "us/solve", "ratio to Clarabel"
     );
-    for (&m, cases) in sizes.iter().zip(&sets) {
+    for (label, m, cases) in &sets {
         let times: Vec<f64> = SOLVERS
             .iter()
-            .map(|&s| mean_solve_time(&mut TensionDistribution::new(m, s).unwrap(), cases, 20))
+            .map(|&s| mean_solve_time(&mut TensionDistribution::new(*m, s).unwrap(), cases, 20))
             .collect();
         let clarabel = times[1];
         for (solver, t) in SOLVERS.iter().zip(&times) {
             let name = format!("{solver:?}");
             let size = format!("(6, {m})");
+            let us = t * 1e6;
             println!(
-                "{size:<8} {name:<16} {:>12.2} {:>18.3}",
-                t * 1e6,
+                "{label:<9} {size:<8} {name:<16} {us:>10.2} {:>18.3}",
                 t / clarabel
             );
         }

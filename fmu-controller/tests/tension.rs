@@ -437,6 +437,39 @@ fn square_case_m_equals_n_has_the_unique_solution_or_is_infeasible() {
 }
 
 #[test]
+fn a_cable_with_equal_bounds_gets_exactly_that_tension() {
+    // t_min_0 = t_max_0: a degenerate box (no interior), where interior-point methods struggle
+    // and the active-set method must still be exact.
+    let mut rng = Rng(15);
+    let (mut agreed, mut clarabel_failed) = (0, 0);
+    for m in 7..=12 {
+        let mut active = TensionDistribution::new(m, Solver::ActiveSet).unwrap();
+        let mut reference = TensionDistribution::new(m, Solver::ClarabelReduced).unwrap();
+        for _ in 0..40 {
+            let mut c = random_feasible(&mut rng, m);
+            // Fix cable 0 at the tension of some feasible t: keep w_r = W t*, t*_0 inside the box.
+            let t_star: Vec<f64> = (0..m).map(|i| 0.5 * (c.t_min[i] + c.t_max[i])).collect();
+            c.w_r = (&c.w * DVector::from_column_slice(&t_star)).as_slice().to_vec();
+            c.t_min[0] = t_star[0];
+            c.t_max[0] = t_star[0];
+            let (s_as, t_as) = solve(&mut active, &c);
+            assert_eq!(s_as, Status::Optimal, "m = {m}");
+            assert_satisfies_constraints(&c, &t_as);
+            assert!((t_as[0] - t_star[0]).abs() < 1e-9);
+            match solve(&mut reference, &c) {
+                (Status::Optimal, t_ref) => {
+                    assert!(max_abs_diff(&t_as, &t_ref) < MATCH_TOL, "m = {m}");
+                    agreed += 1;
+                }
+                _ => clarabel_failed += 1,
+            }
+        }
+    }
+    eprintln!("equal bounds: Clarabel agreed on {agreed}, failed on {clarabel_failed}");
+    assert!(agreed > 0);
+}
+
+#[test]
 fn cone_formation_is_rank_deficient_for_the_reduced_form() {
     // All cables radial with one elevation, all attachments at one height: every cable line meets
     // one point, W has rank 3 (NOTES.md). The reduced form needs full rank.
