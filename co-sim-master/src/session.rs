@@ -38,22 +38,27 @@ pub fn check(system: &System, fmus: &[Fmu]) -> Result<Wiring, SessionError> {
     Ok(wiring)
 }
 
-/// The experiment's defaults the way fmpy picks them: DefaultExperiment of the system (or the single
-/// FMU), else start 0, stop 1; step from the annotations/DefaultExperiment, else
-/// 10^(round(log10(stop - start)) - 3).
-pub fn default_settings(system: &System, fmus: &[Fmu]) -> Settings {
+/// The experiment the way fmpy picks it: `start`/`stop` if given, else the DefaultExperiment of the
+/// system (or of the single FMU), else 0 and start + 1; the step from the SSP annotations or the FMU's
+/// DefaultExperiment, else 10^(round(log10(stop - start)) - 3).
+pub fn default_settings(
+    system: &System,
+    fmus: &[Fmu],
+    start: Option<f64>,
+    stop: Option<f64>,
+) -> Settings {
     let mut s = Settings::default();
     let mut e = system.experiment;
-    if let ([fmu], None) = (fmus, e.stop_time) {
+    if let [fmu] = fmus {
         if let Some(de) = &fmu.description.default_experiment {
             e.start_time = e.start_time.or(de.start_time);
-            e.stop_time = de.stop_time;
+            e.stop_time = e.stop_time.or(de.stop_time);
             e.step_size = e.step_size.or(de.step_size);
             s.tolerance = de.tolerance;
         }
     }
-    s.start_time = e.start_time.unwrap_or(0.0);
-    s.stop_time = e.stop_time.unwrap_or(s.start_time + 1.0);
+    s.start_time = start.or(e.start_time).unwrap_or(0.0);
+    s.stop_time = stop.or(e.stop_time).unwrap_or(s.start_time + 1.0);
     s.step_size = e
         .step_size
         .unwrap_or_else(|| fmpy_step(s.stop_time - s.start_time));

@@ -81,8 +81,6 @@ pub struct System {
     pub connections: Vec<Connection>,
     pub start_values: Vec<StartValue>,
     pub experiment: Experiment,
-    /// Algorithm named by an annotation (`oms:SimulationInformation`), if any.
-    pub algorithm_hint: Option<String>,
     /// Result columns and `--input`/`--set` names without the element prefix (`cosim run-single`).
     pub bare_names: bool,
 }

@@ -458,3 +458,40 @@ fn output_depends_on(fmus: &[Fmu], slot: usize, output: u32, input: u32) -> bool
         .as_ref()
         .is_none_or(|d| d.contains(&input))
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_values_parse_by_type() {
+        assert_eq!(
+            parse_value(BaseType::Real, " 1e-3 ").unwrap(),
+            Value::Real(1e-3)
+        );
+        assert_eq!(
+            parse_value(BaseType::Integer, "-7").unwrap(),
+            Value::Integer(-7)
+        );
+        assert_eq!(
+            parse_value(BaseType::Enumeration, "2").unwrap(),
+            Value::Integer(2)
+        );
+        assert_eq!(
+            parse_value(BaseType::Boolean, "true").unwrap(),
+            Value::Boolean(true)
+        );
+        assert_eq!(
+            parse_value(BaseType::Boolean, "0").unwrap(),
+            Value::Boolean(false)
+        );
+        assert_eq!(
+            parse_value(BaseType::String, " a b ").unwrap(),
+            Value::String(" a b ".into())
+        );
+        assert!(parse_value(BaseType::Integer, "1.5").is_err());
+        assert!(parse_value(BaseType::Boolean, "yes").is_err());
+        assert!(parse_value(BaseType::Real, "x").is_err());
+    }
+}

@@ -184,6 +184,56 @@ fn gauss_seidel_removes_the_jacobi_one_step_delay_per_link() {
 }
 
 #[test]
+fn initialization_fixed_point_makes_initial_outputs_consistent() {
+    // c0 -> c1 -> c2, each y = u; c0.u = 5 is set before initialization. Only a repeated
+    // outputs -> inputs pass inside Initialization Mode makes c2.y = 5 in the row at t0.
+    let dir = tempfile::tempdir().unwrap();
+    let pass = c_fmu(dir.path(), "Pass", &CFmu::default());
+    let text = ssd(
+        &[
+            component("c0", &pass, ""),
+            component("c1", &pass, ""),
+            component("c2", &pass, ""),
+        ],
+        &[
+            connection("c0.y", "c1.u", ""),
+            connection("c1.y", "c2.u", ""),
+        ],
+        &experiment(0.1, 0.1),
+    );
+    let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--set", "c0.u=5", "-v"]);
+    assert_eq!(code, 0, "{stderr}");
+    for c in ["c0.y", "c1.y", "c2.y"] {
+        assert_eq!(column(&csv, c)[0], 5.0, "{c} at t0");
+    }
+    assert!(
+        stderr.contains("fixed point reached after 3 pass(es)"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn system_level_parameter_bindings_with_prefix() {
+    let dir = tempfile::tempdir().unwrap();
+    let clock = c_fmu(dir.path(), "Clock", &CFmu::default());
+    let bindings = "  <ssd:ParameterBindings><ssd:ParameterBinding prefix=\"sys.\"><ssd:ParameterValues><ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters>\
+<ssv:Parameter name=\"sys.a.mode\"><ssv:Integer value=\"3\"/></ssv:Parameter>\
+<ssv:Parameter name=\"sys.a.t_event\"><ssv:Real value=\"0.25\"/></ssv:Parameter>\
+</ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>\n";
+    let text = ssd(&[component("a", &clock, "")], &[], &experiment(1.0, 0.1)).replace(
+        "    <ssd:Connections>",
+        &format!("{bindings}    <ssd:Connections>"),
+    );
+    let (code, stderr, csv, json) = run(dir.path(), &text, false, &[]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(
+        json["end"]["kind"], "terminated-by-model",
+        "mode 3 and t_event came from the bindings"
+    );
+    assert_eq!(column(&csv, "a.y").last().copied(), Some(0.25));
+}
+
+#[test]
 fn parallel_stepping_gives_the_same_results() {
     let dir = tempfile::tempdir().unwrap();
     let text = chain(dir.path());

@@ -268,29 +268,10 @@ fn settings(
     fmus: &[co_sim_master::Fmu],
     args: &RunArgs,
 ) -> Result<Settings, Failure> {
-    let mut s = session::default_settings(system, fmus);
-    if let Some(t) = args.start_time {
-        s.start_time = t;
+    let mut s = session::default_settings(system, fmus, args.start_time, args.stop_time);
+    if let Some(h) = args.step {
+        s.step_size = h;
     }
-    if let Some(t) = args.stop_time {
-        s.stop_time = t;
-    }
-    s.step_size = match args.step {
-        Some(h) => h,
-        None if args.stop_time.is_some()
-            && system.experiment.step_size.is_none()
-            && fmus.iter().all(|f| {
-                f.description
-                    .default_experiment
-                    .as_ref()
-                    .and_then(|d| d.step_size)
-                    .is_none()
-            }) =>
-        {
-            session::fmpy_step(s.stop_time - s.start_time)
-        }
-        None => s.step_size,
-    };
     if !(s.step_size > 0.0 && s.stop_time >= s.start_time) {
         return Err(Failure(
             2,
@@ -300,9 +281,9 @@ fn settings(
             ),
         ));
     }
-    s.algorithm = match (args.algorithm, system.algorithm_hint.as_deref()) {
-        (AlgorithmArg::GaussSeidel, _) => Algorithm::GaussSeidel,
-        (AlgorithmArg::Jacobi, _) => Algorithm::Jacobi,
+    s.algorithm = match args.algorithm {
+        AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
+        AlgorithmArg::Jacobi => Algorithm::Jacobi,
     };
     if let Some(dt) = args.output_interval {
         let every = (dt / s.step_size).round();

@@ -147,7 +147,6 @@ impl Reader {
             system.start_values.extend(values);
         }
         system.experiment = self.experiment(root, sys);
-        system.algorithm_hint = None;
         self.step_multiples(&mut system, sys);
         if self.problems.is_empty() {
             Ok(system)
