@@ -307,10 +307,12 @@ fn derivatives_follow_the_motion_towards_an_obstacle() {
     let speed = -0.3; // m/s along x, towards the obstacle
     let x0 = 0.5 + 0.51 + 0.95;
     let mut history = Vec::new();
+    let mut cables = Vec::new();
     for k in 0..1500 {
         let p = Vector3::new(x0 + speed * t_s * k as f64, 0.0, 0.0);
         oa.update(&p, &r, &n);
         history.push((*oa.p_dot_obs(), *oa.p_ddot_obs()));
+        cables.push((oa.omega_obs().to_vec(), oa.omega_dot_obs().to_vec()));
     }
     assert!(history.last().unwrap().0.x > 0.1);
     // Compare with a central difference, allowing for the filter's lag tau_d.
@@ -322,7 +324,24 @@ fn derivatives_follow_the_motion_towards_an_obstacle() {
             (fd - est).norm() < 0.05 * fd.norm() + 1e-3,
             "k={k}: {fd} vs {est}"
         );
+        // The cables on the obstacle's side are turned too, with the same filtered derivative.
+        for i in 0..n.len() {
+            let fd = (cables[k + 1 - lag].0[i] - cables[k - 1 - lag].0[i]) / (2.0 * t_s);
+            let est = cables[k].1[i];
+            assert!(
+                (fd - est).norm() < 0.05 * fd.norm() + 1e-3,
+                "k={k} i={i}: {fd} vs {est}"
+            );
+        }
     }
+    let turned = cables
+        .last()
+        .unwrap()
+        .0
+        .iter()
+        .filter(|w| w.norm() > 1e-3)
+        .count();
+    assert!(turned > 0 && turned < n.len(), "{turned}");
 }
 
 #[test]
