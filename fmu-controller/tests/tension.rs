@@ -449,7 +449,9 @@ fn a_cable_with_equal_bounds_gets_exactly_that_tension() {
             let mut c = random_feasible(&mut rng, m);
             // Fix cable 0 at the tension of some feasible t: keep w_r = W t*, t*_0 inside the box.
             let t_star: Vec<f64> = (0..m).map(|i| 0.5 * (c.t_min[i] + c.t_max[i])).collect();
-            c.w_r = (&c.w * DVector::from_column_slice(&t_star)).as_slice().to_vec();
+            c.w_r = (&c.w * DVector::from_column_slice(&t_star))
+                .as_slice()
+                .to_vec();
             c.t_min[0] = t_star[0];
             c.t_max[0] = t_star[0];
             let (s_as, t_as) = solve(&mut active, &c);

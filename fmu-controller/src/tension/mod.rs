@@ -52,7 +52,8 @@ pub enum Solver {
 }
 
 /// Outcome of one solve. Every status except `Optimal` means the returned tensions are the last
-/// valid ones (or t_tilde(alpha) of this call if there never was a valid solution).
+/// valid ones; before the first valid solve they are t_tilde(alpha) of the failing call (zeros if
+/// its inputs were malformed).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
     /// t_r solves Eq. 38-42.
