@@ -6,7 +6,8 @@ Used by the pytest suite (test_validate.py) and by ``cargo xtask demo``, which r
 
 writes ``results/<modelName>_fmpy.csv`` and ``results/<modelName>_libcosim.csv`` (time first, then every
 output; FMI Cross-Check style: comma separated, quoted header) and prints one summary line per run.
-Every Real input is held at a constant (half its declared max, else 0.5) so that the outputs move.
+Inputs stay at their start values unless ``--constant-inputs`` holds every Real input at half its
+declared max (else 0.5). The last line per FMU compares the two tools' trajectories.
 """
 
 import argparse
@@ -91,10 +92,17 @@ def run_libcosim(fmu, stop_time, inputs=None, instance_name="model"):
 
 
 def read_values(observer, index, variables):
-    """The last values of `variables` as floats, read through libcosim's last-value observer."""
+    """The last values of `variables` as floats, read through libcosim's last-value observer
+    (one call per type, so that wide FMUs stay fast)."""
     readers = {"Real": observer.last_real_values, "Integer": observer.last_integer_values,
                "Boolean": observer.last_boolean_values}
-    return [float(readers[v.type](index, [v.valueReference])[0]) for v in variables]
+    values = {}
+    for kind, read in readers.items():
+        mine = [v for v in variables if v.type == kind]
+        if mine:
+            got = read(index, [v.valueReference for v in mine])
+            values.update({id(v): float(x) for v, x in zip(mine, got)})
+    return [values[id(v)] for v in variables]
 
 
 def write_csv(path, names, rows):
@@ -111,21 +119,33 @@ def summary(model, tool, names, rows, path):
     return f"{model} [{tool}]: t_end={last[0]:g} s, {len(rows)} rows, {finals}{more} -> {path}"
 
 
+def max_difference(rows_fmpy, rows_libcosim):
+    """max |fmpy - libcosim| over all outputs and common steps (fmpy also records t = 0)."""
+    return max((abs(a - b) for ra, rb in zip(rows_fmpy[1:], rows_libcosim) for a, b in zip(ra[1:], rb[1:])),
+               default=0.0)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--stop", type=float, default=10.0, help="stop time, s")
     parser.add_argument("--out", default="results", help="directory for the CSV files")
+    parser.add_argument("--constant-inputs", action="store_true",
+                        help="hold every Real input at half its max (else 0.5) instead of its start value")
     parser.add_argument("fmus", nargs="+")
     args = parser.parse_args(argv)
     os.makedirs(args.out, exist_ok=True)
     for fmu in args.fmus:
         md = fmpy.read_model_description(fmu)
-        model, inputs = md.modelName, constant_inputs(md)
+        model = md.modelName
+        inputs = constant_inputs(md) if args.constant_inputs else {}
+        rows = {}
         for tool, simulate in (("fmpy", run_fmpy), ("libcosim", run_libcosim)):
-            names, rows = simulate(fmu, args.stop, inputs)
+            names, rows[tool] = simulate(fmu, args.stop, inputs)
             path = os.path.join(args.out, f"{model}_{tool}.csv")
-            write_csv(path, names, rows)
-            print(summary(model, tool, names, rows, path), flush=True)
+            write_csv(path, names, rows[tool])
+            print(summary(model, tool, names, rows[tool], path), flush=True)
+        diff = max_difference(rows["fmpy"], rows["libcosim"])
+        print(f"{model}: fmpy and libcosim differ by at most {diff:.3g} over {args.stop:g} s", flush=True)
 
 
 if __name__ == "__main__":
