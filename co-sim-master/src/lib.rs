@@ -1,18 +1,25 @@
-//! A Rust FMI 2.0 co-simulation master: loads any Co-Simulation FMU safely ([`archive`], [`fmu`],
-//! [`fmi2`]), wires FMUs into a system described by SSP 1.0 ([`ssp`], [`system`], [`wiring`]), runs it
-//! with fixed-step Jacobi or Gauss-Seidel ([`master`]) and writes results as the run goes ([`output`]).
+//! A Rust FMI 2.0 co-simulation master.
+//!
+//! - Loading: [`archive`] (safe unzip), [`fmu`] (description + binary), [`fmi2`] (C ABI, logger shim,
+//!   the `Send` instance handle), [`uri`] (resource location).
+//! - Describing a system: [`system`] (components, connections, start values), [`ssp`] (SSP 1.0 reader),
+//!   [`wiring`] (checks with file and line, Gauss-Seidel order, algebraic loops), [`graph`] (SCCs).
+//! - Running: [`master`] (Jacobi / Gauss-Seidel, integer time base, step multiples, initialization,
+//!   rollback), [`input`] (input CSV), [`output`] (result CSV), [`session`] (load -> check -> run).
+//!
+//! The `cosim` binary (src/bin/cosim.rs) is a thin CLI over [`session`].
 
 pub mod archive;
 pub mod fmi2;
 pub mod fmu;
 pub mod graph;
+pub mod input;
+pub mod master;
 pub mod output;
+pub mod session;
+pub mod ssp;
 pub mod system;
 pub mod uri;
 pub mod wiring;
 
 pub use fmu::{Fmu, LoadError, LoadOptions};
-pub mod input;
-pub mod master;
-pub mod session;
-pub mod ssp;

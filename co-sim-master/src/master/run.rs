@@ -389,17 +389,21 @@ impl Run {
         }
     }
 
-    /// fmi2Terminate for every instance that may still take it (not after Fatal); saved states freed.
-    /// The instances themselves are freed when the run is dropped.
+    /// fmi2Terminate for every instance that may still take it, saved states freed; the instances are
+    /// freed when the run is dropped. After fmi2Error the failed instance may only be reset or freed, and
+    /// after fmi2Fatal no instance may be called at all (FMI 2.0, Section 2.1.3).
     fn finish(&mut self, end: &End) {
-        let fatal = match end {
+        let (failed, fatal) = match end {
             End::Failed {
                 instance, status, ..
-            } if status == Status::Fatal.as_str() => Some(instance.clone()),
-            _ => None,
+            } => (Some(instance.clone()), status == Status::Fatal.as_str()),
+            _ => (None, false),
         };
+        if fatal {
+            return;
+        }
         for s in &mut self.slots {
-            if fatal.as_deref() == Some(s.name.as_str()) {
+            if failed.as_deref() == Some(s.name.as_str()) {
                 continue;
             }
             if let Some(state) = s.state.take() {
