@@ -472,6 +472,30 @@ fn a_cable_with_equal_bounds_gets_exactly_that_tension() {
 }
 
 #[test]
+fn a_three_dimensional_task_works_too() {
+    // n = 3 (forces only, e.g. a point-mass payload): the force rows of random formations.
+    let mut rng = Rng(16);
+    for m in 3..=8 {
+        let mut active = TensionDistribution::with_task_dim(3, m, Solver::ActiveSet).unwrap();
+        let mut reference =
+            TensionDistribution::with_task_dim(3, m, Solver::ClarabelReduced).unwrap();
+        for _ in 0..30 {
+            let c = random_feasible(&mut rng, m.max(6));
+            let w = c.w.view((0, 0), (3, m)).into_owned();
+            let t_star: Vec<f64> = (0..m).map(|i| 0.5 * (c.t_min[i] + c.t_max[i])).collect();
+            let w_r = &w * DVector::from_column_slice(&t_star);
+            let (t_min, t_max) = (&c.t_min[..m], &c.t_max[..m]);
+            let r = active.solve(&w, w_r.as_slice(), t_min, t_max, 0.2);
+            assert_eq!(r.status, Status::Optimal, "m = {m}");
+            let t_as = r.tensions.to_vec();
+            let r = reference.solve(&w, w_r.as_slice(), t_min, t_max, 0.2);
+            assert_eq!(r.status, Status::Optimal, "m = {m}");
+            assert!(max_abs_diff(&t_as, r.tensions) < MATCH_TOL, "m = {m}");
+        }
+    }
+}
+
+#[test]
 fn cone_formation_is_rank_deficient_for_the_reduced_form() {
     // All cables radial with one elevation, all attachments at one height: every cable line meets
     // one point, W has rank 3 (NOTES.md). The reduced form needs full rank.
