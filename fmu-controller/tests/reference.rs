@@ -649,3 +649,47 @@ fn the_chain_stops_the_reference_payload_before_a_wall() {
         chain.obstacles().min_clearance()
     );
 }
+
+/// With a measured source the avoidance reacts to the measured system, not to the reference.
+#[test]
+fn the_chain_can_avoid_with_the_measured_system() {
+    let m = 8;
+    let sys = SystemParams::nominal(m);
+    let params = GeneratorParams::nominal(&sys);
+    let formation = Formation::nominal(m);
+    let start = InitialState::at_rest(
+        &formation,
+        Vector3::zeros(),
+        0.0,
+        geometry::ELEVATION_NOMINAL,
+    );
+    let ball = acts_interface::Obstacle::Sphere {
+        centre: [10.0, 0.0, 0.0],
+        radius: 0.5,
+    };
+    let mut chain = ReferenceChain::new(&params, formation, &[ball], &start).unwrap();
+    let cmd = Default::default();
+    chain.sample(&cmd, ObstacleSource::Reference);
+    assert_eq!(*chain.obstacles().p_dot_obs(), Vector3::zeros());
+    // The measured payload's sphere is 0.3 m from the ball (clearance < delta_max).
+    let r_p = params.obstacles.spheres.payload_radius;
+    let p = Vector3::new(10.0 - 0.5 - 0.3 - r_p, 0.0, 0.0);
+    let r = Matrix3::identity();
+    let n = start.n.clone();
+    let s = chain.sample(
+        &cmd,
+        ObstacleSource::Measured {
+            p: &p,
+            r: &r,
+            n: &n,
+        },
+    );
+    let v = *chain.obstacles().p_dot_obs();
+    assert!(v.x < 0.0 && v.y.abs() < 1e-12, "{v}");
+    assert!(
+        (v.x + params.obstacles.potential.value(0.3)).abs() < 1e-9,
+        "{v}"
+    );
+    // The reaction enters the DIB at this sample and moves the reference only from the next one.
+    assert!(s.payload.p.norm() < 1e-12);
+}
