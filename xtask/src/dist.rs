@@ -11,7 +11,7 @@ use model_description::ModelDescription;
 use crate::archive::Entries;
 use crate::process::{cargo, run};
 use crate::workspace::{FmuCrate, Workspace};
-use crate::{describe, docs_html, Result};
+use crate::{describe, docs_html, files, Result};
 
 /// One packaged FMU: where it goes, its description and the archive's bytes.
 pub struct Archive {
@@ -20,15 +20,26 @@ pub struct Archive {
     pub bytes: Vec<u8>,
 }
 
-/// Builds and packages every FMU of the workspace, writes `dist/`; returns the archives written.
+/// Builds and packages every FMU of the workspace and writes `dist/` afresh; returns the archives
+/// written. An FMU that fails its checks is reported (all of them, not just the first) and fails the
+/// task, after the others are written.
 pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
     build(ws)?;
-    let archives = package_all(ws)?;
-    std::fs::create_dir_all(ws.dist_dir())?;
+    let (archives, failures) = package_all(ws);
+    let dist_dir = ws.dist_dir();
+    std::fs::create_dir_all(&dist_dir)?;
+    // Stale archives of renamed, removed or now failing FMUs must not be tested.
+    for old in files::with_extension(&dist_dir, "fmu")? {
+        std::fs::remove_file(old)?;
+    }
     for a in &archives {
         std::fs::write(&a.path, &a.bytes)?;
         let (vars, size) = (a.md.model_variables.len(), a.bytes.len());
         println!("{} ({vars} variables, {size} bytes)", a.path.display());
+    }
+    if !failures.is_empty() {
+        let n = failures.len();
+        return Err(format!("{n} FMU(s) not packaged:\n{}", failures.join("\n")).into());
     }
     Ok(archives.into_iter().map(|a| a.path).collect())
 }
@@ -47,19 +58,30 @@ pub fn build(ws: &Workspace) -> Result<()> {
     run(&mut build)
 }
 
-/// The archives of every built FMU library, in memory (nothing is written).
-pub fn package_all(ws: &Workspace) -> Result<Vec<Archive>> {
+/// The archives of every built FMU library, in memory (nothing is written), and one message per FMU
+/// that could not be packaged.
+pub fn package_all(ws: &Workspace) -> (Vec<Archive>, Vec<String>) {
     let mut archives: Vec<Archive> = Vec::new();
+    let mut failures = Vec::new();
     for fmu in &ws.fmus {
-        let library = ws.release_library(fmu);
-        let (md, bytes) = package(fmu, &library).map_err(|e| format!("{}: {e}", fmu.package))?;
+        let (md, bytes) = match package(fmu, &ws.release_library(fmu)) {
+            Ok(packaged) => packaged,
+            Err(e) => {
+                failures.push(format!("{}: {e}", fmu.package));
+                continue;
+            }
+        };
         let path = ws.dist_dir().join(format!("{}.fmu", md.model_name));
         if archives.iter().any(|a| a.path == path) {
-            return Err(format!("two FMU crates have the modelName {}", md.model_name).into());
+            failures.push(format!(
+                "{}: another FMU crate has the modelName {}",
+                fmu.package, md.model_name
+            ));
+            continue;
         }
         archives.push(Archive { path, md, bytes });
     }
-    Ok(archives)
+    (archives, failures)
 }
 
 /// The checked description and the archive bytes of one built FMU library.

@@ -34,7 +34,7 @@ impl TestEnv {
 pub fn test_all(fast: bool) -> Result<()> {
     let started = Instant::now();
     let ws = Workspace::load()?;
-    let (venv, env) = prepare(&ws, fast)?;
+    let (venv, env, dist_outcome) = prepare(&ws, fast)?;
 
     phase("cargo test --workspace");
     let mut cargo_test = cargo();
@@ -57,7 +57,11 @@ pub fn test_all(fast: bool) -> Result<()> {
     let pytest_outcome = run(env.apply(&mut pytest));
 
     phase("summary");
-    let outcomes = [("cargo test", cargo_outcome), ("pytest", pytest_outcome)];
+    let outcomes = [
+        ("dist", dist_outcome),
+        ("cargo test", cargo_outcome),
+        ("pytest", pytest_outcome),
+    ];
     let failed = report(outcomes);
     println!("total time {:.0} s", started.elapsed().as_secs_f64());
     if failed.is_empty() {
@@ -67,20 +71,19 @@ pub fn test_all(fast: bool) -> Result<()> {
     }
 }
 
-/// Everything the test suites need: the venv, `dist/` (checked reproducible) and the third-party FMUs.
-fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv)> {
+/// Everything the test suites need: the venv, `dist/` and the third-party FMUs. A dist that fails
+/// (one FMU refused, packaging not reproducible) is reported with the suites rather than stopping them.
+fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(ws, fast)?;
     phase("dist");
-    let written = dist::dist(ws)?;
-    phase("dist reproducibility: package the same libraries again, byte for byte");
-    for archive in dist::package_all(ws)? {
-        if std::fs::read(&archive.path)? != archive.bytes {
-            let shown = archive.path.display();
-            return Err(format!("packaging is not reproducible: {shown} differs").into());
-        }
+    let dist_outcome = dist::dist(ws).and_then(|_| {
+        phase("dist reproducibility: package the same libraries again, byte for byte");
+        check_reproducible(ws)
+    });
+    if let Err(e) = &dist_outcome {
+        println!("dist FAILED (the suites run on what was packaged): {e}");
     }
-    println!("{} archive(s) identical", written.len());
     phase("third-party FMUs (pythonfmu)");
     let thirdparty = ws.target_dir.join("thirdparty-fmus");
     build_thirdparty(&ws.root, &venv, &thirdparty)?;
@@ -97,7 +100,20 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv)> {
         python: venv.python(),
         thirdparty,
     };
-    Ok((venv, env))
+    Ok((venv, env, dist_outcome))
+}
+
+/// Packages the built libraries again and compares with what `dist` wrote.
+fn check_reproducible(ws: &Workspace) -> Result<()> {
+    let (archives, _) = dist::package_all(ws);
+    for archive in &archives {
+        if std::fs::read(&archive.path)? != archive.bytes {
+            let shown = archive.path.display();
+            return Err(format!("packaging is not reproducible: {shown} differs").into());
+        }
+    }
+    println!("{} archive(s) identical", archives.len());
+    Ok(())
 }
 
 /// Prints one line per suite; returns the names of those that failed.
