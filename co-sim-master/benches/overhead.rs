@@ -45,6 +45,7 @@ fn chain(fmu: &Path, n: usize) -> System {
             end_element: format!("c{i}"),
             end_connector: "u".into(),
             linear: None,
+            suppress_unit_conversion: false,
             origin: Origin::default(),
         })
         .collect();

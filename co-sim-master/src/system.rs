@@ -53,6 +53,8 @@ pub struct Connection {
     pub end_element: String,
     pub end_connector: String,
     pub linear: Option<(f64, f64)>,
+    /// `suppressUnitConversion="true"`: values pass as they are, whatever the units.
+    pub suppress_unit_conversion: bool,
     pub origin: Origin,
 }
 

@@ -158,7 +158,11 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
                 continue;
             }
         };
-        match check_connection(&from, &to, c.linear, fmus) {
+        let linear = match (c.linear, c.suppress_unit_conversion) {
+            (None, true) => Some((1.0, 0.0)),
+            (l, _) => l,
+        };
+        match check_connection(&from, &to, linear, fmus) {
             Ok((factor, offset)) => {
                 if let Some(first) = fed.insert((e, to.vr), &c.origin) {
                     bad(format!(
@@ -185,7 +189,8 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
     Ok(wiring)
 }
 
-/// Causality, type and unit rules of one connection; `(factor, offset)` on success.
+/// Causality, type and unit rules of one connection; `(factor, offset)` on success. An explicit
+/// `linear` transformation (or suppressed unit conversion, passed as identity) replaces the unit check.
 fn check_connection(
     from: &VarRef,
     to: &VarRef,

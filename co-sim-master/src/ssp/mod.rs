@@ -243,6 +243,7 @@ impl Reader {
             end_element: ee.to_owned(),
             end_connector: ec.to_owned(),
             linear,
+            suppress_unit_conversion: c.attr("suppressUnitConversion") == Some("true"),
             origin: self.origin(c),
         })
     }
