@@ -323,8 +323,12 @@ impl Instance {
         self.check(F, raw)
     }
 
-    /// Booleans as Rust bools; converted to/from fmi2Boolean (int) through `scratch`-free small loops.
-    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<Status, CallError> {
+    /// Booleans as fmi2Boolean ints (0 false, else true): no conversion buffer, for the hot path.
+    pub fn get_boolean_raw(
+        &mut self,
+        vrs: &[u32],
+        values: &mut [i32],
+    ) -> Result<Status, CallError> {
         const F: &str = "fmi2GetBoolean";
         self.lengths(F, vrs.len(), values.len())?;
         let f = self
@@ -332,16 +336,12 @@ impl Instance {
             .functions
             .get_boolean
             .ok_or_else(|| missing(&self.name, F))?;
-        let mut ints = vec![0; vrs.len()];
-        // SAFETY: both buffers have vrs.len() elements.
-        let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), ints.as_mut_ptr()) };
-        for (v, i) in values.iter_mut().zip(&ints) {
-            *v = *i != 0;
-        }
+        // SAFETY: both slices have vrs.len() elements.
+        let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
         self.check(F, raw)
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<Status, CallError> {
+    pub fn set_boolean_raw(&mut self, vrs: &[u32], values: &[i32]) -> Result<Status, CallError> {
         const F: &str = "fmi2SetBoolean";
         self.lengths(F, vrs.len(), values.len())?;
         let f = self
@@ -349,10 +349,24 @@ impl Instance {
             .functions
             .set_boolean
             .ok_or_else(|| missing(&self.name, F))?;
-        let ints: Vec<i32> = values.iter().map(|b| i32::from(*b)).collect();
-        // SAFETY: both buffers have vrs.len() elements.
-        let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), ints.as_ptr()) };
+        // SAFETY: both slices have vrs.len() elements.
+        let raw = unsafe { f(self.raw(), vrs.as_ptr(), vrs.len(), values.as_ptr()) };
         self.check(F, raw)
+    }
+
+    /// Booleans as Rust bools (allocates a conversion buffer; see [`Self::get_boolean_raw`]).
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<Status, CallError> {
+        let mut ints = vec![0; values.len()];
+        let status = self.get_boolean_raw(vrs, &mut ints)?;
+        for (v, i) in values.iter_mut().zip(&ints) {
+            *v = *i != 0;
+        }
+        Ok(status)
+    }
+
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Result<Status, CallError> {
+        let ints: Vec<i32> = values.iter().map(|b| i32::from(*b)).collect();
+        self.set_boolean_raw(vrs, &ints)
     }
 
     /// Strings are copied out at once: the FMU's pointers are valid only until its next call.

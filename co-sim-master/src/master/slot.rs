@@ -32,7 +32,8 @@ impl<T: Clone + Default> Buffer<T> {
 pub struct Values {
     pub real: Buffer<f64>,
     pub integer: Buffer<i32>,
-    pub boolean: Buffer<bool>,
+    /// fmi2Boolean ints (0 false, else true), so no conversion buffer per call.
+    pub boolean: Buffer<i32>,
     pub string: Buffer<String>,
 }
 
@@ -63,7 +64,11 @@ impl Values {
             BaseType::Integer | BaseType::Enumeration => {
                 self.integer.values.get(p.index).map(|x| Value::Integer(*x))
             }
-            BaseType::Boolean => self.boolean.values.get(p.index).map(|x| Value::Boolean(*x)),
+            BaseType::Boolean => self
+                .boolean
+                .values
+                .get(p.index)
+                .map(|x| Value::Boolean(*x != 0)),
             BaseType::String => self
                 .string
                 .values
@@ -82,7 +87,8 @@ impl Values {
             worst = worst.max(instance.get_integer(&self.integer.vrs, &mut self.integer.values)?);
         }
         if !self.boolean.vrs.is_empty() {
-            worst = worst.max(instance.get_boolean(&self.boolean.vrs, &mut self.boolean.values)?);
+            worst =
+                worst.max(instance.get_boolean_raw(&self.boolean.vrs, &mut self.boolean.values)?);
         }
         if !self.string.vrs.is_empty() {
             let (s, strings) = instance.get_string(&self.string.vrs)?;
@@ -102,7 +108,7 @@ impl Values {
             worst = worst.max(instance.set_integer(&self.integer.vrs, &self.integer.values)?);
         }
         if !self.boolean.vrs.is_empty() {
-            worst = worst.max(instance.set_boolean(&self.boolean.vrs, &self.boolean.values)?);
+            worst = worst.max(instance.set_boolean_raw(&self.boolean.vrs, &self.boolean.values)?);
         }
         if !self.string.vrs.is_empty() {
             let refs: Vec<&str> = self.string.values.iter().map(String::as_str).collect();
@@ -127,7 +133,7 @@ impl Values {
                 .boolean
                 .values
                 .get_mut(p.index)
-                .map(|v| *v = *x)
+                .map(|v| *v = i32::from(*x))
                 .is_some(),
             (BaseType::String, Value::String(x)) => self
                 .string

@@ -1,0 +1,96 @@
+//! No heap allocation per step: a counting global allocator sees the same number of allocations for a
+//! run of 100 and of 2100 steps (Jacobi and Gauss-Seidel, three connected FMUs, FMU states saved
+//! before every step for rollback, CSV written every step).
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+mod common;
+
+use co_sim_master::master::{Algorithm, Recording, Run, Settings};
+use co_sim_master::session;
+use co_sim_master::ssp;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards to the system allocator, only counting.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static COUNTING: Counting = Counting;
+
+#[test]
+fn stepping_allocates_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let clock = common::c_fmu(dir.path(), "Clock", &common::CFmu::default());
+    // Every FMU can get and set its state, so the master also saves states before each step.
+    let pass = common::c_fmu(dir.path(), "Pass", &common::CFmu::default());
+    let ssd = dir.path().join("s.ssd");
+    std::fs::write(
+        &ssd,
+        format!(
+            r#"<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="a">
+  <ssd:System name="s"><ssd:Elements>
+    <ssd:Component name="src" source="{}"><ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="p"><ssv:Parameters><ssv:Parameter name="mode"><ssv:Integer value="1"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings></ssd:Component>
+    <ssd:Component name="a" source="{}"/>
+    <ssd:Component name="b" source="{}"/>
+  </ssd:Elements><ssd:Connections>
+    <ssd:Connection startElement="src" startConnector="y" endElement="a" endConnector="u"/>
+    <ssd:Connection startElement="a" startConnector="y" endElement="b" endConnector="u"/>
+  </ssd:Connections></ssd:System>
+</ssd:SystemStructureDescription>"#,
+            clock.display(),
+            pass.display(),
+            pass.display()
+        ),
+    )
+    .unwrap();
+    let (system, _) = ssp::read_system(&ssd).unwrap();
+    let fmus = session::load_fmus(&system, &Default::default()).unwrap();
+    let wiring = session::check(&system, &fmus).unwrap();
+    let csv = dir.path().join("o.csv");
+    for algorithm in [Algorithm::Jacobi, Algorithm::GaussSeidel] {
+        let count = |steps: u32| {
+            let settings = Settings {
+                stop_time: f64::from(steps) * 0.01,
+                step_size: 0.01,
+                algorithm,
+                ..Settings::default()
+            };
+            let recording = Recording {
+                csv: Some(&csv),
+                ..Recording::default()
+            };
+            let mut run = Run::build(&system, &fmus, &wiring, settings, &recording).unwrap();
+            let before = ALLOCATIONS.load(Ordering::Relaxed);
+            let summary = run.execute(&wiring.starts, &mut |_| {});
+            assert!(summary.end.is_success());
+            ALLOCATIONS.load(Ordering::Relaxed) - before
+        };
+        let (short, long) = (count(100), count(2100));
+        assert_eq!(
+            long,
+            short,
+            "{algorithm:?}: {} allocations per 2000 extra steps",
+            long - short
+        );
+    }
+}
