@@ -203,10 +203,38 @@ fn versus_fmpy() {
     }
 }
 
+/// Does `--parallel` pay? Two instances of every FMU in ACTS_DIST, unconnected, 1 s at 1 ms.
+fn parallel_pays() {
+    let Some(dist) = std::env::var_os("ACTS_DIST") else {
+        return;
+    };
+    let mut ours: Vec<PathBuf> = std::fs::read_dir(dist)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "fmu"))
+        .collect();
+    ours.sort();
+    println!("\n--parallel, two instances, 1000 steps:");
+    println!(
+        "{:<28} {:>14} {:>14}",
+        "FMU", "sequential [s]", "parallel [s]"
+    );
+    for fmu in ours {
+        let mut system = chain(&fmu, 2);
+        system.connections.clear();
+        let fmus = session::load_fmus(&system, &LoadOptions::default()).unwrap();
+        let seq = time_run(&system, &fmus, Algorithm::Jacobi, false, 1000).as_secs_f64();
+        let par = time_run(&system, &fmus, Algorithm::Jacobi, true, 1000).as_secs_f64();
+        let name = fmu.file_name().unwrap().to_string_lossy().into_owned();
+        println!("{name:<28} {seq:>14.4} {par:>14.4}");
+    }
+}
+
 criterion_group!(benches, overhead);
 
 fn main() {
     benches();
     versus_fmpy();
+    parallel_pays();
     Criterion::default().configure_from_args().final_summary();
 }
