@@ -67,6 +67,36 @@ struct Reader {
     problems: Vec<(Origin, String)>,
 }
 
+/// A component `source` (a URI reference, SSP 1.0 Section 5.3.1) as a path: `file:` scheme removed and
+/// percent-escapes decoded; relative paths stay relative to the .ssd.
+fn source_path(source: &str) -> PathBuf {
+    let s = source
+        .strip_prefix("file://localhost")
+        .or_else(|| source.strip_prefix("file:"))
+        .unwrap_or(source);
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while let Some(&b) = bytes.get(i) {
+        let hex = bytes
+            .get(i + 1..i + 3)
+            .and_then(|h| std::str::from_utf8(h).ok())
+            .and_then(|h| u8::from_str_radix(h, 16).ok());
+        match (b, hex) {
+            (b'%', Some(decoded)) => {
+                out.push(decoded);
+                i += 3;
+            }
+            _ => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    use std::os::unix::ffi::OsStringExt;
+    PathBuf::from(std::ffi::OsString::from_vec(out))
+}
+
 fn number(s: Option<&str>) -> Option<Result<f64, String>> {
     s.map(|v| {
         v.trim()
@@ -168,9 +198,7 @@ impl Reader {
                 );
             }
         }
-        let source = self
-            .base
-            .join(source.strip_prefix("file:").unwrap_or(source));
+        let source = self.base.join(source_path(source));
         let mut connectors = Vec::new();
         for c in e
             .child("Connectors")
@@ -376,5 +404,32 @@ impl Reader {
                 c.step_multiple = multiple as u64;
             }
         }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn component_sources_are_uri_references() {
+        assert_eq!(
+            source_path("resources/a%20b.fmu"),
+            PathBuf::from("resources/a b.fmu")
+        );
+        assert_eq!(
+            source_path("file:///tmp/x.fmu"),
+            PathBuf::from("///tmp/x.fmu")
+        );
+        assert_eq!(
+            source_path("file://localhost/tmp/x.fmu"),
+            PathBuf::from("/tmp/x.fmu")
+        );
+        assert_eq!(source_path("100%.fmu"), PathBuf::from("100%.fmu"));
+        assert_eq!(
+            Path::new("/base").join(source_path("file:///tmp/x.fmu")),
+            PathBuf::from("/tmp/x.fmu")
+        );
     }
 }
