@@ -116,7 +116,36 @@ fn explore() {
     }
 }
 
+/// The default scenario at m = 8: plant steps alone, then clearance alone.
+fn explore_scenario() {
+    let scenario = Scenario::default_scenario().unwrap();
+    let mut cfg = PlantConfig::nominal(8, &scenario.start);
+    cfg.obstacles = scenario.obstacles;
+    let (mut plant, hover) = hovering(cfg);
+    let mut u = Inputs::zero(8);
+    let t0 = Instant::now();
+    for _ in 0..STEPS {
+        hover.inputs(&plant, &mut u);
+        plant.step(&u, H).unwrap();
+    }
+    let step = t0.elapsed().as_secs_f64() / STEPS as f64;
+    let mut c = Clearance::new(8);
+    let t0 = Instant::now();
+    for _ in 0..STEPS {
+        c.update(black_box(&plant));
+    }
+    let clearance = t0.elapsed().as_secs_f64() / STEPS as f64;
+    println!(
+        "default scenario, m = 8: step {:.1} us, clearance {:.1} us",
+        step * 1e6,
+        clearance * 1e6
+    );
+}
+
 fn main() {
+    if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
+        explore_scenario();
+    }
     if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
         explore();
         return;

@@ -4,6 +4,7 @@
 //! Cables are not colliders (a rope joint has no shape), so a cable crossing an obstacle shows
 //! here as clearance 0, not as a contact.
 
+use rapier3d_f64::parry::bounding_volume::Aabb;
 use rapier3d_f64::parry::query;
 use rapier3d_f64::parry::shape::{Segment, Shape};
 use rapier3d_f64::prelude::*;
@@ -12,6 +13,10 @@ use crate::physics::Plant;
 
 /// Reported when there is no obstacle, m (finite, so that CSV results and plots stay usable).
 pub const NO_OBSTACLE: f64 = 1.0e3;
+
+/// Distances are exact below this, m; farther away they are the bounding-box distance, a lower
+/// bound that is itself at least this large.
+pub const EXACT_WITHIN: f64 = 1.0;
 
 /// Distances in m; 0 when touching or overlapping.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,14 +42,25 @@ impl Clearance {
     pub fn update(&mut self, plant: &Plant) {
         let colliders = &plant.state.sets.colliders;
         let handles = &plant.state.handles;
+        // Exact distances only to obstacles whose bounding box is nearer than both the best so
+        // far and EXACT_WITHIN (GJK queries are most of the cost of a step).
         let to_obstacles = |pose: &Pose, shape: &dyn Shape| -> f64 {
+            let aabb = shape.compute_aabb(pose);
             handles
                 .obstacles
                 .iter()
                 .filter_map(|h| colliders.get(*h))
-                .filter_map(|o| query::distance(pose, shape, o.position(), o.shape()).ok())
-                .map(|d| d.distance.max(0.0))
-                .fold(NO_OBSTACLE, f64::min)
+                .fold(NO_OBSTACLE, |best, o| {
+                    let lower = aabb_distance(&aabb, &o.compute_aabb());
+                    if lower >= best {
+                        return best;
+                    }
+                    if lower >= EXACT_WITHIN {
+                        return lower;
+                    }
+                    query::distance(pose, shape, o.position(), o.shape())
+                        .map_or(best, |d| best.min(d.distance.max(0.0)))
+                })
         };
         let of_collider = |h: ColliderHandle| {
             colliders
@@ -64,4 +80,11 @@ impl Clearance {
             self.min = self.min.min(*d);
         }
     }
+}
+
+/// Distance between two axis-aligned boxes (0 when they overlap): a lower bound of the distance
+/// between the shapes they enclose.
+fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
+    let gap = (b.mins - a.maxs).max(a.mins - b.maxs).max(Vector::ZERO);
+    gap.length()
 }
