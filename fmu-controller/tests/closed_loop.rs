@@ -257,7 +257,7 @@ fn run(duration: f64, command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64)) -> Vec
         let r_ref = fmu_controller::model::rotation::rotation_from_rpy(&rpy_ref);
         let eta_err = (0..M)
             .map(|i| {
-                (h.get(&format!("cable[{}].eta", i + 1))
+                (h.get(&format!("cable[{}].eta_meas", i + 1))
                     - h.get(&format!("cable[{}].eta_des", i + 1)))
                 .abs()
             })

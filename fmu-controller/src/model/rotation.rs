@@ -71,7 +71,10 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// T(v) (v_ref - v), the world-frame image of the roll-pitch-yaw error of Eq. 35, but it has no
 /// gimbal singularity and no angle wrapping.
 pub fn attitude_error(r_ref: &Matrix3<f64>, r: &Matrix3<f64>) -> Vector3<f64> {
-    Rotation3::from_matrix_unchecked(r_ref * r.transpose()).scaled_axis()
+    // Through the quaternion (Shepperd's method): the axis-angle of the matrix itself takes
+    // acos((trace - 1) / 2), which is NaN when round-off pushes the trace of a near-identity past 3.
+    let e = Rotation3::from_matrix_unchecked(r_ref * r.transpose());
+    UnitQuaternion::from_rotation_matrix(&e).scaled_axis()
 }
 
 /// Integrates a rotation with a constant world angular velocity over h: R <- exp([omega]_x h) R.

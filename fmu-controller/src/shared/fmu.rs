@@ -177,7 +177,15 @@ fn physical_parameters(vars: &mut Vec<Var>) {
                 format!("payload.inertia[{}]", k + 1),
                 "kg.m2",
                 "payload inertia about its centre of mass, diagonal of ^C I_C in F_P",
-                move |s| s.params.system.payload.inertia_c.get((k, k)).copied().unwrap_or(f64::NAN),
+                move |s| {
+                    s.params
+                        .system
+                        .payload
+                        .inertia_c
+                        .get((k, k))
+                        .copied()
+                        .unwrap_or(f64::NAN)
+                },
                 move |s, x| {
                     if let Some(c) = s.params.system.payload.inertia_c.get_mut((k, k)) {
                         *c = x
@@ -949,7 +957,7 @@ fn diagnostic_outputs(vars: &mut Vec<Var>) {
         angle_deps.extend((0..3).map(|k| sig::quad_position(i, k)));
         vars.push(
             output(
-                format!("cable[{}].eta", i + 1),
+                format!("cable[{}].eta_meas", i + 1),
                 "rad",
                 "measured elevation of cable i in F_P",
                 &angle_deps,
@@ -959,7 +967,7 @@ fn diagnostic_outputs(vars: &mut Vec<Var>) {
         );
         vars.push(
             output(
-                format!("cable[{}].alpha", i + 1),
+                format!("cable[{}].alpha_meas", i + 1),
                 "rad",
                 "measured azimuth of cable i in F_P",
                 &angle_deps,
