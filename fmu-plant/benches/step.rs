@@ -90,27 +90,29 @@ fn bench_fmu() -> f64 {
 
 /// Plant steps alone (no obstacles, no clearance): how the cost splits over m and substeps.
 fn explore() {
-    for (m, substeps, iters) in [
-        (6, 1, 4),
-        (8, 1, 4),
-        (12, 1, 4),
-        (8, 1, 1),
-        (8, 1, 2),
-        (8, 2, 4),
+    for (m, substeps, iters, stab) in [
+        (8, 1, 2, 1),
+        (8, 1, 2, 0),
+        (12, 1, 2, 1),
+        (8, 1, 4, 1),
+        (8, 1, 1, 1),
     ] {
         let mut cfg = PlantConfig::nominal(m, &acts_interface::Start::default());
         cfg.substeps = substeps;
         cfg.solver_iterations = iters;
         let (mut plant, hover) = hovering(cfg);
+        plant.state.params.num_internal_stabilization_iterations = stab;
         let mut u = Inputs::zero(m);
+        let mut stretch: f64 = 0.0;
         let t0 = Instant::now();
         for _ in 0..STEPS {
             hover.inputs(&plant, &mut u);
             plant.step(&u, H).unwrap();
+            stretch = stretch.max(plant.cable(0).unwrap().stretch.abs());
         }
         let cost = t0.elapsed().as_secs_f64() / STEPS as f64;
         println!(
-            "m = {m:2}, substeps {substeps}, iterations {iters}: {:7.1} us",
+            "m = {m:2}, substeps {substeps}, iterations {iters}, stabilization {stab}: {:7.1} us (cable 1 |stretch| <= {stretch:.1e} m)",
             cost * 1e6
         );
     }
