@@ -172,3 +172,29 @@ fn scenario_file_sets_obstacles_and_start() {
     assert!((get(&vars, &f, "clearance.payload") - 2.4).abs() < 1e-9);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The FMU's nominal start (quadrotors level, cables taut) held by the reference hover: every
+/// tension stays inside the paper's [0.1, 10] N and the payload near its start.
+#[test]
+fn nominal_start_holds_under_the_reference_hover() {
+    use fmu_plant::hover::{static_tensions, Hover};
+    let vars = CablePlantFmu::variables();
+    let mut f = CablePlantFmu::standalone(Params::default()).unwrap();
+    let t = static_tensions(&f.plant().cfg).unwrap();
+    let hover = Hover::new(f.plant(), &t);
+    let mut u = fmu_plant::Inputs::zero(acts_interface::M);
+    let p0 = get(&vars, &f, "truth.payload.p[3]");
+    for k in 0..1500 {
+        hover.inputs(f.plant(), &mut u);
+        f.inputs_mut().clone_from(&u);
+        f.advance(0.002).unwrap();
+        if k > 50 {
+            for i in 1..=acts_interface::M {
+                let t = get(&vars, &f, &format!("cable[{i}].tension"));
+                assert!((0.1..=10.0).contains(&t), "step {k}: cable {i} tension {t}");
+            }
+        }
+    }
+    assert!((get(&vars, &f, "truth.payload.p[3]") - p0).abs() < 0.05);
+    assert_eq!(f.outputs().contacts, 0);
+}

@@ -243,3 +243,31 @@ fn save_restore_reproduces_the_trajectory() {
     let second = run(&mut plant, &mut u.clone());
     assert_eq!(first, second, "restored run differs");
 }
+
+#[test]
+fn clearance_to_a_sphere_exact_near_bounded_far() {
+    let mut cfg = single(1.0);
+    cfg.payload.p0 = [0.0, 0.0, 1.0];
+    // Near: a sphere 0.5 m beside the payload's x face (x = 0.3); far: 5 m beyond it.
+    cfg.obstacles = vec![Obstacle::Sphere {
+        centre: [1.0, 0.0, 1.0],
+        radius: 0.2,
+    }];
+    let near = Plant::new(cfg.clone()).unwrap();
+    let mut c = Clearance::new(1);
+    c.update(&near);
+    assert!((c.payload - 0.5).abs() < 1e-9, "near {}", c.payload);
+    cfg.obstacles = vec![Obstacle::Sphere {
+        centre: [5.5, 3.0, 1.0],
+        radius: 0.2,
+    }];
+    let far = Plant::new(cfg).unwrap();
+    c.update(&far);
+    // Exact: from the box edge (0.3, 0.2) to the centre, minus the radius.
+    let exact = ((5.5f64 - 0.3).powi(2) + (3.0f64 - 0.2).powi(2)).sqrt() - 0.2;
+    assert!(
+        c.payload >= fmu_plant::clearance::EXACT_WITHIN && c.payload <= exact + 1e-9,
+        "far {} vs {exact}",
+        c.payload
+    );
+}
