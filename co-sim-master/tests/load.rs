@@ -9,28 +9,6 @@ mod common;
 
 use co_sim_master::{Fmu, LoadOptions};
 
-#[test]
-fn pythonfmu_fmu_runs_in_a_rust_process() {
-    common::preload_python();
-    let fmu = Fmu::load(&common::thirdparty("SpringMass"), &LoadOptions::default()).unwrap();
-    let vr = |n: &str| fmu.description.variable_by_name(n).unwrap().value_reference;
-    let mut inst = fmu.instantiate("m1", true).unwrap();
-    inst.setup_experiment(None, 0.0, Some(1.0)).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    inst.set_real(&[vr("x_other")], &[0.0]).unwrap();
-    inst.exit_initialization_mode().unwrap();
-    let mut t = 0.0;
-    for _ in 0..10 {
-        inst.do_step(t, 0.01, true).unwrap();
-        t += 0.01;
-    }
-    let mut x = [0.0; 2];
-    inst.get_real(&[vr("x"), vr("v")], &mut x).unwrap();
-    // m x'' = -k x with x(0)=1: x = cos(2 t)
-    assert!((x[0] - (2.0f64 * 0.1).cos()).abs() < 1e-3, "{x:?}");
-    inst.terminate().unwrap();
-}
-
 use co_sim_master::archive::{self, Limits};
 use co_sim_master::fmi2::{Instance, Library};
 use common::{c_fmu, c_fmu_description, write_zip, CFmu};
@@ -269,13 +247,40 @@ fn fmu_state_get_set_free() {
     i.free_state(saved).unwrap();
 }
 
+/// Both pythonfmu FMUs are instantiated before either is driven and freed together at the end (see
+/// `common::preload_python` for why).
 #[test]
-fn integer_boolean_string_through_the_api() {
+fn pythonfmu_fmus_run_in_a_rust_process() {
     common::preload_python();
-    let fmu = Fmu::load(&common::thirdparty("Types"), &LoadOptions::default()).unwrap();
+    let spring = Fmu::load(&common::thirdparty("SpringMass"), &LoadOptions::default()).unwrap();
+    let types = Fmu::load(&common::thirdparty("Types"), &LoadOptions::default()).unwrap();
+    let mut mass = spring.instantiate("m1", true).unwrap();
+    let mut t = types.instantiate("types", false).unwrap();
+    spring_mass_oscillates(&spring, &mut mass);
+    integer_boolean_string_through_the_api(&types, &mut t);
+}
+
+fn spring_mass_oscillates(fmu: &Fmu, inst: &mut Instance) {
+    let vr = |n: &str| fmu.description.variable_by_name(n).unwrap().value_reference;
+    inst.setup_experiment(None, 0.0, Some(1.0)).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_real(&[vr("x_other")], &[0.0]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let mut t = 0.0;
+    for _ in 0..10 {
+        inst.do_step(t, 0.01, true).unwrap();
+        t += 0.01;
+    }
+    let mut x = [0.0; 2];
+    inst.get_real(&[vr("x"), vr("v")], &mut x).unwrap();
+    // m x'' = -k x with x(0) = 1, k = 4, m = 1: x = cos(2 t)
+    assert!((x[0] - (2.0f64 * 0.1).cos()).abs() < 1e-3, "{x:?}");
+    inst.terminate().unwrap();
+}
+
+fn integer_boolean_string_through_the_api(fmu: &Fmu, i: &mut Instance) {
     let md = &fmu.description;
     let vr = |n: &str| md.variable_by_name(n).unwrap().value_reference;
-    let mut i = fmu.instantiate("types", false).unwrap();
     i.setup_experiment(None, 0.0, None).unwrap();
     i.enter_initialization_mode().unwrap();
     i.set_integer(&[vr("i_in")], &[20]).unwrap();

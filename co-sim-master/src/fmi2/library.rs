@@ -126,15 +126,24 @@ pub struct Library {
 }
 
 impl Library {
-    /// Loads `path` (RTLD_LAZY | RTLD_LOCAL, so two FMUs' `fmi2DoStep` never collide) and resolves the
-    /// functions; `needs_state` adds the FMU-state functions to the mandatory set.
+    /// Loads `path` and resolves the functions; `needs_state` adds the FMU-state functions to the
+    /// mandatory set.
+    ///
+    /// RTLD_LOCAL keeps two FMUs' `fmi2DoStep` apart. RTLD_NODELETE keeps the code mapped until the
+    /// process exits: FMUs with process-wide runtimes do not survive being unloaded while another FMU
+    /// still uses that runtime (a pythonfmu FMU finalises the embedded interpreter on unload, and the
+    /// next pythonfmu FMU then crashes).
     pub fn open(path: &Path, needs_state: bool) -> Result<Library, LibraryError> {
+        use libloading::os::unix::{Library as UnixLibrary, RTLD_LAZY, RTLD_LOCAL};
         // SAFETY: loading runs the library's initialisers; an FMU binary is trusted code by definition
         // of what a co-simulation master does.
-        let lib = unsafe { libloading::Library::new(path) }.map_err(|e| LibraryError::Open {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+        let lib =
+            unsafe { UnixLibrary::open(Some(path), RTLD_LAZY | RTLD_LOCAL | libc::RTLD_NODELETE) }
+                .map(libloading::Library::from)
+                .map_err(|e| LibraryError::Open {
+                    path: path.to_path_buf(),
+                    message: e.to_string(),
+                })?;
         // SAFETY: the symbols are the FMI 2.0 functions with the signatures in ffi.rs.
         let functions = unsafe { Functions::resolve(&lib) };
         let missing = missing_mandatory(&functions, needs_state);
