@@ -85,6 +85,8 @@ pub struct System {
     pub experiment: Experiment,
     /// Result columns and `--input`/`--set` names without the element prefix (`cosim run-single`).
     pub bare_names: bool,
+    /// `ssd:Units`: used for unit conversion where an FMU does not define a unit itself.
+    pub units: Vec<model_description::Unit>,
 }
 
 impl System {

@@ -162,7 +162,7 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
             (None, true) => Some((1.0, 0.0)),
             (l, _) => l,
         };
-        match check_connection(&from, &to, linear, fmus) {
+        match check_connection(&from, &to, linear, fmus, &system.units) {
             Ok((factor, offset)) => {
                 if let Some(first) = fed.insert((e, to.vr), &c.origin) {
                     bad(format!(
@@ -196,6 +196,7 @@ fn check_connection(
     to: &VarRef,
     linear: Option<(f64, f64)>,
     fmus: &[Fmu],
+    system_units: &[model_description::Unit],
 ) -> Result<(f64, f64), Vec<String>> {
     let mut errors = Vec::new();
     if !matches!(
@@ -227,7 +228,7 @@ fn check_connection(
     }
     let conversion = match linear {
         Some(l) => Some(l),
-        None => unit_conversion(from, to, fmus)
+        None => unit_conversion(from, to, fmus, system_units)
             .map_err(|e| errors.push(e))
             .ok(),
     };
@@ -238,19 +239,26 @@ fn check_connection(
 }
 
 /// `(factor, offset)` turning a value in `from`'s unit into `to`'s, via the SI base units of the two
-/// FMUs' UnitDefinitions (value_SI = factor * value + offset, FMI 2.0 Section 2.2.2).
-fn unit_conversion(from: &VarRef, to: &VarRef, fmus: &[Fmu]) -> Result<(f64, f64), String> {
+/// FMUs' UnitDefinitions (or the SSD's Units) (value_SI = factor * value + offset, FMI 2.0 Section 2.2.2).
+fn unit_conversion(
+    from: &VarRef,
+    to: &VarRef,
+    fmus: &[Fmu],
+    system_units: &[model_description::Unit],
+) -> Result<(f64, f64), String> {
     let (Some(uf), Some(ut)) = (&from.unit, &to.unit) else {
         return Ok((1.0, 0.0));
     };
     if uf == ut {
         return Ok((1.0, 0.0));
     }
+    // The FMU's own definition first, then the SSD's <ssd:Units>.
     let base = |slot: usize, unit: &str| {
-        fmus.get(slot)?
-            .description
-            .unit_definitions
-            .iter()
+        let own = fmus
+            .get(slot)
+            .map_or(&[][..], |f| f.description.unit_definitions.as_slice());
+        own.iter()
+            .chain(system_units)
             .find(|u| u.name == unit)?
             .base_unit
             .clone()

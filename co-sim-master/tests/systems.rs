@@ -297,6 +297,68 @@ fn units_are_converted_and_linear_transformations_applied() {
     }
 }
 
+/// The C test FMU with `unit` on u and y but no UnitDefinitions of its own.
+fn undefined_unit_fmu(dir: &Path, name: &str, unit: &str) -> std::path::PathBuf {
+    let md = common::c_fmu_description(
+        name,
+        &CFmu {
+            unit: Some((unit, 1.0)),
+            ..CFmu::default()
+        },
+    );
+    let start = md.find("<UnitDefinitions>").unwrap();
+    let end = md.find("</UnitDefinitions>").unwrap() + "</UnitDefinitions>".len();
+    let md = format!("{}{}", &md[..start], &md[end..]);
+    let path = dir.join(format!("{name}.fmu"));
+    common::write_zip(
+        &path,
+        &[
+            ("modelDescription.xml", md.as_bytes()),
+            (
+                "binaries/linux64/cosim_test_fmu.so",
+                &std::fs::read(common::c_fmu_so()).unwrap(),
+            ),
+        ],
+    );
+    path
+}
+
+#[test]
+fn ssd_units_convert_where_the_fmus_define_none() {
+    let dir = tempfile::tempdir().unwrap();
+    let km = undefined_unit_fmu(dir.path(), "Km", "km");
+    let m = undefined_unit_fmu(dir.path(), "M", "m");
+    let units = "  <ssd:Units>\n    <ssc:Unit name=\"km\"><ssc:BaseUnit m=\"1\" factor=\"1000\"/></ssc:Unit>\n    <ssc:Unit name=\"m\"><ssc:BaseUnit m=\"1\"/></ssc:Unit>\n  </ssd:Units>\n";
+    let parts = (
+        [
+            component("src", &km, &int_param("mode", 1)),
+            component("dst", &m, ""),
+        ],
+        [connection("src.y", "dst.u", "")],
+    );
+    let with_units = ssd(
+        &parts.0,
+        &parts.1,
+        &format!("{}{units}", experiment(0.3, 0.1)),
+    );
+    let (code, stderr, csv, _) = run(
+        dir.path(),
+        &with_units,
+        false,
+        &["--algorithm", "gauss-seidel"],
+    );
+    assert_eq!(code, 0, "{stderr}");
+    let (src, dst) = (column(&csv, "src.y"), column(&csv, "dst.y"));
+    assert!((dst[3] - 1000.0 * src[3]).abs() < 1e-9, "{src:?} {dst:?}");
+    let without = ssd(&parts.0, &parts.1, &experiment(0.3, 0.1));
+    let (code, stderr, _, _) = run(dir.path(), &without, false, &[]);
+    assert_eq!(code, 4, "{stderr}");
+    assert!(
+        stderr.contains("unit mismatch: src.y is in \"km\" but dst.u is in \"m\""),
+        "{stderr}"
+    );
+}
+
 #[test]
 fn every_connection_problem_is_reported_at_once_with_file_and_line() {
     let dir = tempfile::tempdir().unwrap();

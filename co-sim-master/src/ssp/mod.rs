@@ -177,6 +177,7 @@ impl Reader {
             system.start_values.extend(values);
         }
         system.experiment = self.experiment(root, sys);
+        system.units = self.units(root);
         self.step_multiples(&mut system, sys);
         if self.problems.is_empty() {
             Ok(system)
@@ -337,6 +338,59 @@ impl Reader {
                     origin: p.origin,
                 });
             }
+        }
+        out
+    }
+
+    /// `<ssd:Units>`: `ssc:Unit` with `ssc:BaseUnit`, the same shape as FMI's UnitDefinitions.
+    fn units(&mut self, root: &Element) -> Vec<model_description::Unit> {
+        let mut out = Vec::new();
+        for u in root
+            .child("Units")
+            .into_iter()
+            .flat_map(|u| u.children_named("Unit"))
+        {
+            let Some(name) = u.attr("name") else {
+                self.problem(u, "<ssc:Unit> without name".into());
+                continue;
+            };
+            let base_unit = u.child("BaseUnit").map(|b| {
+                let mut exp = |a: &str| match b.attr(a).map(|v| v.trim().parse::<i32>()) {
+                    Some(Ok(e)) => Some(e),
+                    Some(Err(_)) => {
+                        self.problem(b, format!("{a}: not an integer exponent"));
+                        None
+                    }
+                    None => None,
+                };
+                let (kg, m, s, a, k, mol, cd, rad) = (
+                    exp("kg"),
+                    exp("m"),
+                    exp("s"),
+                    exp("A"),
+                    exp("K"),
+                    exp("mol"),
+                    exp("cd"),
+                    exp("rad"),
+                );
+                model_description::BaseUnit {
+                    kg,
+                    m,
+                    s,
+                    a,
+                    k,
+                    mol,
+                    cd,
+                    rad,
+                    factor: self.num(b, "factor"),
+                    offset: self.num(b, "offset"),
+                }
+            });
+            out.push(model_description::Unit {
+                name: name.to_owned(),
+                base_unit,
+                display_units: Vec::new(),
+            });
         }
         out
     }
