@@ -66,7 +66,7 @@ fn perturbed(m: usize) -> Measured {
 
 fn setup(m: usize) -> (SharedController, Measured, Operator) {
     let mut measured = perturbed(m);
-    let controller = SharedController::new(SharedParams::nominal(m), 0.0, &measured).unwrap();
+    let controller = SharedController::new(SharedParams::nominal(m), &[], 0.0, &measured).unwrap();
     // Measured pose off the reference: position and attitude errors for Eq. 35 to act on.
     measured.payload.p += Vector3::new(0.02, -0.01, 0.01);
     measured.payload.r =

@@ -158,6 +158,13 @@ impl Harness {
         }
     }
 
+    fn set_string(&mut self, name: &str, x: &str) {
+        match &self.vars[self.index[name]].access {
+            Access::String { set: Some(set), .. } => set(&mut self.fmu, x.to_string()),
+            _ => panic!("{name} is not a settable String"),
+        }
+    }
+
     fn get(&self, name: &str) -> f64 {
         match &self.vars[self.index[name]].access {
             Access::Real { get, .. } => get(&self.fmu),
@@ -223,15 +230,28 @@ struct Sample {
     t_min: f64,
     t_max: f64,
     status: i32,
+    clearance: f64,
+    ratio_trn: f64,
 }
 
 /// Runs the loop for `duration` s with operator commands given as a function of time.
 fn run(duration: f64, command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64)) -> Vec<Sample> {
+    run_in("", duration, command)
+}
+
+/// As [`run`], among the obstacles of `scenario` (the FMU's `scenario` parameter).
+fn run_in(
+    scenario: &str,
+    duration: f64,
+    command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64),
+) -> Vec<Sample> {
     let ctx = Context::new("closed-loop", None, &log);
     let mut plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
     let mut h = Harness::new();
     let step = 0.002;
     let substeps = 8;
+    // Free space: the default scenario's walls would be around the start pose.
+    h.set_string("scenario", scenario);
     h.measure(&plant);
     h.fmu.initialize(&ctx, 0.0).unwrap();
     let mut out = Vec::new();
@@ -275,6 +295,8 @@ fn run(duration: f64, command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64)) -> Vec
             t_min: ts.iter().copied().fold(f64::INFINITY, f64::min),
             t_max: ts.iter().copied().fold(f64::NEG_INFINITY, f64::max),
             status: h.get_int("tension.status"),
+            clearance: h.get("obs.min_clearance"),
+            ratio_trn: h.get("dib.ratio_trn"),
         });
         for _ in 0..substeps {
             plant.advance(&thrust, &torque, step / substeps as f64);
@@ -309,6 +331,10 @@ fn hovers() {
     assert!(drift < 0.01);
     assert!(slack > 0.0, "a cable went slack ({slack} N)");
     assert!(samples.iter().all(|s| s.status == 0));
+    // Free space: no obstacle term, the DIB passes everything.
+    assert!(samples
+        .iter()
+        .all(|s| s.clearance > 1e3 && s.ratio_trn == 1.0));
 }
 
 #[test]
@@ -360,4 +386,42 @@ fn follows_yaw_and_elevation_commands() {
     assert!(eta < 3.0, "elevation tracking {eta} deg");
     assert!(pos < 0.05);
     assert!(after(&samples, 0.5).all(|s| s.t_min > 0.0 && s.status == 0));
+}
+
+#[test]
+fn obstacle_avoidance_stops_short_of_a_wall() {
+    // A wall across the path, 2.5 m ahead; the operator keeps pushing towards it at 0.3 m/s.
+    let wall = r#"{"obstacles": [{"type": "box", "centre": [3.5, 0.0, 2.0], "half_extents": [0.2, 3.0, 3.0]}]}"#;
+    let samples = run_in(wall, 16.0, |_| ([0.3, 0.0, 0.0], [0.0; 3], 0.0));
+    let closest = samples
+        .iter()
+        .map(|s| s.clearance)
+        .fold(f64::INFINITY, f64::min);
+    let end = samples.last().unwrap();
+    let reached = samples
+        .iter()
+        .map(|s| s.p.x)
+        .fold(f64::NEG_INFINITY, f64::max);
+    println!("wall: closest clearance {closest:.3} m, payload reached x = {reached:.3} m, final speed {:.3} m/s", end.v.norm());
+    // delta_min = 0.1 m is where the potential is unbounded; the system must stay outside it.
+    assert!(closest > 0.1, "clearance {closest} m");
+    assert!(
+        reached < 3.3 - 0.5,
+        "the payload sphere got to x = {reached}"
+    );
+    assert!(end.v.norm() < 0.05, "still moving at {} m/s", end.v.norm());
+    assert!(after(&samples, 0.5).all(|s| s.t_min > 0.0));
+}
+
+#[test]
+fn shipped_scenarios_match_the_interface() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmus/shared-controller/resources");
+    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
+    assert_eq!(read("default.json"), acts_interface::scenario::DEFAULT_SCENARIO_JSON);
+    assert_eq!(read("columns.json"), acts_interface::scenario::COLUMNS_SCENARIO_JSON);
+    // The FMU resolves the parameter against its resources directory.
+    let obstacles = fmu_controller::shared::fmu::load_scenario("columns.json", Some(&dir)).unwrap();
+    assert_eq!(obstacles.len(), 4);
+    assert!(fmu_controller::shared::fmu::load_scenario("missing.json", Some(&dir)).is_err());
+    assert!(fmu_controller::shared::fmu::load_scenario("", None).unwrap().is_empty());
 }

@@ -11,9 +11,12 @@ use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
 use super::params::SharedParams;
 use super::references::ReferenceGenerator;
+use acts_interface::Obstacle;
+
 use crate::control::{
     JointSpaceController, PayloadState, TaskSpaceController, UavCommand, UavState,
 };
+use crate::inputs::HumanCommand;
 use crate::model::kinematics::{cable_from_anchor, wrench_matrix_into};
 use crate::tension::TensionDistribution;
 
@@ -91,7 +94,12 @@ pub struct SharedController {
 
 impl SharedController {
     /// A controller at rest at the measured payload pose at time t_0.
-    pub fn new(params: SharedParams, t_0: f64, measured: &Measured) -> Result<Self, String> {
+    pub fn new(
+        params: SharedParams,
+        obstacles: &[Obstacle],
+        t_0: f64,
+        measured: &Measured,
+    ) -> Result<Self, String> {
         params.validate()?;
         let m = params.m();
         if measured.quads.len() != m {
@@ -100,8 +108,13 @@ impl SharedController {
                 measured.quads.len()
             ));
         }
-        let references =
-            ReferenceGenerator::new(&params, t_0, measured.payload.p, measured.payload.r)?;
+        let references = ReferenceGenerator::new(
+            &params,
+            obstacles,
+            t_0,
+            measured.payload.p,
+            measured.payload.r,
+        )?;
         let tension = TensionDistribution::new(m, params.solver)
             .map_err(|e| format!("tension distribution: {e:?}"))?;
         let s = &params.system;
@@ -200,17 +213,13 @@ impl SharedController {
             .wrench(&operator.q_dot, &x_dot_hmn, &payload.x_dot);
     }
 
-    /// Advances the references from t to t + h with the operator's commands held (the DIB passes
-    /// p_dot_hmn and omega_hmn unchanged until obstacle avoidance and the DIB are composed in).
+    /// Advances the references from t to t + h with the operator's commands held.
     pub fn step(&mut self, t: f64, h: f64, operator: &Operator) -> Result<(), String> {
-        let omega_hmn = self.references.omega_hmn(&operator.rpy_rate);
-        self.references.step(
-            &self.params,
-            t,
-            h,
-            &operator.p_dot,
-            &omega_hmn,
-            operator.eta_rate,
-        )
+        let cmd = HumanCommand {
+            p_dot: operator.p_dot,
+            v_dot: operator.rpy_rate,
+            eta_dot: operator.eta_rate,
+        };
+        self.references.step(t, h, &cmd)
     }
 }

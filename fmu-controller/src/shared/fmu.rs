@@ -6,13 +6,17 @@
 //! of the measured state set at the same communication point (the references are states, advanced
 //! in doStep); ModelStructure lists exactly the inputs each output reads.
 
-use acts_interface::{geometry as nominal, signals as sig, Start, M};
+use std::path::{Path, PathBuf};
+
+use acts_interface::scenario::DEFAULT_SCENARIO_JSON;
+use acts_interface::{geometry as nominal, signals as sig, Obstacle, Scenario, Start, M};
 use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variability, Variable};
 use nalgebra::{Matrix3, Vector3};
 
 use super::controller::{Measured, Operator, SharedController};
 use super::params::SharedParams;
 use crate::model::rotation::{rotation_from_quaternion, rpy_from_rotation};
+use crate::reference::Reading;
 use crate::tension::Solver;
 
 type Var = Variable<SharedControllerFmu>;
@@ -27,8 +31,42 @@ pub struct SharedControllerFmu {
     payload_q: [f64; 4],
     quad_q: Vec<[f64; 4]>,
     operator: Operator,
+    /// The `scenario` parameter: a file in the FMU's resources, inline JSON, or empty (no obstacles).
+    scenario: String,
+    /// DIB reading of Eq. 32 as an FMI Integer: 0 box (as printed), 1 wrench-feasible LP.
+    dib_reading: i32,
+    resources: Option<PathBuf>,
     controller: SharedController,
     initialized: bool,
+}
+
+/// The default `scenario`: shipped in the FMU's resources (a copy of acts_interface's).
+pub const DEFAULT_SCENARIO: &str = "default.json";
+
+/// Reads the obstacles named by the `scenario` parameter.
+pub fn load_scenario(scenario: &str, resources: Option<&Path>) -> Result<Vec<Obstacle>, String> {
+    let text = scenario.trim();
+    if text.is_empty() {
+        return Ok(Vec::new());
+    }
+    let json = if text.starts_with('{') {
+        text.to_string()
+    } else {
+        match resources {
+            Some(dir) => std::fs::read_to_string(dir.join(text))
+                .map_err(|e| format!("scenario {text:?} in {}: {e}", dir.display()))?,
+            // Driven without an unpacked FMU (tests, tools): the built-in copy of the default.
+            None if text == DEFAULT_SCENARIO => DEFAULT_SCENARIO_JSON.to_string(),
+            None => {
+                return Err(format!(
+                    "scenario {text:?}: no resources directory to read it from"
+                ))
+            }
+        }
+    };
+    Scenario::from_json(&json)
+        .map(|s| s.obstacles)
+        .map_err(|e| e.to_string())
 }
 
 fn solver_from(code: i32) -> Result<Solver, String> {
@@ -67,8 +105,19 @@ impl SharedControllerFmu {
 
     fn rebuild(&mut self, t: f64) -> Result<(), String> {
         self.params.solver = solver_from(self.solver_code)?;
+        self.params.dib.reading = match self.dib_reading {
+            0 => Reading::Box,
+            1 => Reading::Lp,
+            r => {
+                return Err(format!(
+                    "dib.reading = {r}: expected 0 (box, as printed) or 1 (LP)"
+                ))
+            }
+        };
+        let obstacles = load_scenario(&self.scenario, self.resources.as_deref())?;
         self.sync_measured();
-        self.controller = SharedController::new(self.params.clone(), t, &self.measured)?;
+        self.controller =
+            SharedController::new(self.params.clone(), &obstacles, t, &self.measured)?;
         Ok(())
     }
 
@@ -564,6 +613,225 @@ fn gain_parameters(vars: &mut Vec<Var>) {
     ));
 }
 
+fn reference_parameters(vars: &mut Vec<Var>) {
+    vars.push(
+        Variable::string("scenario", |s: &SharedControllerFmu| s.scenario.clone())
+            .set_string(|s, x| s.scenario = x)
+            .parameter(Variability::Fixed)
+            .describe("obstacles: a scenario file in the FMU's resources (default.json, columns.json), inline JSON, or empty for none (docs/interface.md)"),
+    );
+    vars.push(
+        fixed(
+            "dib.eps_trn",
+            "1",
+            "Eq. 33 threshold eps_trn",
+            |s| s.params.dib.eps_trn,
+            |s, x| s.params.dib.eps_trn = x,
+        )
+        .bounds(Some(0.0), Some(1.0)),
+    );
+    vars.push(
+        fixed(
+            "dib.eps_rot",
+            "1",
+            "Eq. 34 threshold eps_rot",
+            |s| s.params.dib.eps_rot,
+            |s, x| s.params.dib.eps_rot = x,
+        )
+        .bounds(Some(0.0), Some(1.0)),
+    );
+    vars.push(
+        Variable::integer("dib.reading", |s: &SharedControllerFmu| s.dib_reading)
+            .set_integer(|s, x| s.dib_reading = x)
+            .parameter(Variability::Fixed)
+            .describe("Eq. 32 reading: 0 box bound as printed, 1 wrench-feasible LP keeping the gravity balance"),
+    );
+    vars.push(
+        fixed(
+            "internal.k_eta",
+            "1/s",
+            "Eq. 30 elevation gain k_eta",
+            |s| s.params.internal.k_eta,
+            |s, x| s.params.internal.k_eta = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "internal.k_alpha",
+            "1/s",
+            "Eq. 30 azimuth gain k_alpha",
+            |s| s.params.internal.k_alpha,
+            |s, x| s.params.internal.k_alpha = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.k",
+            "m3/s",
+            "potential gain k of U (Fig. 4b)",
+            |s| s.params.obstacles.potential.k,
+            |s, x| s.params.obstacles.potential.k = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.delta_min",
+            "m",
+            "clearance where U is unbounded",
+            |s| s.params.obstacles.potential.delta_min,
+            |s, x| s.params.obstacles.potential.delta_min = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.delta_max",
+            "m",
+            "clearance beyond which U = 0",
+            |s| s.params.obstacles.potential.delta_max,
+            |s, x| s.params.obstacles.potential.delta_max = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.U_max",
+            "m/s",
+            "saturation of U",
+            |s| s.params.obstacles.potential.u_max,
+            |s, x| s.params.obstacles.potential.u_max = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.tau_d",
+            "s",
+            "filter time constant of the numerical derivatives",
+            |s| s.params.obstacles.tau_d,
+            |s, x| s.params.obstacles.tau_d = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.r_payload",
+            "m",
+            "radius of the payload's sphere",
+            |s| s.params.obstacles.spheres.payload_radius,
+            |s, x| s.params.obstacles.spheres.payload_radius = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.r_cable",
+            "m",
+            "radius of each cable sphere",
+            |s| s.params.obstacles.spheres.cable_radius,
+            |s, x| s.params.obstacles.spheres.cable_radius = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+    vars.push(
+        fixed(
+            "obstacle.r_quad",
+            "m",
+            "radius of each quadrotor's sphere",
+            |s| s.params.obstacles.spheres.quad_radius,
+            |s, x| s.params.obstacles.spheres.quad_radius = x,
+        )
+        .bounds(Some(0.0), None),
+    );
+}
+
+fn inputs_diagnostics(vars: &mut Vec<Var>) {
+    let d = |s: &SharedControllerFmu| s.controller.references.diagnostics.clone();
+    vars.push(output(
+        "dib.ratio_trn",
+        "1",
+        "Eq. 33 ratio f(d, N_ref) / f(d, N_des), 1 when undefined",
+        &[],
+        move |s| d(s).ratio_trn,
+    ));
+    vars.push(output(
+        "dib.ratio_rot",
+        "1",
+        "Eq. 34 ratio tau(d, N_ref) / tau(d, N_des), 1 when undefined",
+        &[],
+        move |s| d(s).ratio_rot,
+    ));
+    vars.push(
+        Variable::boolean("dib.blocked_trn", |s: &SharedControllerFmu| {
+            s.controller.references.diagnostics.blocked_trn
+        })
+        .output(&[])
+        .describe("Eq. 33 blocked the translational command"),
+    );
+    vars.push(
+        Variable::boolean("dib.blocked_rot", |s: &SharedControllerFmu| {
+            s.controller.references.diagnostics.blocked_rot
+        })
+        .output(&[])
+        .describe("Eq. 34 blocked the rotational command"),
+    );
+    for k in 0..3 {
+        vars.push(output(
+            format!("obs.p_dot[{}]", k + 1),
+            "m/s",
+            "obstacle avoidance velocity p_dot_obs (Eq. 27), F_W",
+            &[],
+            move |s| v3(&s.controller.references.diagnostics.p_dot_obs, k),
+        ));
+    }
+    vars.push(output(
+        "obs.min_clearance",
+        "m",
+        "smallest distance between the system's spheres and the obstacles",
+        &[],
+        |s| s.controller.references.diagnostics.min_clearance,
+    ));
+    for i in 0..M {
+        vars.push(
+            output(
+                format!("cable[{}].eta_ref", i + 1),
+                "rad",
+                "reference elevation ^P eta_ref,i of N_ref (Eq. 29-30), payload frame",
+                &[],
+                move |s| {
+                    s.controller
+                        .references
+                        .cables
+                        .get(i)
+                        .map(|c| c.eta_ref)
+                        .unwrap_or(f64::NAN)
+                },
+            )
+            .display_unit("deg"),
+        );
+        vars.push(
+            output(
+                format!("cable[{}].alpha_ref", i + 1),
+                "rad",
+                "reference azimuth ^P alpha_ref,i of N_ref (Eq. 29-30), payload frame",
+                &[],
+                move |s| {
+                    s.controller
+                        .references
+                        .cables
+                        .get(i)
+                        .map(|c| c.alpha_ref)
+                        .unwrap_or(f64::NAN)
+                },
+            )
+            .display_unit("deg"),
+        );
+    }
+}
+
 fn measured_inputs(vars: &mut Vec<Var>) {
     for k in 0..3 {
         vars.push(input(
@@ -898,7 +1166,7 @@ fn reference_outputs(vars: &mut Vec<Var>) {
                         .references
                         .cables
                         .get(i)
-                        .map(|c| c.eta)
+                        .map(|c| c.eta_des)
                         .unwrap_or(f64::NAN)
                 },
             )
@@ -915,7 +1183,7 @@ fn reference_outputs(vars: &mut Vec<Var>) {
                         .references
                         .cables
                         .get(i)
-                        .map(|c| c.alpha)
+                        .map(|c| c.alpha_des)
                         .unwrap_or(f64::NAN)
                 },
             )
@@ -1011,18 +1279,22 @@ impl Model for SharedControllerFmu {
         tension_parameters(&mut vars);
         shaper_parameters(&mut vars);
         gain_parameters(&mut vars);
+        reference_parameters(&mut vars);
         measured_inputs(&mut vars);
         operator_inputs(&mut vars);
         command_outputs(&mut vars);
         reference_outputs(&mut vars);
         diagnostic_outputs(&mut vars);
+        inputs_diagnostics(&mut vars);
         vars
     }
 
-    fn new(_ctx: &Context) -> Result<Self, String> {
+    fn new(ctx: &Context) -> Result<Self, String> {
         let params = SharedParams::nominal(M);
         let measured = nominal_measured(M);
-        let mut controller = SharedController::new(params.clone(), 0.0, &measured)?;
+        let resources = ctx.resources.clone();
+        let obstacles = load_scenario(DEFAULT_SCENARIO, resources.as_deref())?;
+        let mut controller = SharedController::new(params.clone(), &obstacles, 0.0, &measured)?;
         let operator = Operator::default();
         controller.evaluate(&measured, &operator);
         Ok(SharedControllerFmu {
@@ -1032,6 +1304,9 @@ impl Model for SharedControllerFmu {
             payload_q: [1.0, 0.0, 0.0, 0.0],
             quad_q: vec![[1.0, 0.0, 0.0, 0.0]; M],
             operator,
+            scenario: DEFAULT_SCENARIO.to_string(),
+            dib_reading: 0,
+            resources,
             controller,
             initialized: false,
         })

@@ -8,7 +8,9 @@ use nalgebra::Vector3;
 use crate::control::{JointSpaceGains, TaskSpaceGains};
 use crate::haptic::HapticController;
 use crate::input_shaper::{RangeParams, TrackingParams};
+use crate::inputs::ObstacleParams;
 use crate::model::SystemParams;
+use crate::reference::{DibParams, GeneratorParams, InternalMotionParams, PayloadTrajectoryParams};
 use crate::tension::{Solver, DEFAULT_ALPHA};
 
 /// Everything the importer may set before initialisation.
@@ -31,7 +33,13 @@ pub struct SharedParams {
     pub shaper_rot: TrackingParams,
     /// Eq. 49 for the elevation channel.
     pub shaper_eta: RangeParams,
-    /// Controller sample time T (s): the shapers' grid.
+    /// Obstacle avoidance (Eq. 27-28): potential, sphere model, derivative filter.
+    pub obstacles: ObstacleParams,
+    /// DIB (Eq. 31-34): eps_trn, eps_rot, reading of Eq. 32.
+    pub dib: DibParams,
+    /// Internal motions (Eq. 30): k_eta, k_alpha.
+    pub internal: InternalMotionParams,
+    /// Controller sample time T (s): the grid of every reference block.
     pub t_s: f64,
 }
 
@@ -67,7 +75,41 @@ impl SharedParams {
                 t_s,
                 ..RangeParams::default()
             },
+            obstacles: ObstacleParams {
+                t_s,
+                ..ObstacleParams::default()
+            },
+            dib: DibParams::nominal(
+                nominal::PAYLOAD_MASS,
+                nominal::GRAVITY,
+                nominal::TENSION_MIN,
+                nominal::TENSION_MAX,
+            ),
+            internal: InternalMotionParams {
+                t_s,
+                ..InternalMotionParams::default()
+            },
             t_s,
+        }
+    }
+
+    /// The parameters of the reference chain (Fig. 5), consistent with the system's.
+    pub fn generator(&self) -> GeneratorParams {
+        let s = &self.system;
+        let mut dib = self.dib;
+        let fresh = DibParams::nominal(s.payload.mass, s.g, s.t_min, s.t_max);
+        dib.t_min = s.t_min;
+        dib.t_max = s.t_max;
+        dib.hover_wrench = fresh.hover_wrench;
+        GeneratorParams {
+            obstacles: self.obstacles,
+            dib,
+            payload: PayloadTrajectoryParams {
+                translation: self.shaper_trn,
+                rotation: self.shaper_rot,
+            },
+            elevation: self.shaper_eta,
+            internal: self.internal,
         }
     }
 
@@ -128,6 +170,8 @@ impl SharedParams {
         self.shaper_trn.t_s = t_s;
         self.shaper_rot.t_s = t_s;
         self.shaper_eta.t_s = t_s;
+        self.obstacles.t_s = t_s;
+        self.internal.t_s = t_s;
     }
 
     /// ^P b_i as stored (m).
