@@ -144,6 +144,33 @@ fn explore_scenario() {
     );
 }
 
+/// fmi2GetFMUstate / fmi2SetFMUstate cost (the master's rollback) and the state's size.
+fn bench_state() {
+    use fmi_export::Model;
+    let mut f = CablePlantFmu::standalone(Params::default()).unwrap();
+    f.advance(H).unwrap();
+    let mut bytes = Vec::new();
+    let n = 200;
+    let t0 = Instant::now();
+    for _ in 0..n {
+        bytes.clear();
+        f.save_state(&mut bytes).unwrap();
+    }
+    let save = t0.elapsed().as_secs_f64() / n as f64;
+    let t0 = Instant::now();
+    for _ in 0..n {
+        f.load_state(black_box(&bytes)).unwrap();
+    }
+    let load = t0.elapsed().as_secs_f64() / n as f64;
+    println!(
+        "FMU state, m = {:2}: {} bytes, save {:.1} us, restore {:.1} us",
+        acts_interface::M,
+        bytes.len(),
+        save * 1e6,
+        load * 1e6
+    );
+}
+
 fn main() {
     if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
         explore_scenario();
@@ -174,4 +201,5 @@ fn main() {
         cost * 1e6,
         H / cost
     );
+    bench_state();
 }

@@ -3,6 +3,10 @@
 //!
 //! Cables are not colliders (a rope joint has no shape), so a cable crossing an obstacle shows
 //! here as clearance 0, not as a contact.
+//!
+//! Cost: GJK queries are dearer than a physics step, so each part first bounds its distance to
+//! every obstacle by bounding boxes (obstacle boxes cached, part boxes from cheap closed forms) and
+//! runs the exact query only where that bound is below both the best so far and [`EXACT_WITHIN`].
 
 use rapier3d_f64::parry::bounding_volume::Aabb;
 use rapier3d_f64::parry::query;
@@ -26,6 +30,8 @@ pub struct Clearance {
     pub cables: Vec<f64>,
     /// The smallest of all of the above.
     pub min: f64,
+    /// Bounding boxes of the (fixed) obstacles, filled on the first update.
+    obstacle_boxes: Vec<Aabb>,
 }
 
 impl Clearance {
@@ -35,47 +41,62 @@ impl Clearance {
             quads: vec![NO_OBSTACLE; m],
             cables: vec![NO_OBSTACLE; m],
             min: NO_OBSTACLE,
+            obstacle_boxes: Vec::new(),
         }
     }
 
-    /// Recomputes every distance from the plant's current state (no allocation).
+    /// Recomputes every distance from the plant's current state (no allocation after the first).
     pub fn update(&mut self, plant: &Plant) {
         let colliders = &plant.state.sets.colliders;
         let handles = &plant.state.handles;
-        // Exact distances only to obstacles whose bounding box is nearer than both the best so
-        // far and EXACT_WITHIN (GJK queries are most of the cost of a step).
-        let to_obstacles = |pose: &Pose, shape: &dyn Shape| -> f64 {
-            let aabb = shape.compute_aabb(pose);
-            handles
+        if self.obstacle_boxes.len() != handles.obstacles.len() {
+            self.obstacle_boxes = handles
                 .obstacles
                 .iter()
                 .filter_map(|h| colliders.get(*h))
-                .fold(NO_OBSTACLE, |best, o| {
-                    let lower = aabb_distance(&aabb, &o.compute_aabb());
+                .map(|o| o.compute_aabb())
+                .collect();
+        }
+        let boxes = &self.obstacle_boxes;
+        let to_obstacles = |pose: &Pose, shape: &dyn Shape, bound: &Aabb| -> f64 {
+            handles
+                .obstacles
+                .iter()
+                .zip(boxes)
+                .fold(NO_OBSTACLE, |best, (h, obstacle_box)| {
+                    let lower = aabb_distance(bound, obstacle_box);
                     if lower >= best {
                         return best;
                     }
                     if lower >= EXACT_WITHIN {
                         return lower;
                     }
-                    query::distance(pose, shape, o.position(), o.shape())
+                    colliders
+                        .get(*h)
+                        .and_then(|o| query::distance(pose, shape, o.position(), o.shape()).ok())
                         .map_or(best, |d| best.min(d.distance.max(0.0)))
                 })
         };
-        let of_collider = |h: ColliderHandle| {
-            colliders
-                .get(h)
-                .map_or(NO_OBSTACLE, |c| to_obstacles(c.position(), c.shape()))
-        };
-        self.payload = of_collider(handles.payload_collider);
+        self.payload = colliders
+            .get(handles.payload_collider)
+            .map_or(NO_OBSTACLE, |c| {
+                to_obstacles(c.position(), c.shape(), &c.compute_aabb())
+            });
         self.min = self.payload;
+        let q = &plant.cfg.quad;
+        let radius = q.radius.hypot(q.half_height);
         for (d, h) in self.quads.iter_mut().zip(&handles.quad_colliders) {
-            *d = of_collider(*h);
+            *d = colliders.get(*h).map_or(NO_OBSTACLE, |c| {
+                let pose = c.position();
+                let sphere = Aabb::from_half_extents(pose.translation, Vector::splat(radius));
+                to_obstacles(pose, c.shape(), &sphere)
+            });
             self.min = self.min.min(*d);
         }
         for (i, d) in self.cables.iter_mut().enumerate() {
             *d = plant.cable(i).map_or(NO_OBSTACLE, |c| {
-                to_obstacles(&Pose::IDENTITY, &Segment::new(c.b, c.a))
+                let bound = Aabb::new(c.b.min(c.a), c.b.max(c.a));
+                to_obstacles(&Pose::IDENTITY, &Segment::new(c.b, c.a), &bound)
             });
             self.min = self.min.min(*d);
         }

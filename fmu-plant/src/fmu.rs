@@ -10,6 +10,7 @@ use std::path::PathBuf;
 
 use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variable};
 
+use crate::clearance::Clearance;
 use crate::config::PlantConfig;
 use crate::outputs::{Noise, Outputs};
 use crate::params::Params;
@@ -51,6 +52,8 @@ impl CablePlantFmu {
         self.rng = Gaussian::new(cfg.seed);
         self.noise = Noise::sample(&mut self.rng, &cfg.noise);
         self.plant = Plant::new(cfg)?;
+        // The clearance caches obstacle boxes: new world, new cache.
+        self.out.clearance = Clearance::new(acts_interface::M);
         self.dirty = false;
         self.out.update(&self.plant, &self.noise)
     }
@@ -148,6 +151,7 @@ impl Model for CablePlantFmu {
         self.params = params;
         self.inputs = inputs;
         self.plant = Plant::with_state(cfg, state);
+        self.out.clearance = Clearance::new(acts_interface::M);
         self.rng = rng;
         self.noise = noise;
         self.dirty = false;
