@@ -67,6 +67,8 @@ impl Run {
                 state: None,
                 busy: std::time::Duration::ZERO,
                 steps: 0,
+                pending: None,
+                outcome: None,
             });
         }
         let mut outputs: Vec<Values> = fmus.iter().map(|_| Values::default()).collect();

@@ -169,6 +169,9 @@ pub struct Slot {
     /// Time spent in this FMU's calls (set inputs, doStep, get outputs).
     pub busy: Duration,
     pub steps: u64,
+    /// Parallel stepping: the step (t, h) this slot is to take, and its result.
+    pub pending: Option<(f64, f64)>,
+    pub outcome: Option<Result<Status, CallError>>,
 }
 
 impl Slot {

@@ -4,6 +4,7 @@
 use super::run::{Fault, Run, Span};
 use super::settings::Algorithm;
 use super::slot::{Slot, Values};
+
 use crate::fmi2::{CallError, Status};
 use std::time::Instant;
 
@@ -141,9 +142,10 @@ impl Run {
                     }
                 }
                 if self.settings.parallel && spans.len() > 1 {
-                    let statuses = self.step_parallel(spans, no_set_prior);
-                    for (s, status) in spans.iter().zip(statuses) {
-                        self.judge(s.slot, status)?;
+                    self.step_parallel(spans, no_set_prior);
+                    for s in spans {
+                        let status = self.slots.get_mut(s.slot).and_then(|x| x.outcome.take());
+                        self.judge(s.slot, status.unwrap_or(Ok(Status::Ok)))?;
                     }
                 } else {
                     // Every input was pulled above, so stepping and judging one by one is still Jacobi.
@@ -162,57 +164,23 @@ impl Run {
         }
     }
 
-    /// Steps the spans' components on scoped threads, one per component; statuses in span order.
-    fn step_parallel(
-        &mut self,
-        spans: &[Span],
-        no_set_prior: bool,
-    ) -> Vec<Result<Status, CallError>> {
-        let mut results: Vec<(usize, Result<Status, CallError>)> = Vec::with_capacity(spans.len());
-        let pairs = self
-            .slots
-            .iter_mut()
-            .zip(self.outputs.iter_mut())
-            .enumerate();
-        let work: Vec<(usize, &mut Slot, &mut Values, &Span)> = pairs
-            .filter_map(|(i, (slot, out))| {
-                spans
-                    .iter()
-                    .find(|s| s.slot == i)
-                    .map(|s| (i, slot, out, s))
-            })
-            .collect();
-        std::thread::scope(|scope| {
-            let handles: Vec<_> = work
-                .into_iter()
-                .map(|(i, slot, out, s)| {
-                    (
-                        i,
-                        scope.spawn(move || step_slot(slot, out, s.t, s.h, no_set_prior)),
-                    )
-                })
-                .collect();
-            for (i, h) in handles {
-                let r = h.join().unwrap_or_else(|_| {
-                    Err(CallError::Usage {
-                        instance: String::new(),
-                        function: "fmi2DoStep",
-                        message: "stepping thread panicked".into(),
-                    })
-                });
-                results.push((i, r));
+    /// Steps the spans' components on rayon's persistent worker threads (no thread spawned, nothing
+    /// allocated per step); each slot keeps its status in `outcome`.
+    fn step_parallel(&mut self, spans: &[Span], no_set_prior: bool) {
+        use rayon::prelude::*;
+        for s in spans {
+            if let Some(slot) = self.slots.get_mut(s.slot) {
+                slot.pending = Some((s.t, s.h));
             }
-        });
-        spans
-            .iter()
-            .map(|s| {
-                results
-                    .iter()
-                    .position(|(i, _)| *i == s.slot)
-                    .map(|p| results.swap_remove(p).1)
-                    .unwrap_or(Ok(Status::Ok))
-            })
-            .collect()
+        }
+        self.slots
+            .par_iter_mut()
+            .zip(self.outputs.par_iter_mut())
+            .for_each(|(slot, out)| {
+                if let Some((t, h)) = slot.pending.take() {
+                    slot.outcome = Some(step_slot(slot, out, t, h, no_set_prior));
+                }
+            });
     }
 
     /// Turns a component's step status into a fault: Discard asks fmi2Terminated.
