@@ -62,6 +62,9 @@ def test_fmpy_and_libcosim_agree(fmu):
     names_f, rows_f = simulate.run_fmpy(fmu, 1.0, inputs)
     names_c, rows_c = simulate.run_libcosim(fmu, 1.0, inputs)
     assert names_f == names_c
+    for tool, rows in (("fmpy", rows_f), ("libcosim", rows_c)):
+        bad = sorted({n for row in rows for n, x in zip(names_f, row[1:]) if not math.isfinite(x)})
+        assert not bad, f"{tool}: non-finite outputs with inputs {[(v.name, x) for v, x in inputs.items()]}: {bad}"
     # fmpy records t = 0 too; libcosim's rows start after the first step.
     assert len(rows_f) == len(rows_c) + 1
     # Not bit-equal: fmpy passes t = k h, libcosim t = (k h in integer ns) / 1e9, which differ in the
