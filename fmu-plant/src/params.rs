@@ -38,6 +38,9 @@ pub struct Params {
     /// pose replaces `start`.
     pub scenario: String,
     pub start: Start,
+    /// Start every quadrotor tilted along its static hover thrust (minimum-norm tensions of the
+    /// formation, `hover::static_tensions`) instead of level: the system then starts in equilibrium.
+    pub hover_attitude: bool,
 }
 
 impl Default for Params {
@@ -70,6 +73,7 @@ impl Default for Params {
             seed: 1,
             scenario: String::new(),
             start: Start::default(),
+            hover_attitude: false,
         }
     }
 }
@@ -122,6 +126,11 @@ impl Params {
         cfg.solver_iterations = positive(self.solver_iterations, "solver_iterations")?;
         cfg.noise = self.noise;
         cfg.seed = self.seed as u32 as u64;
+        if self.hover_attitude {
+            let t = crate::hover::static_tensions(&cfg)
+                .ok_or("hover_attitude: the formation's wrench matrix is singular")?;
+            crate::hover::tilt_for_statics(&mut cfg, &t);
+        }
         Ok(cfg)
     }
 }

@@ -303,6 +303,17 @@ fn parameters(v: &mut Vec<V>) {
         |p, x| p.seed = x,
     ));
     v.push(
+        Variable::boolean("start.hover_attitude", |s: &CablePlantFmu| {
+            s.params.hover_attitude
+        })
+        .set_boolean(|s, x| {
+            s.params.hover_attitude = x;
+            s.dirty = true;
+        })
+        .describe("start the quadrotors tilted along their static hover thrust (else level)")
+        .parameter(Variability::Fixed),
+    );
+    v.push(
         Variable::string("scenario", |s: &CablePlantFmu| s.params.scenario.clone())
             .set_string(|s, x| {
                 s.params.scenario = x;

@@ -1,6 +1,12 @@
 //! The first closed loop: SharedController (fmu-controller) and the plant, coupled by the
 //! interface's names at every communication point (controller outputs are feedthrough of its
 //! measured inputs, so the order is plant outputs -> controller -> plant inputs -> step both).
+//!
+//! Run with `cargo test -p fmu-plant --features closed-loop --test closed_loop -- --nocapture`.
+//! Status when written: the payload holds its height within 5 cm, but the controller's first thrust
+//! commands are near m_i g (7.4 N, the statics need 9.25 N), the payload sags, cables go slack and
+//! snap (peaks above 75 N): the [0.1, 10] N assertion fails until the controller starts from the
+//! hover feed-forward.
 #![cfg(feature = "closed-loop")]
 #![allow(
     clippy::unwrap_used,
@@ -61,6 +67,16 @@ fn controller_holds_the_plant_in_hover() {
             set(&pv[*p], plant, get(&cv[*c], ctrl));
         }
     };
+    // Start in equilibrium: quadrotors tilted along their static hover thrust, cables taut.
+    match &pv
+        .iter()
+        .find(|v| v.name == "start.hover_attitude")
+        .unwrap()
+        .access
+    {
+        Access::Boolean { set: Some(set), .. } => set(&mut plant, true),
+        _ => panic!("start.hover_attitude is not a settable Boolean"),
+    }
     couple(&mut plant, &mut ctrl, 0.0);
     plant.initialize(&ctx, 0.0).unwrap();
     ctrl.initialize(&ctx, 0.0).unwrap();

@@ -198,3 +198,38 @@ fn nominal_start_holds_under_the_reference_hover() {
     assert!((get(&vars, &f, "truth.payload.p[3]") - p0).abs() < 0.05);
     assert_eq!(f.outputs().contacts, 0);
 }
+
+/// `start.hover_attitude`: the quadrotors start tilted along their hover thrust, so the reference
+/// hover reads the static tensions from the first steps on.
+#[test]
+fn hover_attitude_starts_in_equilibrium() {
+    use fmu_plant::hover::{static_tensions, Hover};
+    let vars = CablePlantFmu::variables();
+    let params = Params {
+        hover_attitude: true,
+        ..Default::default()
+    };
+    let mut f = CablePlantFmu::standalone(params).unwrap();
+    assert!(
+        get(&vars, &f, "truth.quad[1].rpy[2]").abs() > 0.05,
+        "quadrotor 1 not tilted"
+    );
+    let t = static_tensions(&f.plant().cfg).unwrap();
+    let hover = Hover::new(f.plant(), &t);
+    let mut u = fmu_plant::Inputs::zero(acts_interface::M);
+    for k in 0..100 {
+        hover.inputs(f.plant(), &mut u);
+        f.inputs_mut().clone_from(&u);
+        f.advance(0.002).unwrap();
+        if k >= 10 {
+            for (i, t) in t.iter().enumerate() {
+                let x = get(&vars, &f, &format!("cable[{}].tension", i + 1));
+                assert!(
+                    (x - t).abs() < 0.02 * t,
+                    "step {k}, cable {}: {x} vs {t}",
+                    i + 1
+                );
+            }
+        }
+    }
+}
