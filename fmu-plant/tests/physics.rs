@@ -203,6 +203,20 @@ fn contacts_are_counted() {
     c.update(&plant);
     assert_eq!(plant.state.contacts, 1, "payload on the slab");
     assert!(c.payload < 1e-3, "payload clearance {}", c.payload);
+    // Zero thrust: the quadrotor falls onto the payload (its cable slack), one more contact, and it
+    // comes to rest on top of the box instead of passing through it.
+    for _ in 0..1000 {
+        plant.step(&u, H).unwrap();
+    }
+    assert_eq!(plant.state.contacts, 2, "quadrotor on the payload");
+    let top = plant.payload().unwrap().translation().z + plant.cfg.payload.half_extents[2];
+    let z = plant.quad(0).unwrap().translation().z;
+    let rest = top + plant.cfg.quad.half_height;
+    assert!(
+        (z - rest).abs() < 0.01,
+        "quadrotor at z {z}, expected {rest}"
+    );
+    assert!(plant.quad(0).unwrap().linvel().length() < 1e-2);
 }
 
 #[test]
