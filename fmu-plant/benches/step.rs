@@ -23,9 +23,37 @@ const H: f64 = 0.002;
 const STEPS: usize = 2000;
 const ROUNDS: usize = 7;
 
+/// This thread's CPU time in s (CLOCK_THREAD_CPUTIME_ID): unlike wall time, it does not count
+/// the time other processes hold the core.
+fn cpu_time() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: a valid clock id and a valid pointer to a timespec.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// Wall and CPU seconds per step of `f` over `STEPS` steps.
+fn timed(mut f: impl FnMut()) -> (f64, f64) {
+    let (w0, c0) = (Instant::now(), cpu_time());
+    for _ in 0..STEPS {
+        f();
+    }
+    let n = STEPS as f64;
+    (w0.elapsed().as_secs_f64() / n, (cpu_time() - c0) / n)
+}
+
 fn median(mut xs: Vec<f64>) -> f64 {
     xs.sort_by(f64::total_cmp);
     xs[xs.len() / 2]
+}
+
+/// Median wall and CPU seconds per step over the rounds.
+fn medians(rounds: Vec<(f64, f64)>) -> (f64, f64) {
+    let (wall, cpu): (Vec<f64>, Vec<f64>) = rounds.into_iter().unzip();
+    (median(wall), median(cpu))
 }
 
 /// The formation hovering at its statics (quadrotors tilted along their thrust), as under a
@@ -38,7 +66,7 @@ fn hovering(mut cfg: PlantConfig) -> (Plant, Hover) {
     (plant, h)
 }
 
-fn bench_plant(m: usize) -> f64 {
+fn bench_plant(m: usize) -> (f64, f64) {
     let scenario = Scenario::default_scenario().unwrap();
     let mut cfg = PlantConfig::nominal(m, &scenario.start);
     cfg.obstacles = scenario.obstacles;
@@ -47,45 +75,48 @@ fn bench_plant(m: usize) -> f64 {
             let (mut plant, hover) = hovering(cfg.clone());
             let mut u = Inputs::zero(m);
             let mut c = Clearance::new(m);
-            let t0 = Instant::now();
-            for _ in 0..STEPS {
+            let cost = timed(|| {
                 hover.inputs(&plant, &mut u);
                 plant.step(&u, H).unwrap();
                 c.update(&plant);
                 black_box(plant.cable(0));
-            }
+            });
             assert_eq!(
                 plant.state.contacts, 0,
                 "the benchmark formation touched something"
             );
-            t0.elapsed().as_secs_f64() / STEPS as f64
+            cost
         })
         .collect();
-    median(rounds)
+    medians(rounds)
 }
 
-fn bench_fmu() -> f64 {
-    let params = Params {
-        scenario: String::new(),
-        ..Params::default()
-    };
+fn bench_fmu() -> (f64, f64) {
     let rounds = (0..ROUNDS)
         .map(|_| {
-            let mut f = CablePlantFmu::standalone(params.clone()).unwrap();
+            let mut f = CablePlantFmu::standalone(Params::default()).unwrap();
             let t = hover::static_tensions(&f.plant().cfg).unwrap();
             let hover = Hover::new(f.plant(), &t);
             let mut u = Inputs::zero(acts_interface::M);
-            let t0 = Instant::now();
-            for _ in 0..STEPS {
+            timed(|| {
                 hover.inputs(f.plant(), &mut u);
                 f.inputs_mut().clone_from(&u);
                 f.advance(H).unwrap();
                 black_box(f.outputs());
-            }
-            t0.elapsed().as_secs_f64() / STEPS as f64
+            })
         })
         .collect();
-    median(rounds)
+    medians(rounds)
+}
+
+fn report(what: &str, (wall, cpu): (f64, f64)) {
+    println!(
+        "{what:44} wall {:6.1} us, cpu {:6.1} us per step; real-time factor {:5.0}x wall, {:5.0}x cpu",
+        wall * 1e6,
+        cpu * 1e6,
+        H / wall,
+        H / cpu
+    );
 }
 
 /// Plant steps alone (no obstacles, no clearance): how the cost splits over m and substeps.
@@ -174,8 +205,6 @@ fn bench_state() {
 fn main() {
     if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
         explore_scenario();
-    }
-    if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
         explore();
         return;
     }
@@ -187,19 +216,17 @@ fn main() {
         defaults.solver_iterations
     );
     for m in [8, 12] {
-        let cost = bench_plant(m);
-        println!(
-            "plant + clearance (default scenario), m = {m:2}: {:7.1} us per step, real-time factor {:6.0}x",
-            cost * 1e6,
-            H / cost
+        report(
+            &format!("plant + clearance (default scenario), m = {m}"),
+            bench_plant(m),
         );
     }
-    let cost = bench_fmu();
-    println!(
-        "CablePlantFmu::advance, m = {:2}:              {:7.1} us per step, real-time factor {:6.0}x",
-        acts_interface::M,
-        cost * 1e6,
-        H / cost
+    report(
+        &format!(
+            "CablePlantFmu::advance (no obstacles), m = {}",
+            acts_interface::M
+        ),
+        bench_fmu(),
     );
     bench_state();
 }
