@@ -12,6 +12,8 @@ use crate::truth::BodyState;
 
 type V = Variable<CablePlantFmu>;
 
+const XYZ: [&str; 3] = ["x", "y", "z"];
+
 fn at<const N: usize>(a: &[f64; N], k: usize) -> f64 {
     a.get(k).copied().unwrap_or(f64::NAN)
 }
@@ -24,7 +26,10 @@ fn put<const N: usize>(a: &mut [f64; N], k: usize, x: f64) {
 
 pub fn all() -> Vec<V> {
     let mut v = Vec::with_capacity(40 + 150 * M);
-    parameters(&mut v);
+    payload_params(&mut v);
+    cable_params(&mut v);
+    airframe_params(&mut v);
+    run_params(&mut v);
     inputs(&mut v);
     measured(&mut v, "");
     measured(&mut v, "truth.");
@@ -69,8 +74,8 @@ fn int_param(
         .parameter(Variability::Fixed)
 }
 
-fn parameters(v: &mut Vec<V>) {
-    const XYZ: [&str; 3] = ["x", "y", "z"];
+/// The payload box.
+fn payload_params(v: &mut Vec<V>) {
     v.push(
         param(
             "payload.mass",
@@ -93,6 +98,10 @@ fn parameters(v: &mut Vec<V>) {
             .bounds(Some(1e-6), None),
         );
     }
+}
+
+/// Per cable: attachment point, length, initial azimuth and elevation.
+fn cable_params(v: &mut Vec<V>) {
     for i in 0..M {
         let c = move |p: &Params| p.cables.get(i).copied();
         for (k, ax) in XYZ.iter().enumerate() {
@@ -145,6 +154,10 @@ fn parameters(v: &mut Vec<V>) {
             },
         ));
     }
+}
+
+/// The quadrotor airframe: mass, inertia, anchor, collision shape, saturations.
+fn airframe_params(v: &mut Vec<V>) {
     v.push(
         param(
             "airframe.mass",
@@ -218,6 +231,10 @@ fn parameters(v: &mut Vec<V>) {
         |p| p.quad.thrust_max,
         |p, x| p.quad.thrust_max = x,
     ));
+}
+
+/// Gravity, noise, start pose, stepping, seed and scenario.
+fn run_params(v: &mut Vec<V>) {
     v.push(param(
         "gravity",
         "m/s2",
@@ -325,7 +342,6 @@ fn parameters(v: &mut Vec<V>) {
 }
 
 fn inputs(v: &mut Vec<V>) {
-    const XYZ: [&str; 3] = ["x", "y", "z"];
     for i in 0..M {
         v.push(
             Variable::real(sig::quad_thrust(i), move |s: &CablePlantFmu| {
