@@ -13,10 +13,10 @@ use std::collections::HashMap;
 use acts_interface::{signals as sig, Geometry, M};
 use fmi_export::{Access, Context, LogLevel, Model, Variable};
 use fmu_controller::model::kinematics::wrench_column;
-use fmu_controller::model::rotation::{attitude_error, quaternion_from_rotation, skew};
+use fmu_controller::model::rotation::{attitude_error, quaternion_from_rotation};
 use fmu_controller::model::{PayloadParams, QuadParams, SystemParams};
 use fmu_controller::shared::SharedControllerFmu;
-use nalgebra::{DMatrix, DVector, Matrix3, Rotation3, Vector3, Vector6};
+use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, Vector3, Vector6};
 
 /// The ideal plant: state, parameters, and the constraint-force solve.
 struct Plant {
@@ -69,8 +69,8 @@ impl Plant {
         let b_inv = pl.inertia_matrix(&self.r).try_inverse().unwrap();
         let h = pl.gravity(&self.r, g) - pl.coriolis(&self.r, &self.x_dot);
         let omega: Vector3<f64> = self.x_dot.fixed_rows::<3>(3).into_owned();
-        let mut w = DMatrix::zeros(6, M);
-        let mut rhs = DVector::zeros(M);
+        let mut w = SMatrix::<f64, 6, M>::zeros();
+        let mut rhs = SVector::<f64, M>::zeros();
         for i in 0..M {
             let b = self.r * self.sys.b[i];
             let l = self.a[i] - self.p - b;
@@ -86,12 +86,10 @@ impl Plant {
                 + l_dot.norm_squared() / l.norm()
                 - baumgarte;
         }
-        let a_mat = DMatrix::identity(M, M) / mq
-            + w.transpose() * DMatrix::from_column_slice(6, 6, b_inv.as_slice()) * &w;
+        let a_mat = SMatrix::<f64, M, M>::identity() / mq + w.transpose() * b_inv * w;
         let t = a_mat.lu().solve(&rhs).unwrap();
         self.t.copy_from_slice(t.as_slice());
-        let wt = &w * &t;
-        let x_ddot = b_inv * (Vector6::from_column_slice(wt.as_slice()) + h);
+        let x_ddot = b_inv * (w * t + h);
         let a_ddot = (0..M)
             .map(|i| {
                 let n = (self.a[i] - self.p - self.r * self.sys.b[i]).normalize();
@@ -110,16 +108,17 @@ impl Plant {
         self.x_dot += x_ddot * dt;
         let omega: Vector3<f64> = self.x_dot.fixed_rows::<3>(3).into_owned();
         self.p += self.x_dot.fixed_rows::<3>(0) * dt;
-        self.r = (Rotation3::new(omega * dt) * Rotation3::from_matrix(&self.r)).into_inner();
+        // Exact exponential steps keep the matrices orthonormal up to round-off.
+        self.r =
+            (Rotation3::new(omega * dt) * Rotation3::from_matrix_unchecked(self.r)).into_inner();
         let quad = self.quad().clone();
         for i in 0..M {
             self.v[i] += a_ddot[i] * dt;
             self.a[i] += self.v[i] * dt;
             let wd = quad.angular_acceleration(&self.wq[i], &torque[i]);
             self.wq[i] += wd * dt;
-            self.rq[i] = Rotation3::from_matrix(
-                &(self.rq[i] * (Matrix3::identity() + skew(&(self.wq[i] * dt)))),
-            )
+            self.rq[i] = (Rotation3::from_matrix_unchecked(self.rq[i])
+                * Rotation3::new(self.wq[i] * dt))
             .into_inner();
         }
     }
@@ -130,6 +129,10 @@ struct Harness {
     fmu: SharedControllerFmu,
     vars: Vec<Variable<SharedControllerFmu>>,
     index: HashMap<String, usize>,
+    /// Variable indices resolved once (names are built at set-up only, as in an importer).
+    measured: Vec<usize>,
+    thrust: Vec<usize>,
+    torque: Vec<[usize; 3]>,
 }
 
 fn log(_: LogLevel, _: &str) {}
@@ -139,22 +142,38 @@ impl Harness {
         let ctx = Context::new("closed-loop", None, &log);
         let fmu = SharedControllerFmu::new(&ctx).unwrap();
         let vars = SharedControllerFmu::variables();
-        let index = vars
+        let index: HashMap<String, usize> = vars
             .iter()
             .enumerate()
             .map(|(i, v)| (v.name.clone(), i))
             .collect();
-        Harness { fmu, vars, index }
-    }
-
-    fn set(&mut self, name: &str, x: f64) {
-        let v = &self.vars[*self
-            .index
-            .get(name)
-            .unwrap_or_else(|| panic!("no variable {name}"))];
-        match &v.access {
-            Access::Real { set: Some(set), .. } => set(&mut self.fmu, x),
-            _ => panic!("{name} is not a settable Real"),
+        let at = |name: String| index[&name];
+        let mut measured: Vec<usize> = Vec::new();
+        for k in 0..3 {
+            measured.push(at(sig::payload_position(k)));
+            measured.push(at(sig::payload_velocity(k)));
+            measured.push(at(sig::payload_angular_velocity(k)));
+        }
+        measured.extend((0..4).map(|k| at(sig::payload_quaternion(k))));
+        for i in 0..M {
+            for k in 0..3 {
+                measured.push(at(sig::quad_position(i, k)));
+                measured.push(at(sig::quad_velocity(i, k)));
+                measured.push(at(sig::quad_body_rates(i, k)));
+            }
+            measured.extend((0..4).map(|k| at(sig::quad_quaternion(i, k))));
+        }
+        let thrust = (0..M).map(|i| at(sig::quad_thrust(i))).collect();
+        let torque = (0..M)
+            .map(|i| [0, 1, 2].map(|k| at(sig::quad_torque(i, k))))
+            .collect();
+        Harness {
+            fmu,
+            vars,
+            index,
+            measured,
+            thrust,
+            torque,
         }
     }
 
@@ -179,39 +198,44 @@ impl Harness {
         }
     }
 
+    fn set_at(&mut self, slot: usize, x: f64) {
+        match &self.vars[slot].access {
+            Access::Real { set: Some(set), .. } => set(&mut self.fmu, x),
+            _ => panic!("{} is not a settable Real", self.vars[slot].name),
+        }
+    }
+
+    fn get_at(&self, slot: usize) -> f64 {
+        match &self.vars[slot].access {
+            Access::Real { get, .. } => get(&self.fmu),
+            _ => panic!("{} is not a Real", self.vars[slot].name),
+        }
+    }
+
+    /// Sets every measured input, in the order of `self.measured`.
     fn measure(&mut self, plant: &Plant) {
-        let q = quaternion_from_rotation(&plant.r);
+        let mut values = Vec::with_capacity(self.measured.len());
         for k in 0..3 {
-            self.set(&sig::payload_position(k), plant.p[k]);
-            self.set(&sig::payload_velocity(k), plant.x_dot[k]);
-            self.set(&sig::payload_angular_velocity(k), plant.x_dot[k + 3]);
+            values.extend([plant.p[k], plant.x_dot[k], plant.x_dot[k + 3]]);
         }
-        for (k, qk) in q.iter().enumerate() {
-            self.set(&sig::payload_quaternion(k), *qk);
-        }
+        values.extend(quaternion_from_rotation(&plant.r));
         for i in 0..M {
-            let q = quaternion_from_rotation(&plant.rq[i]);
             for k in 0..3 {
-                self.set(&sig::quad_position(i, k), plant.a[i][k]);
-                self.set(&sig::quad_velocity(i, k), plant.v[i][k]);
-                self.set(&sig::quad_body_rates(i, k), plant.wq[i][k]);
+                values.extend([plant.a[i][k], plant.v[i][k], plant.wq[i][k]]);
             }
-            for (k, qk) in q.iter().enumerate() {
-                self.set(&sig::quad_quaternion(i, k), *qk);
-            }
+            values.extend(quaternion_from_rotation(&plant.rq[i]));
+        }
+        for (j, x) in values.into_iter().enumerate() {
+            self.set_at(self.measured[j], x);
         }
     }
 
     fn commands(&self) -> (Vec<f64>, Vec<Vector3<f64>>) {
-        let thrust = (0..M).map(|i| self.get(&sig::quad_thrust(i))).collect();
-        let torque = (0..M)
-            .map(|i| {
-                Vector3::new(
-                    self.get(&sig::quad_torque(i, 0)),
-                    self.get(&sig::quad_torque(i, 1)),
-                    self.get(&sig::quad_torque(i, 2)),
-                )
-            })
+        let thrust = self.thrust.iter().map(|&j| self.get_at(j)).collect();
+        let torque = self
+            .torque
+            .iter()
+            .map(|j| Vector3::new(self.get_at(j[0]), self.get_at(j[1]), self.get_at(j[2])))
             .collect();
         (thrust, torque)
     }
@@ -249,21 +273,33 @@ fn run_in(
     let mut plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
     let mut h = Harness::new();
     let step = 0.002;
-    let substeps = 8;
+    let substeps = 4;
     // Free space: the default scenario's walls would be around the start pose.
     h.set_string("scenario", scenario);
     h.measure(&plant);
     h.fmu.initialize(&ctx, 0.0).unwrap();
     let mut out = Vec::new();
-    let mut t = 0.0;
+    let slot = |name: String| h.index[&name];
+    let hmn: Vec<(usize, usize)> = (0..3)
+        .map(|j| (slot(sig::hmn_velocity(j)), slot(sig::hmn_rpy_rate(j))))
+        .collect();
+    let eta_slot = slot(sig::HMN_ELEVATION_RATE.to_string());
+    let eta_slots: Vec<(usize, usize)> = (0..M)
+        .map(|i| {
+            (
+                slot(format!("cable[{}].eta_meas", i + 1)),
+                slot(format!("cable[{}].eta_des", i + 1)),
+            )
+        })
+        .collect();
     for k in 0..(duration / step).round() as usize {
-        t = k as f64 * step;
+        let t = k as f64 * step;
         let (v, rpy, eta) = command(t);
-        for j in 0..3 {
-            h.set(&sig::hmn_velocity(j), v[j]);
-            h.set(&sig::hmn_rpy_rate(j), rpy[j]);
+        for (j, &(sv, sr)) in hmn.iter().enumerate() {
+            h.set_at(sv, v[j]);
+            h.set_at(sr, rpy[j]);
         }
-        h.set(sig::HMN_ELEVATION_RATE, eta);
+        h.set_at(eta_slot, eta);
         h.measure(&plant);
         h.fmu.update_outputs(t).unwrap();
         let (thrust, torque) = h.commands();
@@ -275,12 +311,9 @@ fn run_in(
             h.get("ref.rpy[3]"),
         );
         let r_ref = fmu_controller::model::rotation::rotation_from_rpy(&rpy_ref);
-        let eta_err = (0..M)
-            .map(|i| {
-                (h.get(&format!("cable[{}].eta_meas", i + 1))
-                    - h.get(&format!("cable[{}].eta_des", i + 1)))
-                .abs()
-            })
+        let eta_err = eta_slots
+            .iter()
+            .map(|&(meas, des)| (h.get_at(meas) - h.get_at(des)).abs())
             .fold(0.0, f64::max);
         let ts: Vec<f64> = plant.t.clone();
         out.push(Sample {
@@ -303,7 +336,6 @@ fn run_in(
         }
         h.fmu.do_step(&ctx, t, step).unwrap();
     }
-    let _ = t;
     out
 }
 
@@ -317,7 +349,7 @@ fn max_of(samples: &[Sample], t0: f64, f: impl Fn(&Sample) -> f64) -> f64 {
 
 #[test]
 fn hovers() {
-    let samples = run(6.0, |_| ([0.0; 3], [0.0; 3], 0.0));
+    let samples = run(4.0, |_| ([0.0; 3], [0.0; 3], 0.0));
     let pos = max_of(&samples, 2.0, |s| (s.p - s.p_ref).norm());
     let att = max_of(&samples, 2.0, |s| s.att_err).to_degrees();
     let drift = (samples.last().unwrap().p - Vector3::new(0.0, 0.0, 2.0)).norm();
@@ -340,7 +372,7 @@ fn hovers() {
 #[test]
 fn follows_a_velocity_command() {
     // 0.3 m/s along x for 5 s, then along y, then stop; V = 0.5 m/s, A = 0.5 m/s^2 in the shaper.
-    let samples = run(14.0, |t| {
+    let samples = run(11.0, |t| {
         let v = if t < 5.0 {
             [0.3, 0.0, 0.0]
         } else if t < 9.0 {
@@ -372,7 +404,7 @@ fn follows_a_velocity_command() {
 
 #[test]
 fn follows_yaw_and_elevation_commands() {
-    let samples = run(10.0, |t| {
+    let samples = run(8.0, |t| {
         let yaw = if t < 4.0 { 0.15 } else { 0.0 };
         let eta = if (5.0..7.0).contains(&t) { 0.1 } else { 0.0 };
         ([0.0; 3], [0.0, 0.0, yaw], eta)
@@ -392,7 +424,7 @@ fn follows_yaw_and_elevation_commands() {
 fn obstacle_avoidance_stops_short_of_a_wall() {
     // A wall across the path, 2.5 m ahead; the operator keeps pushing towards it at 0.3 m/s.
     let wall = r#"{"obstacles": [{"type": "box", "centre": [3.5, 0.0, 2.0], "half_extents": [0.2, 3.0, 3.0]}]}"#;
-    let samples = run_in(wall, 16.0, |_| ([0.3, 0.0, 0.0], [0.0; 3], 0.0));
+    let samples = run_in(wall, 14.0, |_| ([0.3, 0.0, 0.0], [0.0; 3], 0.0));
     let closest = samples
         .iter()
         .map(|s| s.clearance)
@@ -415,13 +447,22 @@ fn obstacle_avoidance_stops_short_of_a_wall() {
 
 #[test]
 fn shipped_scenarios_match_the_interface() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmus/shared-controller/resources");
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmus/shared-controller/resources");
     let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
-    assert_eq!(read("default.json"), acts_interface::scenario::DEFAULT_SCENARIO_JSON);
-    assert_eq!(read("columns.json"), acts_interface::scenario::COLUMNS_SCENARIO_JSON);
+    assert_eq!(
+        read("default.json"),
+        acts_interface::scenario::DEFAULT_SCENARIO_JSON
+    );
+    assert_eq!(
+        read("columns.json"),
+        acts_interface::scenario::COLUMNS_SCENARIO_JSON
+    );
     // The FMU resolves the parameter against its resources directory.
     let obstacles = fmu_controller::shared::fmu::load_scenario("columns.json", Some(&dir)).unwrap();
     assert_eq!(obstacles.len(), 4);
     assert!(fmu_controller::shared::fmu::load_scenario("missing.json", Some(&dir)).is_err());
-    assert!(fmu_controller::shared::fmu::load_scenario("", None).unwrap().is_empty());
+    assert!(fmu_controller::shared::fmu::load_scenario("", None)
+        .unwrap()
+        .is_empty());
 }

@@ -9,9 +9,9 @@
 use std::path::{Path, PathBuf};
 
 use acts_interface::scenario::DEFAULT_SCENARIO_JSON;
-use acts_interface::{geometry as nominal, signals as sig, Obstacle, Scenario, Start, M};
+use acts_interface::{signals as sig, Obstacle, Scenario, M};
 use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variability, Variable};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 use super::controller::{Measured, Operator, SharedController};
 use super::params::SharedParams;
@@ -78,10 +78,14 @@ fn solver_from(code: i32) -> Result<Solver, String> {
     }
 }
 
-/// The system at rest at the default start pose with the nominal formation: the inputs' start values.
+/// The system at rest at the default scenario's start pose with the nominal formation: the inputs'
+/// start values, so that the FMU run alone with constant inputs hovers clear of the obstacles.
 fn nominal_measured(m: usize) -> Measured {
     let mut measured = Measured::at_rest(m);
-    let p = Vector3::from(Start::default().position);
+    let start = Scenario::default_scenario()
+        .map(|s| s.start)
+        .unwrap_or_default();
+    let p = Vector3::from(start.position);
     measured.payload.p = p;
     let geometry = acts_interface::Geometry::nominal(m);
     for (quad, a) in measured
@@ -147,7 +151,7 @@ fn param(
     Variable::real(name, get)
         .set_real(set)
         .parameter(variability)
-        .unit(unit)
+        .with_unit(unit)
         .describe(text)
 }
 
@@ -179,7 +183,7 @@ fn input(
     Variable::real(signal.name.clone(), get)
         .set_real(set)
         .input()
-        .unit(signal.unit)
+        .with_unit(signal.unit)
         .describe(signal.description.clone())
 }
 
@@ -193,8 +197,23 @@ fn output(
     let deps: Vec<&str> = deps.iter().map(String::as_str).collect();
     Variable::real(name, get)
         .output(&deps)
-        .unit(unit)
+        .with_unit(unit)
         .describe(text)
+}
+
+/// Declares a unit, except for dimensionless quantities ("1"), which carry none (as the plant does).
+trait WithUnit {
+    fn with_unit(self, unit: &str) -> Self;
+}
+
+impl WithUnit for Var {
+    fn with_unit(self, unit: &str) -> Self {
+        if unit.is_empty() || unit == "1" {
+            self
+        } else {
+            self.unit(unit)
+        }
+    }
 }
 
 fn eta_params(s: &mut SharedControllerFmu) -> &mut crate::input_shaper::RangeParams {
@@ -1338,14 +1357,4 @@ impl Model for SharedControllerFmu {
         self.controller.evaluate(&self.measured, &self.operator);
         Ok(StepOutcome::Completed)
     }
-}
-
-/// The nominal rotation of quadrotor attitudes used in tests and tools: level, zero yaw.
-pub fn level() -> Matrix3<f64> {
-    Matrix3::identity()
-}
-
-#[doc(hidden)]
-pub fn _nominal_elevation() -> f64 {
-    nominal::ELEVATION_NOMINAL
 }
