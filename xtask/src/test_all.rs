@@ -36,11 +36,13 @@ pub fn test_all(fast: bool) -> Result<()> {
     let ws = Workspace::load()?;
     let (venv, env, dist_outcome) = prepare(&ws, fast)?;
 
-    phase("cargo test --workspace");
+    // Release, like dist: one build of every dependency serves both (the suite's biggest cost in CI),
+    // and the physics and solver tests run at the speed users see.
+    phase("cargo test --workspace --release");
     let mut cargo_test = cargo();
     cargo_test
         .current_dir(&ws.root)
-        .args(["test", "--workspace", "--no-fail-fast"]);
+        .args(["test", "--workspace", "--release", "--no-fail-fast"]);
     let cargo_outcome = run(env.apply(&mut cargo_test));
 
     phase("pytest tests/python");
