@@ -466,3 +466,54 @@ fn shipped_scenarios_match_the_interface() {
         .unwrap()
         .is_empty());
 }
+
+#[test]
+fn declared_output_dependencies_are_complete() {
+    // ModelStructure lists, per output, the inputs it reads within a communication point. Perturb
+    // each input in turn: every output that moves must have declared that input.
+    let ctx = Context::new("dependencies", None, &log);
+    let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
+    let mut h = Harness::new();
+    h.set_string("scenario", "");
+    h.measure(&plant);
+    h.fmu.initialize(&ctx, 0.0).unwrap();
+    h.fmu.do_step(&ctx, 0.0, 0.002).unwrap();
+    let inputs: Vec<usize> = (0..h.vars.len())
+        .filter(|&j| h.vars[j].causality == fmi_export::Causality::Input)
+        .collect();
+    let outputs: Vec<usize> = (0..h.vars.len())
+        .filter(|&j| {
+            h.vars[j].causality == fmi_export::Causality::Output
+                && matches!(h.vars[j].access, Access::Real { .. })
+        })
+        .collect();
+    let read = |h: &mut Harness| -> Vec<f64> {
+        h.fmu.update_outputs(0.002).unwrap();
+        outputs.iter().map(|&j| h.get_at(j)).collect()
+    };
+    let base = read(&mut h);
+    let mut checked = 0;
+    for &input in &inputs {
+        let x = h.get_at(input);
+        h.set_at(input, x + 1e-3);
+        let moved = read(&mut h);
+        h.set_at(input, x);
+        let name = h.vars[input].name.clone();
+        for ((&out, a), b) in outputs.iter().zip(&base).zip(&moved) {
+            if (a - b).abs() > 1e-9 * (1.0 + a.abs()) {
+                let deps = h.vars[out]
+                    .depends_on
+                    .as_ref()
+                    .expect("every output states its dependencies");
+                assert!(
+                    deps.contains(&name),
+                    "{} moved with {name} but does not declare it",
+                    h.vars[out].name
+                );
+                checked += 1;
+            }
+        }
+    }
+    println!("{checked} (output, input) dependencies observed, all declared");
+    assert!(checked > 100);
+}
