@@ -1,6 +1,7 @@
 //! Cost of one shared-controller period (reference step + closed-loop evaluation: Eq. 35, the
 //! tension distribution Eq. 38-42, Eq. 43-44 for every quadrotor and Eq. 47) at m = 8 and m = 12,
-//! on a perturbed hover. Target: < 50 us at m = 8, no heap allocation per
+//! following the reference with small errors among the columns of the rotation task, with a
+//! back-and-forth operator command. Target: < 50 us at m = 8, no heap allocation per
 //! step; after criterion's report the allocations per step are counted and printed.
 //!
 //! Run: `cargo bench -p fmu-controller --bench controller`.
@@ -15,7 +16,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use acts_interface::scenario::COLUMNS_SCENARIO_JSON;
 use acts_interface::Geometry;
+use acts_interface::Scenario;
 use criterion::{BenchmarkId, Criterion};
 use fmu_controller::shared::{Measured, Operator, SharedController, SharedParams};
 use nalgebra::{Rotation3, Vector3};
@@ -41,46 +44,61 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// The nominal formation at (0, 0, 2) with small position and attitude errors, moving slowly.
-fn perturbed(m: usize) -> Measured {
+/// The nominal formation at (0, 0, 4) among the columns of the paper's rotation task.
+fn start(m: usize) -> Measured {
     let mut measured = Measured::at_rest(m);
-    let p = Vector3::new(0.01, -0.02, 2.0);
+    let p = Vector3::new(0.0, 0.0, 4.0);
     measured.payload.p = p;
-    measured.payload.r = Rotation3::from_euler_angles(0.01, -0.02, 0.03).into_inner();
-    measured.payload.x_dot[0] = 0.05;
-    for (i, (quad, a)) in measured
+    for (quad, a) in measured
         .quads
         .iter_mut()
         .zip(Geometry::nominal(m).anchors_in_payload_frame())
-        .enumerate()
     {
-        let wobble = 0.01 * (i as f64).sin();
-        quad.a =
-            p + measured.payload.r * Vector3::from(a) + Vector3::new(wobble, -wobble, 0.5 * wobble);
-        quad.a_dot = Vector3::new(0.05, 0.0, 0.0);
-        quad.r = Rotation3::from_euler_angles(0.1 * wobble, -0.2, 0.0).into_inner();
-        quad.omega_b = Vector3::new(0.01, 0.0, -0.02);
+        quad.a = p + Vector3::from(a);
     }
     measured
 }
 
 fn setup(m: usize) -> (SharedController, Measured, Operator) {
-    let mut measured = perturbed(m);
-    let controller = SharedController::new(SharedParams::nominal(m), &[], 0.0, &measured).unwrap();
-    // Measured pose off the reference: position and attitude errors for Eq. 35 to act on.
-    measured.payload.p += Vector3::new(0.02, -0.01, 0.01);
-    measured.payload.r =
-        Rotation3::from_euler_angles(0.0, 0.0, 0.02).into_inner() * measured.payload.r;
-    // No command: the references stay put while the measured state is held perturbed, so every
-    // period solves a feasible, non-trivial tension distribution (a moving command would drift the
-    // reference away from the frozen measurement until the wrench became infeasible).
-    let operator = Operator::default();
-    (controller, measured, operator)
+    let measured = start(m);
+    let obstacles = Scenario::from_json(COLUMNS_SCENARIO_JSON)
+        .unwrap()
+        .obstacles;
+    let controller =
+        SharedController::new(SharedParams::nominal(m), &obstacles, 0.0, &measured).unwrap();
+    (controller, measured, Operator::default())
 }
 
-/// One controller period T: evaluate at t, then advance the references to t + T.
-fn period(c: &mut SharedController, measured: &Measured, operator: &Operator, t: &mut f64) {
+/// The measurement follows the reference with small errors (so every period solves a feasible,
+/// non-trivial problem), and the operator pushes back and forth (translation and yaw, 0.5 Hz
+/// square wave) so the DIB, the shapers and the obstacle avoidance all work.
+fn sense(c: &SharedController, measured: &mut Measured, operator: &mut Operator, t: f64) {
+    let reference = &c.references;
+    let wobble = 0.01 * (7.0 * t).sin();
+    measured.payload.p = reference.payload.p + Vector3::new(0.02, -0.01, 0.01) * (1.0 + wobble);
+    measured.payload.r =
+        Rotation3::from_euler_angles(0.01, -0.01, 0.02).into_inner() * reference.payload.r;
+    measured.payload.x_dot = reference.payload.x_dot * 0.9;
+    for (i, (quad, cable)) in measured.quads.iter_mut().zip(&reference.cables).enumerate() {
+        let e = 0.01 * (i as f64 + t).sin();
+        quad.a = cable.uav.a + Vector3::new(e, -e, 0.5 * e);
+        quad.a_dot = cable.uav.a_dot;
+        quad.r = Rotation3::from_euler_angles(0.05 * e, -0.1, cable.uav.yaw).into_inner();
+        quad.omega_b = Vector3::new(0.01, 0.0, -0.02);
+    }
+    let sign = if (t * std::f64::consts::PI / 2.0).sin() >= 0.0 {
+        1.0
+    } else {
+        -1.0
+    };
+    operator.p_dot = Vector3::new(0.2, 0.1, 0.0) * sign;
+    operator.rpy_rate = Vector3::new(0.0, 0.0, 0.1) * sign;
+}
+
+/// One controller period T: sense, evaluate at t, then advance the references to t + T.
+fn period(c: &mut SharedController, measured: &mut Measured, operator: &mut Operator, t: &mut f64) {
     let t_s = c.params.t_s;
+    sense(c, measured, operator, *t);
     c.evaluate(measured, operator);
     c.step(*t, t_s, operator).unwrap();
     *t += t_s;
@@ -89,11 +107,11 @@ fn period(c: &mut SharedController, measured: &Measured, operator: &Operator, t:
 fn bench(crit: &mut Criterion) {
     let mut group = crit.benchmark_group("shared_controller_period");
     for m in [8usize, 12] {
-        let (mut c, measured, operator) = setup(m);
+        let (mut c, mut measured, mut operator) = setup(m);
         let mut t = 0.0;
         group.bench_with_input(BenchmarkId::from_parameter(format!("m={m}")), &m, |b, _| {
             b.iter(|| {
-                period(&mut c, black_box(&measured), black_box(&operator), &mut t);
+                period(&mut c, black_box(&mut measured), &mut operator, &mut t);
                 black_box(c.out.commands.first().map(|cmd| cmd.thrust));
             })
         });
@@ -103,20 +121,22 @@ fn bench(crit: &mut Criterion) {
 
 fn count_allocations() {
     for m in [8usize, 12] {
-        let (mut c, measured, operator) = setup(m);
+        let (mut c, mut measured, mut operator) = setup(m);
         let mut t = 0.0;
         for _ in 0..100 {
-            period(&mut c, &measured, &operator, &mut t);
+            period(&mut c, &mut measured, &mut operator, &mut t);
         }
         let steps = 10_000;
         let before = ALLOCATIONS.load(Ordering::Relaxed);
+        let mut optimal = 0;
         for _ in 0..steps {
-            period(&mut c, &measured, &operator, &mut t);
+            period(&mut c, &mut measured, &mut operator, &mut t);
+            optimal += usize::from(c.out.status == 0);
         }
         let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
         println!(
-            "m = {m}: {allocations} heap allocations in {steps} controller periods; tension status {}",
-            c.out.status
+            "m = {m}: {allocations} heap allocations in {steps} controller periods; {optimal} optimal tension solves; min clearance {:.2} m",
+            c.references.diagnostics.min_clearance
         );
     }
 }
