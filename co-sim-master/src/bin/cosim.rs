@@ -112,6 +112,12 @@ enum AlgorithmArg {
 struct Failure(u8, String);
 
 fn main() -> ExitCode {
+    // `cosim info x.fmu | head` must end quietly when the pipe closes, like other Unix tools,
+    // instead of panicking in println!.
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     init_log(match (cli.quiet, cli.verbose) {
         (true, _) => log::LevelFilter::Error,
