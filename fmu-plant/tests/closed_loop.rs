@@ -3,10 +3,13 @@
 //! measured inputs, so the order is plant outputs -> controller -> plant inputs -> step both).
 //!
 //! Run with `cargo test -p fmu-plant --features closed-loop --test closed_loop -- --nocapture`.
-//! Status when written: the payload holds its height within 5 cm, but the controller's first thrust
-//! commands are near m_i g (7.4 N, the statics need 9.25 N), the payload sags, cables go slack and
-//! snap (peaks above 75 N): the [0.1, 10] N assertion fails until the controller starts from the
-//! hover feed-forward.
+//! Both FMUs must be given the same scenario: with the controller on its default (the paper's
+//! translation task, whose transversal bar encloses the plant's default start (0, 0, 2)) the
+//! obstacle potential drove the anchor references at up to 3 m/s from t = 0 (first thrusts 7.4 N
+//! against 9.25 N of statics, then slack cables and snaps of 75-250 N). With no obstacles on both
+//! sides the loop holds every tension in about [2.5, 2.8] N; the payload settles about 3.5 cm low
+//! (the anchors sit 5 cm below the centres of mass the controller tracks: Assumption 1 violated).
+//! The SSP test `tests/tests/closed_loop.rs` runs the same loop through the master and the FMUs.
 #![cfg(feature = "closed-loop")]
 #![allow(
     clippy::unwrap_used,
@@ -76,6 +79,13 @@ fn controller_holds_the_plant_in_hover() {
     {
         Access::Boolean { set: Some(set), .. } => set(&mut plant, true),
         _ => panic!("start.hover_attitude is not a settable Boolean"),
+    }
+    // Both FMUs must see the same obstacles: the plant's default scenario is empty (start (0, 0, 2),
+    // no obstacles), the controller's is the paper's translation task, whose transversal bar
+    // encloses (0, 0, 2): its avoidance would fling the anchor references away at t = 0.
+    match &cv.iter().find(|v| v.name == "scenario").unwrap().access {
+        Access::String { set: Some(set), .. } => set(&mut ctrl, String::new()),
+        _ => panic!("scenario is not a settable String"),
     }
     couple(&mut plant, &mut ctrl, 0.0);
     plant.initialize(&ctx, 0.0).unwrap();
