@@ -2,7 +2,8 @@
 //!
 //! One FMU archive holds `modelDescription.xml` (served by the built library itself, see
 //! [`crate::describe`]), `binaries/linux64/<modelIdentifier>.so`, `resources/` (the crate's resources
-//! directory, or an empty directory entry) and `documentation/index.html`.
+//! directory, or an empty directory entry) and `documentation/index.html`. Beside them,
+//! `dist/ClosedLoop/ClosedLoop.ssd`: the two FMUs of the closed loop as an SSP system ([`closed_loop`]).
 
 use std::path::{Path, PathBuf};
 
@@ -11,7 +12,7 @@ use model_description::ModelDescription;
 use crate::archive::Entries;
 use crate::process::{cargo, run};
 use crate::workspace::{FmuCrate, Workspace};
-use crate::{describe, docs_html, files, Result};
+use crate::{closed_loop, describe, docs_html, files, Result};
 
 /// One packaged FMU: where it goes, its description and the archive's bytes.
 pub struct Archive {
@@ -37,6 +38,8 @@ pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
         let (vars, size) = (a.md.model_variables.len(), a.bytes.len());
         println!("{} ({vars} variables, {size} bytes)", a.path.display());
     }
+    // The closed loop of SharedController and CablePlant, wired from the interface's names.
+    println!("{}", closed_loop::write(&dist_dir)?.display());
     if !failures.is_empty() {
         let n = failures.len();
         return Err(format!("{n} FMU(s) not packaged:\n{}", failures.join("\n")).into());

@@ -7,6 +7,7 @@
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
 
 mod archive;
+mod closed_loop;
 mod demo;
 mod describe;
 mod dist;
