@@ -13,11 +13,14 @@
 //! - [`Solver::Clarabel`]: Clarabel on the full form Eq. 38-42 (the reference).
 //! - [`Solver::ClarabelReduced`]: Clarabel on the reduced form Eq. 51-56.
 //!
+//! [`TensionDistributionFmu`] exports this block alone as `TensionDistribution.fmu`.
+//!
 //! As in the paper (Section 4.3.1), if no feasible tension exists the last valid tensions are kept
 //! and the status says so. Units: N for tensions, N and N m for the wrench.
 
 mod active_set;
 mod clarabel_qp;
+pub mod fmu;
 mod givens;
 mod problem;
 mod reduced;
@@ -28,6 +31,7 @@ use active_set::{ActiveSet, Outcome};
 use clarabel_qp::{ClarabelFull, ClarabelReduced, Verdict};
 use reduced::NullSpace;
 
+pub use fmu::TensionDistributionFmu;
 pub use problem::InputError;
 
 /// Paper default alpha (Section 4.3.1: "we always set alpha = 0.5", the tensions furthest from the bounds).
