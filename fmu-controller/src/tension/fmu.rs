@@ -227,6 +227,9 @@ fn parameters() -> Vec<Variable<TensionDistributionFmu>> {
     ]
 }
 
+/// Names of the components of a 3-vector, for descriptions.
+const AXES: [&str; 3] = ["x", "y", "z"];
+
 /// Input names, in declaration order: `W[r,c]` column by column (cable by cable), then `w_r[k]`.
 fn input_names() -> Vec<String> {
     let mut names: Vec<String> = (0..M)
@@ -241,10 +244,11 @@ fn inputs() -> Vec<Variable<TensionDistributionFmu>> {
     for c in 0..M {
         for r in 0..FULL_POSE {
             let i = c * FULL_POSE + r;
-            let (row, text) = if r < 3 {
-                ("n_i", "force row: cable direction n_i (unit-less)")
+            let axis = AXES.get(r % 3).copied().unwrap_or("?");
+            let text = if r < 3 {
+                format!("{axis} of n_i (force row, unit-less)")
             } else {
-                ("b_i x n_i", "moment row: b_i x n_i (m)")
+                format!("{axis} of b_i x n_i (moment row, m)")
             };
             let mut v = Variable::real(
                 format!("W[{},{}]", r + 1, c + 1),
@@ -253,7 +257,8 @@ fn inputs() -> Vec<Variable<TensionDistributionFmu>> {
             .set_real(move |f, x| set_entry(&mut f.state.w, i, x))
             .input()
             .describe(format!(
-                "wrench matrix W (Eq. 21), cable {}, {text}, component of {row}",
+                "wrench matrix W (Eq. 21), column i = {} (cable {}): {text}",
+                c + 1,
                 c + 1
             ));
             if r >= 3 {
@@ -263,12 +268,13 @@ fn inputs() -> Vec<Variable<TensionDistributionFmu>> {
         }
     }
     for k in 0..FULL_POSE {
+        let axis = AXES.get(k % 3).copied().unwrap_or("?");
         let (unit, text) = if k < 3 {
-            ("N", "desired force on the payload")
+            ("N", format!("desired force on the payload, {axis}"))
         } else {
             (
                 "N.m",
-                "desired moment on the payload about its centre of mass",
+                format!("desired moment on the payload about its centre of mass, {axis}"),
             )
         };
         vars.push(
@@ -279,10 +285,7 @@ fn inputs() -> Vec<Variable<TensionDistributionFmu>> {
             .set_real(move |f, x| set_entry(&mut f.state.w_r, k, x))
             .input()
             .unit(unit)
-            .describe(format!(
-                "{text} (Eq. 36), component {}, same frame as W",
-                k + 1
-            )),
+            .describe(format!("{text} (Eq. 36), in the frame of W")),
         );
     }
     vars
