@@ -1,22 +1,37 @@
-//! `cargo xtask demo`: the project's main job for now. Packages every FMU, then simulates each for
-//! 10 s with fmpy and with libcosimpy (through the project venv), writing `results/<model>_<tool>.csv`.
+//! `cargo xtask demo`: the project's main job. Packages every FMU (and the closed loop's SSP system),
+//! runs the closed loop of SharedController.fmu and CablePlant.fmu through our master (`cosim`,
+//! Gauss-Seidel, h = 2 ms, 20 s) with the operator's script `scenarios/translate-and-yaw.csv`, writes
+//! `results/closed-loop.csv` and `results/closed-loop-summary.json` and prints the figures; then
+//! simulates each FMU alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
 
-use crate::process::{phase, run};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use acts_interface::M;
+
+use crate::closed_loop::{self, CONTROLLER, PLANT};
+use crate::loop_summary::{self, Table};
+use crate::process::{cargo, phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
 use crate::{dist, Result};
 
-/// Simulated time of the demo, s.
+/// Simulated time of the single-FMU runs, s.
 const STOP_TIME: &str = "10";
+/// The operator's script of the closed loop, relative to the workspace root.
+const SCRIPT: &str = "scenarios/translate-and-yaw.csv";
 
 pub fn demo() -> Result<()> {
     let ws = Workspace::load()?;
     phase("dist");
     let fmus = dist::dist(&ws)?;
+    let results = ws.root.join("results");
+    std::fs::create_dir_all(&results)?;
+    phase("closed loop: SharedController + CablePlant through cosim");
+    closed_loop_run(&ws, &results)?;
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(&ws, true)?;
-    phase("simulate with fmpy and libcosimpy");
-    let results = ws.root.join("results");
+    phase("simulate each FMU alone with fmpy and libcosimpy");
     let script = ws.root.join("tests").join("python").join("simulate.py");
     run(venv
         .command()
@@ -24,4 +39,69 @@ pub fn demo() -> Result<()> {
         .args(["--stop", STOP_TIME, "--out"])
         .arg(results)
         .args(fmus))
+}
+
+/// The columns of `results/closed-loop.csv`: what the summary needs and what a plot wants.
+fn recorded() -> Vec<String> {
+    let mut v = Vec::new();
+    for k in 1..=3 {
+        for what in ["p", "rpy", "v"] {
+            v.push(format!("{PLANT}.truth.payload.{what}[{k}]"));
+            v.push(format!("{CONTROLLER}.ref.{what}[{k}]"));
+        }
+    }
+    for i in 1..=M {
+        for what in ["tension", "tension_peak"] {
+            v.push(format!("{PLANT}.cable[{i}].{what}"));
+        }
+        v.push(format!("{CONTROLLER}.cable[{i}].t_ref"));
+        v.push(format!("{CONTROLLER}.quad[{i}].thrust"));
+    }
+    v.push(format!("{PLANT}.contacts"));
+    v.push(format!("{PLANT}.clearance.min"));
+    v.push(format!("{CONTROLLER}.tension.status"));
+    v.push(format!("{CONTROLLER}.dib.ratio_trn"));
+    v.push(format!("{CONTROLLER}.dib.ratio_rot"));
+    v
+}
+
+/// Builds `cosim`, runs the system, writes the summary and prints it.
+fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
+    run(cargo().current_dir(&ws.root).args([
+        "build",
+        "--release",
+        "-p",
+        "co-sim-master",
+        "--bin",
+        "cosim",
+    ]))?;
+    let cosim: PathBuf = ws.target_dir.join("release").join("cosim");
+    let csv = results.join("closed-loop.csv");
+    let run_json = ws.target_dir.join("closed-loop-run.json");
+    let script = ws.root.join(SCRIPT);
+    run(Command::new(&cosim)
+        .arg("run")
+        .arg(closed_loop::ssd_path(&ws.dist_dir()))
+        .args(["--algorithm", "gauss-seidel", "--input"])
+        .arg(&script)
+        .arg("--output")
+        .arg(&csv)
+        .arg("--summary")
+        .arg(&run_json)
+        .arg("--output-variables")
+        .arg(recorded().join(",")))?;
+    let (wall, rtf) = loop_summary::run_figures(&run_json)?;
+    let summary =
+        loop_summary::summarize(&Table::read(&csv)?, &Table::read(&script)?, M, wall, rtf)?;
+    let out = results.join("closed-loop-summary.json");
+    std::fs::write(&out, serde_json::to_string_pretty(&summary)?)?;
+    println!("closed loop, script {SCRIPT}:");
+    for (what, value) in loop_summary::report(&summary) {
+        println!("  {what:<32} {value}");
+    }
+    println!("wrote {} and {}", csv.display(), out.display());
+    if !summary.tensions_within_0_1_and_10_n {
+        return Err("a cable tension left [0.1, 10] N in the closed loop".into());
+    }
+    Ok(())
 }

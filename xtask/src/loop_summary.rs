@@ -1,0 +1,328 @@
+//! Figures of a recorded closed-loop run (`results/closed-loop.csv`): how well the payload held,
+//! tracked and arrived, and the cable tensions, against the operator's script.
+//!
+//! Positions in m (F_W), angles in rad; the payload's pose is the plant's noise-free `truth.` output,
+//! the reference the controller's `ref.` diagnostics (x_ref of the trajectory generator, Fig. 5).
+//! The commanded pose is the script integrated from the start pose: p_0 + int p_dot_hmn dt and
+//! psi_0 + int psi_dot_hmn dt (trapezoids between the script's rows, exact for its piecewise-linear
+//! signals).
+
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::Result;
+
+/// A CSV table in the cosim/fmpy convention: quoted header, `time` first, numbers.
+pub struct Table {
+    names: Vec<String>,
+    columns: Vec<Vec<f64>>,
+}
+
+impl Table {
+    pub fn read(path: &Path) -> Result<Table> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+        let header = lines.next().ok_or(format!("{}: empty", path.display()))?;
+        let names: Vec<String> = header
+            .split(',')
+            .map(|n| n.trim().trim_matches('"').to_string())
+            .collect();
+        let mut columns = vec![Vec::new(); names.len()];
+        for (row, line) in lines.enumerate() {
+            let cells: Vec<&str> = line.split(',').collect();
+            if cells.len() != names.len() {
+                return Err(format!(
+                    "{}: row {} has {} cells",
+                    path.display(),
+                    row + 2,
+                    cells.len()
+                )
+                .into());
+            }
+            for (c, cell) in columns.iter_mut().zip(cells) {
+                c.push(
+                    cell.trim()
+                        .parse::<f64>()
+                        .map_err(|e| format!("{}: row {}: {e}", path.display(), row + 2))?,
+                );
+            }
+        }
+        Ok(Table { names, columns })
+    }
+
+    /// The column of that name, if recorded.
+    pub fn get(&self, name: &str) -> Option<&[f64]> {
+        let j = self.names.iter().position(|n| n == name)?;
+        self.columns.get(j).map(Vec::as_slice)
+    }
+
+    pub fn col(&self, name: &str) -> Result<&[f64]> {
+        self.get(name)
+            .ok_or_else(|| format!("no column {name:?} in the results").into())
+    }
+}
+
+/// What `results/closed-loop-summary.json` reports.
+#[derive(Debug, Serialize)]
+pub struct Summary {
+    pub stop_time: f64,
+    pub steps: usize,
+    /// Max |p - p_0| while the script commands nothing (before its first command).
+    pub hover_max_deviation_m: f64,
+    /// Max |p - p_ref|, and its horizontal and vertical parts.
+    pub tracking_max_error_m: f64,
+    pub tracking_max_horizontal_error_m: f64,
+    pub tracking_max_vertical_error_m: f64,
+    /// Max |psi - psi_ref| (wrapped).
+    pub tracking_max_yaw_error_rad: f64,
+    pub commanded_final_position_m: [f64; 3],
+    pub final_position_m: [f64; 3],
+    pub final_position_error_m: f64,
+    pub commanded_final_yaw_rad: f64,
+    pub final_yaw_error_rad: f64,
+    /// Cable tensions over every step after t_0: step means, and the largest in-step peak.
+    pub tension_min_n: f64,
+    pub tension_max_n: f64,
+    pub tension_peak_max_n: f64,
+    pub tensions_within_0_1_and_10_n: bool,
+    pub contacts: f64,
+    pub real_time_factor: f64,
+    pub wall_seconds: f64,
+}
+
+fn wrap(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+}
+
+/// int_0^T u dt of a script column (zero if absent), trapezoids between rows.
+fn integral(script: &Table, name: &str) -> f64 {
+    let (Some(t), Some(u)) = (script.get("time"), script.get(name)) else {
+        return 0.0;
+    };
+    t.windows(2)
+        .zip(u.windows(2))
+        .map(|(t, u)| match (t, u) {
+            ([t0, t1], [u0, u1]) => 0.5 * (u0 + u1) * (t1 - t0),
+            _ => 0.0,
+        })
+        .sum()
+}
+
+/// Time at which the script first commands something non-zero (its end if never).
+fn first_command(script: &Table) -> f64 {
+    let Some(t) = script.get("time") else {
+        return 0.0;
+    };
+    let end = t.last().copied().unwrap_or(0.0);
+    script
+        .names
+        .iter()
+        .zip(&script.columns)
+        .filter(|(n, _)| n.as_str() != "time")
+        .filter_map(|(_, c)| c.iter().zip(t).find(|(u, _)| **u != 0.0).map(|(_, t)| *t))
+        .fold(end, f64::min)
+}
+
+/// Payload pose (x, y, z, yaw) of row j, truth and reference.
+fn pose(r: &Table, prefix: &str, angle: &str, j: usize) -> Result<[f64; 4]> {
+    let mut out = [0.0; 4];
+    for (k, slot) in out.iter_mut().enumerate().take(3) {
+        *slot = at(r.col(&format!("{prefix}p[{}]", k + 1))?, j)?;
+    }
+    if let Some(slot) = out.get_mut(3) {
+        *slot = at(r.col(&format!("{prefix}{angle}[3]"))?, j)?;
+    }
+    Ok(out)
+}
+
+fn at(c: &[f64], j: usize) -> Result<f64> {
+    c.get(j).copied().ok_or_else(|| "short column".into())
+}
+
+/// The figures of run `r` (cable count `m`) against `script`; wall time and real-time factor from
+/// the master's run summary.
+pub fn summarize(r: &Table, script: &Table, m: usize, wall: f64, rtf: f64) -> Result<Summary> {
+    let t = r.col("time")?;
+    let (truth, reference) = ("plant.truth.payload.", "controller.ref.");
+    let p0 = pose(r, truth, "rpy", 0)?;
+    let hover_end = first_command(script);
+    let mut s = Summary {
+        stop_time: t.last().copied().unwrap_or(0.0),
+        steps: t.len().saturating_sub(1),
+        hover_max_deviation_m: 0.0,
+        tracking_max_error_m: 0.0,
+        tracking_max_horizontal_error_m: 0.0,
+        tracking_max_vertical_error_m: 0.0,
+        tracking_max_yaw_error_rad: 0.0,
+        commanded_final_position_m: [0.0; 3],
+        final_position_m: [0.0; 3],
+        final_position_error_m: 0.0,
+        commanded_final_yaw_rad: 0.0,
+        final_yaw_error_rad: 0.0,
+        tension_min_n: f64::INFINITY,
+        tension_max_n: 0.0,
+        tension_peak_max_n: 0.0,
+        tensions_within_0_1_and_10_n: false,
+        contacts: r.col("plant.contacts")?.last().copied().unwrap_or(0.0),
+        real_time_factor: rtf,
+        wall_seconds: wall,
+    };
+    for (j, &tj) in t.iter().enumerate() {
+        let ([x, y, z, psi], [xr, yr, zr, psi_r]) =
+            (pose(r, truth, "rpy", j)?, pose(r, reference, "rpy", j)?);
+        let [x0, y0, z0, _] = p0;
+        let (dx, dy, dz) = (x - xr, y - yr, z - zr);
+        if tj <= hover_end {
+            let d = ((x - x0).powi(2) + (y - y0).powi(2) + (z - z0).powi(2)).sqrt();
+            s.hover_max_deviation_m = s.hover_max_deviation_m.max(d);
+        }
+        s.tracking_max_error_m = s
+            .tracking_max_error_m
+            .max((dx * dx + dy * dy + dz * dz).sqrt());
+        s.tracking_max_horizontal_error_m = s.tracking_max_horizontal_error_m.max(dx.hypot(dy));
+        s.tracking_max_vertical_error_m = s.tracking_max_vertical_error_m.max(dz.abs());
+        s.tracking_max_yaw_error_rad = s.tracking_max_yaw_error_rad.max(wrap(psi - psi_r).abs());
+    }
+    let last = pose(r, truth, "rpy", t.len().saturating_sub(1))?;
+    for k in 0..3 {
+        let goal = p0.get(k).copied().unwrap_or(0.0)
+            + integral(script, &format!("controller.hmn.v[{}]", k + 1));
+        if let (Some(c), Some(f)) = (
+            s.commanded_final_position_m.get_mut(k),
+            s.final_position_m.get_mut(k),
+        ) {
+            *c = goal;
+            *f = last.get(k).copied().unwrap_or(f64::NAN);
+        }
+    }
+    s.final_position_error_m = s
+        .commanded_final_position_m
+        .iter()
+        .zip(s.final_position_m)
+        .map(|(c, f)| (f - c).powi(2))
+        .sum::<f64>()
+        .sqrt();
+    let ([.., psi_0], [.., psi_last]) = (p0, last);
+    s.commanded_final_yaw_rad = psi_0 + integral(script, "controller.hmn.rpy_rate[3]");
+    s.final_yaw_error_rad = wrap(psi_last - s.commanded_final_yaw_rad);
+    for i in 1..=m {
+        // Row 0 is t_0, before any step: the plant has measured no tension yet.
+        let mean = r.col(&format!("plant.cable[{i}].tension"))?;
+        let peak = r.col(&format!("plant.cable[{i}].tension_peak"))?;
+        for x in mean.iter().skip(1) {
+            s.tension_min_n = s.tension_min_n.min(*x);
+            s.tension_max_n = s.tension_max_n.max(*x);
+        }
+        for x in peak.iter().skip(1) {
+            s.tension_peak_max_n = s.tension_peak_max_n.max(*x);
+        }
+    }
+    s.tensions_within_0_1_and_10_n =
+        s.tension_min_n >= 0.1 && s.tension_max_n.max(s.tension_peak_max_n) <= 10.0;
+    Ok(s)
+}
+
+/// The master's run summary (`cosim run --summary`): wall time and real-time factor.
+pub fn run_figures(path: &Path) -> Result<(f64, f64)> {
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path)?)?;
+    let num = |k: &str| {
+        v.get(k)
+            .and_then(serde_json::Value::as_f64)
+            .unwrap_or(f64::NAN)
+    };
+    Ok((num("wall_seconds"), num("real_time_factor")))
+}
+
+/// The summary as (what, value) lines for the terminal.
+pub fn report(s: &Summary) -> Vec<(String, String)> {
+    let p = |[x, y, z]: [f64; 3]| format!("({x:.3}, {y:.3}, {z:.3})");
+    let mut out: Vec<(String, String)> = Vec::new();
+    let mut add = |k: &str, v: String| out.push((k.to_string(), v));
+    add(
+        "hover: max |p - p0|",
+        format!("{:.4} m", s.hover_max_deviation_m),
+    );
+    add(
+        "max tracking error |p - p_ref|",
+        format!(
+            "{:.4} m (horizontal {:.4}, vertical {:.4}); yaw {:.4} rad",
+            s.tracking_max_error_m,
+            s.tracking_max_horizontal_error_m,
+            s.tracking_max_vertical_error_m,
+            s.tracking_max_yaw_error_rad
+        ),
+    );
+    add(
+        "final position error",
+        format!(
+            "{:.4} m (at {} for {} commanded); yaw {:.4} rad",
+            s.final_position_error_m,
+            p(s.final_position_m),
+            p(s.commanded_final_position_m),
+            s.final_yaw_error_rad
+        ),
+    );
+    add(
+        "cable tensions",
+        format!(
+            "min {:.3} N, max {:.3} N (in-step peak {:.3} N): {} [0.1, 10] N",
+            s.tension_min_n,
+            s.tension_max_n,
+            s.tension_peak_max_n,
+            if s.tensions_within_0_1_and_10_n {
+                "within"
+            } else {
+                "OUTSIDE"
+            }
+        ),
+    );
+    add("contacts", format!("{}", s.contacts));
+    add(
+        "real-time factor",
+        format!(
+            "{:.1}x ({:.3} s wall for {} s)",
+            s.real_time_factor, s.wall_seconds, s.stop_time
+        ),
+    );
+    out
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+mod tests {
+    use super::*;
+
+    fn table(text: &str) -> Table {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.csv");
+        std::fs::write(&path, text).unwrap();
+        Table::read(&path).unwrap()
+    }
+
+    #[test]
+    fn the_script_integrates_to_the_commanded_pose() {
+        let script = table(
+            "\"time\",\"controller.hmn.v[1]\",\"controller.hmn.rpy_rate[3]\"\n\
+             0,0,0\n3,0,0\n3,0.3,0\n8,0.3,0\n8,0,0.2\n12,0,0.2\n12,0,0\n20,0,0\n",
+        );
+        assert!((integral(&script, "controller.hmn.v[1]") - 1.5).abs() < 1e-12);
+        assert!((integral(&script, "controller.hmn.rpy_rate[3]") - 0.8).abs() < 1e-12);
+        assert_eq!(integral(&script, "controller.hmn.v[2]"), 0.0);
+        assert_eq!(first_command(&script), 3.0);
+    }
+
+    #[test]
+    fn a_ragged_row_is_an_error() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.csv");
+        std::fs::write(&path, "\"time\",\"u\"\n0,1\n1\n").unwrap();
+        assert!(Table::read(&path).is_err());
+    }
+}
