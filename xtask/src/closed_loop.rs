@@ -7,7 +7,8 @@
 //! (`start.hover_attitude`: quadrotors tilted along their static hover thrust, cables taut) and the
 //! controller sees the plant's obstacles (none: the plant's default scenario is empty, starting at
 //! (0, 0, 2); the controller's default is the paper's translation task, whose bar encloses that point).
-//! The DefaultExperiment carries the step in libcosim's annotation, which `cosim` reads.
+//! The DefaultExperiment carries the step in libcosim's annotation (osp:Algorithm/osp:FixedStepAlgorithm),
+//! which `cosim` and libcosim read.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -95,7 +96,7 @@ pub fn ssd() -> String {
         "  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"{STOP_TIME}\">\n\
          \x20   <ssd:Annotations>\n\
          \x20     <ssc:Annotation type=\"com.opensimulationplatform\">\n\
-         \x20       <osp:FixedStepAlgorithm baseStepSize=\"{STEP}\"/>\n\
+         \x20       <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{STEP}\"/></osp:Algorithm>\n\
          \x20     </ssc:Annotation>\n\
          \x20   </ssd:Annotations>\n\
          \x20 </ssd:DefaultExperiment>\n"
