@@ -90,9 +90,8 @@ fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
         .arg(&run_json)
         .arg("--output-variables")
         .arg(recorded().join(",")))?;
-    let (wall, rtf) = loop_summary::run_figures(&run_json)?;
-    let summary =
-        loop_summary::summarize(&Table::read(&csv)?, &Table::read(&script)?, M, wall, rtf)?;
+    let figures = loop_summary::run_figures(&run_json)?;
+    let summary = loop_summary::summarize(&Table::read(&csv)?, &Table::read(&script)?, M, figures)?;
     let out = results.join("closed-loop-summary.json");
     std::fs::write(&out, serde_json::to_string_pretty(&summary)?)?;
     println!("closed loop, script {SCRIPT}:");

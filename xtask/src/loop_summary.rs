@@ -90,6 +90,8 @@ pub struct Summary {
     pub contacts: f64,
     pub real_time_factor: f64,
     pub wall_seconds: f64,
+    /// Mean time per communication step inside each FMU's calls (us), by component.
+    pub fmu_us_per_step: Vec<(String, f64)>,
 }
 
 fn wrap(a: f64) -> f64 {
@@ -141,9 +143,8 @@ fn at(c: &[f64], j: usize) -> Result<f64> {
     c.get(j).copied().ok_or_else(|| "short column".into())
 }
 
-/// The figures of run `r` (cable count `m`) against `script`; wall time and real-time factor from
-/// the master's run summary.
-pub fn summarize(r: &Table, script: &Table, m: usize, wall: f64, rtf: f64) -> Result<Summary> {
+/// The figures of run `r` (cable count `m`) against `script`, with what the master measured.
+pub fn summarize(r: &Table, script: &Table, m: usize, run: RunFigures) -> Result<Summary> {
     let t = r.col("time")?;
     let (truth, reference) = ("plant.truth.payload.", "controller.ref.");
     let p0 = pose(r, truth, "rpy", 0)?;
@@ -166,8 +167,9 @@ pub fn summarize(r: &Table, script: &Table, m: usize, wall: f64, rtf: f64) -> Re
         tension_peak_max_n: 0.0,
         tensions_within_0_1_and_10_n: false,
         contacts: r.col("plant.contacts")?.last().copied().unwrap_or(0.0),
-        real_time_factor: rtf,
-        wall_seconds: wall,
+        real_time_factor: run.real_time_factor,
+        wall_seconds: run.wall_seconds,
+        fmu_us_per_step: run.fmu_us_per_step,
     };
     for (j, &tj) in t.iter().enumerate() {
         let ([x, y, z, psi], [xr, yr, zr, psi_r]) =
@@ -224,15 +226,40 @@ pub fn summarize(r: &Table, script: &Table, m: usize, wall: f64, rtf: f64) -> Re
     Ok(s)
 }
 
-/// The master's run summary (`cosim run --summary`): wall time and real-time factor.
-pub fn run_figures(path: &Path) -> Result<(f64, f64)> {
+/// The master's run summary (`cosim run --summary`): wall time, real-time factor, and each FMU's
+/// mean time per step in its own calls (us).
+pub fn run_figures(path: &Path) -> Result<RunFigures> {
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path)?)?;
-    let num = |k: &str| {
+    let num = |v: &serde_json::Value, k: &str| {
         v.get(k)
             .and_then(serde_json::Value::as_f64)
             .unwrap_or(f64::NAN)
     };
-    Ok((num("wall_seconds"), num("real_time_factor")))
+    let per_step = v
+        .get("fmus")
+        .and_then(serde_json::Value::as_array)
+        .map(|fmus| {
+            fmus.iter()
+                .map(|f| {
+                    let name = f.get("name").and_then(serde_json::Value::as_str);
+                    let us = 1e6 * num(f, "busy_seconds") / num(f, "steps");
+                    (name.unwrap_or("?").to_string(), us)
+                })
+                .collect()
+        })
+        .unwrap_or_default();
+    Ok(RunFigures {
+        wall_seconds: num(&v, "wall_seconds"),
+        real_time_factor: num(&v, "real_time_factor"),
+        fmu_us_per_step: per_step,
+    })
+}
+
+/// What the master measured of a run.
+pub struct RunFigures {
+    pub wall_seconds: f64,
+    pub real_time_factor: f64,
+    pub fmu_us_per_step: Vec<(String, f64)>,
 }
 
 /// The summary as (what, value) lines for the terminal.
@@ -279,6 +306,12 @@ pub fn report(s: &Summary) -> Vec<(String, String)> {
         ),
     );
     add("contacts", format!("{}", s.contacts));
+    let costs: Vec<String> = s
+        .fmu_us_per_step
+        .iter()
+        .map(|(name, us)| format!("{name} {us:.1} us"))
+        .collect();
+    add("time per step in each FMU", costs.join(", "));
     add(
         "real-time factor",
         format!(
