@@ -6,7 +6,8 @@
 //! Checked on every communication step, from the plant's noise-free outputs: the payload holds its
 //! start while hovering, tracks the controller's reference and reaches the commanded pose, every
 //! cable tension stays within [0.1, 10] N (mean and peak of each step), the tension distribution is
-//! always feasible, and nothing touches. The payload settles about 3.5 cm below its reference: the
+//! always feasible, and nothing touches. Both FMUs read the paper's translation-task scenario
+//! (start at rest at (15, 0, 4); the script moves away from its obstacles). The payload settles about 3.5 cm below its reference: the
 //! plant's anchors sit 5 cm below the quadrotors' centres of mass, which the controller tracks
 //! (Assumption 1 violated on purpose); the vertical bounds leave room for that.
 #![allow(
@@ -85,6 +86,7 @@ fn recorded() -> Vec<String> {
         v.push(format!("plant.cable[{}].tension_peak", i + 1));
     }
     v.push("plant.contacts".into());
+    v.push("plant.clearance.min".into());
     v.push("controller.tension.status".into());
     v
 }
@@ -197,4 +199,10 @@ fn shared_controller_carries_the_payload_through_the_script() {
         "the tension distribution was not always optimal"
     );
     assert_eq!(r.col("plant.contacts")[last], 0.0, "contacts");
+    let clearance = r
+        .col("plant.clearance.min")
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    assert!(clearance > 1.0, "came within {clearance} m of an obstacle");
 }

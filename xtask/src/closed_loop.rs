@@ -4,9 +4,10 @@
 //! Two components, sources relative to the .ssd (`../CablePlant.fmu`, `../SharedController.fmu`):
 //! every measured-state signal plant -> controller, every actuator command controller -> plant.
 //! Parameter bindings make both FMUs describe one system: the plant starts in equilibrium
-//! (`start.hover_attitude`: quadrotors tilted along their static hover thrust, cables taut) and the
-//! controller sees the plant's obstacles (none: the plant's default scenario is empty, starting at
-//! (0, 0, 2); the controller's default is the paper's translation task, whose bar encloses that point).
+//! (`start.hover_attitude`: quadrotors tilted along their static hover thrust, cables taut), and both
+//! read the same scenario file from their resources ([`SCENARIO`]: obstacles and start pose). Left at
+//! their defaults they would not agree: the plant's is empty (start (0, 0, 2)), the controller's the
+//! paper's translation task, whose transversal bar encloses (0, 0, 2).
 //! The DefaultExperiment carries the step in libcosim's annotation (osp:Algorithm/osp:FixedStepAlgorithm),
 //! which `cosim` and libcosim read.
 
@@ -20,6 +21,9 @@ use crate::Result;
 /// Component names: the CSV columns are `plant.<variable>` and `controller.<variable>`.
 pub const PLANT: &str = "plant";
 pub const CONTROLLER: &str = "controller";
+/// The scenario both FMUs read (interface/scenarios, shipped in both FMUs' resources): the paper's
+/// translation task, starting at rest at (15, 0, 4), the obstacles 5 m away or more.
+pub const SCENARIO: &str = "default.json";
 /// Communication step h (s): the controller's sample time T and the plant's nominal step.
 pub const STEP: f64 = 0.002;
 /// Simulated time of the scripted run (s).
@@ -78,14 +82,17 @@ pub fn ssd() -> String {
         PLANT,
         "../CablePlant.fmu",
         &[(&measured, "output"), (&commands, "input")],
-        &[("start.hover_attitude", "Boolean", "true")],
+        &[
+            ("start.hover_attitude", "Boolean", "true"),
+            ("scenario", "String", SCENARIO),
+        ],
     );
     component(
         &mut x,
         CONTROLLER,
         "../SharedController.fmu",
         &[(&measured, "input"), (&commands, "output")],
-        &[("scenario", "String", "")],
+        &[("scenario", "String", SCENARIO)],
     );
     x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
     connections(&mut x, &measured, PLANT, CONTROLLER);
@@ -199,6 +206,7 @@ mod tests {
         }
         assert!(x.contains("baseStepSize=\"0.002\""));
         assert!(x.contains("<ssv:Boolean value=\"true\"/>"));
+        assert_eq!(x.matches("<ssv:String value=\"default.json\"/>").count(), 2);
     }
 
     #[test]

@@ -88,6 +88,8 @@ pub struct Summary {
     pub tension_peak_max_n: f64,
     pub tensions_within_0_1_and_10_n: bool,
     pub contacts: f64,
+    /// Smallest distance between the system and the obstacles over the run (m).
+    pub clearance_min_m: f64,
     pub real_time_factor: f64,
     pub wall_seconds: f64,
     /// Mean time per communication step inside each FMU's calls (us), by component.
@@ -167,6 +169,11 @@ pub fn summarize(r: &Table, script: &Table, m: usize, run: RunFigures) -> Result
         tension_peak_max_n: 0.0,
         tensions_within_0_1_and_10_n: false,
         contacts: r.col("plant.contacts")?.last().copied().unwrap_or(0.0),
+        clearance_min_m: r
+            .col("plant.clearance.min")?
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min),
         real_time_factor: run.real_time_factor,
         wall_seconds: run.wall_seconds,
         fmu_us_per_step: run.fmu_us_per_step,
@@ -305,7 +312,10 @@ pub fn report(s: &Summary) -> Vec<(String, String)> {
             }
         ),
     );
-    add("contacts", format!("{}", s.contacts));
+    add(
+        "contacts; closest obstacle",
+        format!("{}; {:.2} m", s.contacts, s.clearance_min_m),
+    );
     let costs: Vec<String> = s
         .fmu_us_per_step
         .iter()
