@@ -11,6 +11,11 @@
 //! ```
 //! A box's yaw rotates it about the vertical axis through its centre; a cylinder is vertical with
 //! its centre at mid-height. Unknown fields are errors, so that typos are not silently ignored.
+//!
+//! Both FMUs name their scenario with the same String parameter `scenario`, resolved by
+//! [`Scenario::resolve`] under one rule (see [`Spec`]); both default to [`DEFAULT_SCENARIO`].
+
+use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
@@ -18,6 +23,17 @@ use serde::{Deserialize, Serialize};
 pub const DEFAULT_SCENARIO_JSON: &str = include_str!("../scenarios/default.json");
 /// The paper's rotation task (Section 5.1.2): columns around the payload.
 pub const COLUMNS_SCENARIO_JSON: &str = include_str!("../scenarios/columns.json");
+
+/// The `scenario` both FMUs load when the importer leaves it alone: the paper's translation task,
+/// starting at rest at (15, 0, 4) m, its obstacles 5 m away or more.
+pub const DEFAULT_SCENARIO: &str = "default.json";
+
+/// The files of interface/scenarios (shipped in both FMUs' resources) and their embedded copies, the
+/// fallback when an FMU is driven without a resources directory (tests, tools).
+pub const SHIPPED_SCENARIOS: [(&str, &str); 2] = [
+    (DEFAULT_SCENARIO, DEFAULT_SCENARIO_JSON),
+    ("columns.json", COLUMNS_SCENARIO_JSON),
+];
 
 /// Initial payload pose: both FMUs start from it (the plant places the system, the controller
 /// initialises its references from the measured state, which must match).
@@ -87,6 +103,49 @@ pub enum ScenarioError {
     },
     #[error("scenario start pose: {0}")]
     InvalidStart(String),
+    /// A scenario file could not be read.
+    #[error("scenario file {}: {message}", path.display())]
+    Unreadable { path: PathBuf, message: String },
+    /// A relative file name, no resources directory to look in, and not a shipped scenario.
+    #[error("scenario file {}: no resources directory to read it from (shipped without one: {})", name.display(), shipped_names())]
+    NoResources { name: PathBuf },
+    /// A scenario file was read but refused.
+    #[error("scenario file {}: {error}", path.display())]
+    InFile {
+        path: PathBuf,
+        error: Box<ScenarioError>,
+    },
+}
+
+fn shipped_names() -> String {
+    SHIPPED_SCENARIOS.map(|(name, _)| name).join(", ")
+}
+
+/// What a `scenario` parameter names, after trimming white space:
+/// - empty: no scenario, i.e. no obstacles and [`Start::default`] (the plant replaces that start by
+///   its `start.p`/`start.yaw` parameters);
+/// - starting with `{`: the scenario itself, inline JSON;
+/// - anything else: a file; an absolute path as it is, a relative one inside the FMU's resources/
+///   directory; without a resources directory, only a shipped name ([`SHIPPED_SCENARIOS`]), read
+///   from the copy embedded in this crate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Spec<'a> {
+    None,
+    Inline(&'a str),
+    File(&'a Path),
+}
+
+impl<'a> Spec<'a> {
+    pub fn parse(spec: &'a str) -> Self {
+        let text = spec.trim();
+        if text.is_empty() {
+            Spec::None
+        } else if text.starts_with('{') {
+            Spec::Inline(text)
+        } else {
+            Spec::File(Path::new(text))
+        }
+    }
 }
 
 impl Obstacle {
@@ -181,6 +240,39 @@ impl Scenario {
         Self::from_json(DEFAULT_SCENARIO_JSON)
     }
 
+    /// The scenario named by a `scenario` parameter ([`Spec`] gives the rule); `resources` is the
+    /// FMU's unpacked resources/ directory, `None` when driven outside an importer.
+    pub fn resolve(spec: &str, resources: Option<&Path>) -> Result<Self, ScenarioError> {
+        match Spec::parse(spec) {
+            Spec::None => Ok(Self::empty(Start::default())),
+            Spec::Inline(json) => Self::from_json(json),
+            Spec::File(name) => Self::load(name, resources),
+        }
+    }
+
+    /// A scenario file: absolute, inside `resources`, or (no resources) a shipped one.
+    fn load(name: &Path, resources: Option<&Path>) -> Result<Self, ScenarioError> {
+        let path = match resources {
+            _ if name.is_absolute() => name.to_path_buf(),
+            Some(dir) => dir.join(name),
+            None => {
+                let json = SHIPPED_SCENARIOS
+                    .iter()
+                    .find(|(shipped, _)| Path::new(shipped) == name)
+                    .map(|(_, json)| *json)
+                    .ok_or_else(|| ScenarioError::NoResources {
+                        name: name.to_path_buf(),
+                    })?;
+                return Self::from_json(json).map_err(|e| in_file(name.to_path_buf(), e));
+            }
+        };
+        let text = std::fs::read_to_string(&path).map_err(|e| ScenarioError::Unreadable {
+            path: path.clone(),
+            message: e.to_string(),
+        })?;
+        Self::from_json(&text).map_err(|e| in_file(path, e))
+    }
+
     /// A scenario without obstacles, starting at `start`.
     pub fn empty(start: Start) -> Self {
         Scenario {
@@ -188,5 +280,174 @@ impl Scenario {
             start,
             obstacles: Vec::new(),
         }
+    }
+}
+
+fn in_file(path: PathBuf, error: ScenarioError) -> ScenarioError {
+    ScenarioError::InFile {
+        path,
+        error: Box::new(error),
+    }
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+mod resolve_tests {
+    use super::*;
+
+    /// A fresh directory under the system's temp dir, removed on drop.
+    struct TempDir(PathBuf);
+
+    impl TempDir {
+        fn new(tag: &str) -> Self {
+            let dir =
+                std::env::temp_dir().join(format!("acts-scenario-{tag}-{}", std::process::id()));
+            std::fs::create_dir_all(&dir).unwrap();
+            TempDir(dir)
+        }
+    }
+
+    impl Drop for TempDir {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    const ONE_SPHERE: &str = r#"{"start": {"position": [1, 2, 3], "yaw": 0.5},
+        "obstacles": [{"type": "sphere", "centre": [0, 0, 0], "radius": 0.5}]}"#;
+
+    #[test]
+    fn empty_is_no_obstacles_at_the_default_start() {
+        for spec in ["", "  \n\t"] {
+            let s = Scenario::resolve(spec, None).unwrap();
+            assert!(s.obstacles.is_empty());
+            assert_eq!(s.start, Start::default());
+            assert_eq!(Spec::parse(spec), Spec::None);
+        }
+    }
+
+    #[test]
+    fn inline_json_starts_with_a_brace() {
+        let s = Scenario::resolve(&format!("  {ONE_SPHERE}\n"), None).unwrap();
+        assert_eq!(s.start.position, [1.0, 2.0, 3.0]);
+        assert_eq!(s.obstacles.len(), 1);
+        let e = Scenario::resolve("{\"obstacles\": [", None).unwrap_err();
+        assert!(matches!(e, ScenarioError::Syntax(_)), "{e}");
+    }
+
+    #[test]
+    fn relative_names_are_read_inside_resources() {
+        let dir = TempDir::new("relative");
+        std::fs::write(dir.0.join("one.json"), ONE_SPHERE).unwrap();
+        let s = Scenario::resolve("one.json", Some(&dir.0)).unwrap();
+        assert_eq!(s.obstacles.len(), 1);
+        // A shipped name is read from resources too when they are known, not from the embedded copy.
+        std::fs::write(dir.0.join(DEFAULT_SCENARIO), ONE_SPHERE).unwrap();
+        let s = Scenario::resolve(DEFAULT_SCENARIO, Some(&dir.0)).unwrap();
+        assert_eq!(s.start.position, [1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn absolute_paths_ignore_resources() {
+        let dir = TempDir::new("absolute");
+        let path = dir.0.join("one.json");
+        std::fs::write(&path, ONE_SPHERE).unwrap();
+        let spec = path.to_str().unwrap();
+        for resources in [None, Some(Path::new("/nonexistent"))] {
+            assert_eq!(
+                Scenario::resolve(spec, resources).unwrap().obstacles.len(),
+                1
+            );
+        }
+    }
+
+    #[test]
+    fn shipped_names_fall_back_to_the_embedded_copies_without_resources() {
+        for (name, json) in SHIPPED_SCENARIOS {
+            assert_eq!(
+                Scenario::resolve(name, None).unwrap(),
+                Scenario::from_json(json).unwrap()
+            );
+        }
+        let d = Scenario::resolve(DEFAULT_SCENARIO, None).unwrap();
+        assert_eq!(d.start.position, [15.0, 0.0, 4.0]);
+    }
+
+    #[test]
+    fn the_embedded_copies_are_the_shipped_files() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let mut names: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        names.sort();
+        let mut shipped: Vec<String> = SHIPPED_SCENARIOS
+            .iter()
+            .map(|(n, _)| n.to_string())
+            .collect();
+        shipped.sort();
+        assert_eq!(
+            names, shipped,
+            "every file of interface/scenarios is embedded"
+        );
+        for (name, json) in SHIPPED_SCENARIOS {
+            assert_eq!(std::fs::read_to_string(dir.join(name)).unwrap(), json);
+            assert_eq!(
+                Scenario::resolve(name, Some(&dir)).unwrap(),
+                Scenario::resolve(name, None).unwrap()
+            );
+        }
+    }
+
+    #[test]
+    fn a_missing_file_names_its_path() {
+        let dir = TempDir::new("missing");
+        let e = Scenario::resolve("missing.json", Some(&dir.0)).unwrap_err();
+        let path = dir.0.join("missing.json");
+        assert!(
+            matches!(&e, ScenarioError::Unreadable { path: p, .. } if *p == path),
+            "{e}"
+        );
+        assert!(e.to_string().contains(&path.display().to_string()), "{e}");
+        // Even a shipped name, when the resources lack it: a packaging error, not a silent default.
+        let e = Scenario::resolve(DEFAULT_SCENARIO, Some(&dir.0)).unwrap_err();
+        assert!(e.to_string().contains("default.json"), "{e}");
+    }
+
+    #[test]
+    fn an_unknown_name_without_resources_is_refused() {
+        let e = Scenario::resolve("mine.json", None).unwrap_err();
+        assert_eq!(
+            e,
+            ScenarioError::NoResources {
+                name: PathBuf::from("mine.json")
+            }
+        );
+        let text = e.to_string();
+        assert!(
+            text.contains("mine.json") && text.contains("columns.json"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn a_bad_file_names_its_path_and_the_problem() {
+        let dir = TempDir::new("bad");
+        std::fs::write(
+            dir.0.join("bad.json"),
+            r#"{"obstacles": [{"type": "sphere", "centre": [0, 0, 0], "radius": -1}]}"#,
+        )
+        .unwrap();
+        let e = Scenario::resolve("bad.json", Some(&dir.0)).unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("bad.json") && text.contains("obstacle 0") && text.contains("radius"),
+            "{text}"
+        );
     }
 }
