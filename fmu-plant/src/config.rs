@@ -63,6 +63,7 @@ pub struct PlantConfig {
     /// One per quadrotor: m = cables.len().
     pub cables: Vec<CableConfig>,
     /// Fixed obstacles, from the scenario file (`acts_interface::Scenario`).
+    #[serde(with = "obstacles_as_json")]
     pub obstacles: Vec<Obstacle>,
     /// g, m/s^2 (along -e3).
     pub gravity: f64,
@@ -149,5 +150,22 @@ impl Default for PlantConfig {
     /// The nominal system with this build's m (`acts_interface::M`) at the default start.
     fn default() -> Self {
         PlantConfig::nominal(acts_interface::M, &Start::default())
+    }
+}
+
+/// Obstacles as their scenario JSON inside the saved FMU state (bincode): the scenario format tags
+/// each obstacle with a "type" field, which only self-describing formats can read back.
+mod obstacles_as_json {
+    use acts_interface::Obstacle;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(obstacles: &[Obstacle], s: S) -> Result<S::Ok, S::Error> {
+        let text = serde_json::to_string(obstacles).map_err(serde::ser::Error::custom)?;
+        s.serialize_str(&text)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Obstacle>, D::Error> {
+        let text = String::deserialize(d)?;
+        serde_json::from_str(&text).map_err(serde::de::Error::custom)
     }
 }

@@ -30,13 +30,19 @@ pub struct CablePlantFmu {
 }
 
 impl CablePlantFmu {
-    /// A plant of the default parameters, outside any FMI importer (tests, benchmarks).
+    /// A plant of these parameters, outside any FMI importer (tests, benchmarks): scenario files
+    /// are absolute paths or the shipped ones (embedded copies).
     pub fn standalone(params: Params) -> Result<Self, String> {
-        let cfg = params.config(None)?;
+        Self::with_resources(params, None)
+    }
+
+    /// A plant of these parameters whose scenario files resolve inside `resources`.
+    fn with_resources(params: Params, resources: Option<PathBuf>) -> Result<Self, String> {
+        let cfg = params.config(resources.as_deref())?;
         let mut s = CablePlantFmu {
             params,
             dirty: false,
-            resources: None,
+            resources,
             inputs: Inputs::zero(acts_interface::M),
             plant: Plant::new(cfg.clone())?,
             rng: Gaussian::new(cfg.seed),
@@ -106,9 +112,8 @@ impl Model for CablePlantFmu {
     }
 
     fn new(ctx: &Context) -> Result<Self, String> {
-        let mut s = CablePlantFmu::standalone(Params::default())?;
-        s.resources = ctx.resources.clone();
-        Ok(s)
+        // The default scenario comes from the FMU's own resources, as any other would.
+        CablePlantFmu::with_resources(Params::default(), ctx.resources.clone())
     }
 
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {

@@ -2,11 +2,11 @@
 //! feed-forward + PD hold of every quadrotor at its initial pose, driven by the true state.
 //! (Not the paper's controller: that is `SharedController.fmu`.)
 
-use rapier3d_f64::math::{Rotation, Vector};
+use rapier3d_f64::math::Vector;
 use rapier3d_f64::na;
 
 use crate::config::PlantConfig;
-use crate::math::{quat_from_rpy, rpy, vec3};
+use crate::math::{quat_from_rpy, vec3};
 use crate::physics::{Inputs, Plant};
 
 /// Minimum-norm cable tensions holding the payload still: W t = (0, 0, m_P g, 0, 0, 0), with the
@@ -35,13 +35,18 @@ pub fn hover_force(cfg: &PlantConfig, i: usize, t: f64) -> Vector {
     Vector::Z * (cfg.quad.mass * cfg.gravity) + n * t
 }
 
-/// Tilts every quadrotor's initial attitude so that its body z lies along its hover thrust.
+/// Tilts every quadrotor's initial attitude so that its body z lies along its hover thrust f_i,
+/// keeping its yaw psi: with u = Rz(-psi) f_i / |f_i| and R = Rz(psi) Ry(theta) Rx(phi),
+/// R e3 = Rz(psi) (cos phi sin theta, -sin phi, cos phi cos theta), so phi = -asin(u_y) and
+/// theta = atan2(u_x, u_z).
 pub fn tilt_for_statics(cfg: &mut PlantConfig, t: &[f64]) {
     let f: Vec<Vector> = (0..cfg.m())
         .map(|i| hover_force(cfg, i, t.get(i).copied().unwrap_or(0.0)))
         .collect();
     for (c, f) in cfg.cables.iter_mut().zip(f) {
-        c.quad_rpy0 = rpy(&Rotation::from_rotation_arc(Vector::Z, f.normalize()));
+        let [_, _, psi] = c.quad_rpy0;
+        let u = quat_from_rpy([0.0, 0.0, -psi]) * f.normalize();
+        c.quad_rpy0 = [-u.y.clamp(-1.0, 1.0).asin(), u.x.atan2(u.z), psi];
     }
 }
 

@@ -1,8 +1,9 @@
 //! The FMU's parameters as set by the importer, and the [`PlantConfig`] they define.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use acts_interface::geometry as nominal;
+use acts_interface::scenario::{Spec, DEFAULT_SCENARIO};
 use acts_interface::{Geometry, Scenario, Start, M};
 use serde::{Deserialize, Serialize};
 
@@ -34,9 +35,10 @@ pub struct Params {
     pub solver_iterations: i32,
     pub noise: NoiseConfig,
     pub seed: i32,
-    /// Scenario JSON file (absolute, or relative to the FMU's resources/); "" for none. Its start
-    /// pose replaces `start`.
+    /// The scenario as [`Scenario::resolve`] names it (default [`DEFAULT_SCENARIO`], as the
+    /// controller's); its start pose replaces `start`.
     pub scenario: String,
+    /// The start pose when `scenario` is empty (no obstacles).
     pub start: Start,
     /// Start every quadrotor tilted along its static hover thrust (minimum-norm tensions of the
     /// formation, `hover::static_tensions`) instead of level: the system then starts in equilibrium.
@@ -71,30 +73,24 @@ impl Default for Params {
             solver_iterations: cfg.solver_iterations as i32,
             noise: NoiseConfig::default(),
             seed: 1,
-            scenario: String::new(),
+            scenario: DEFAULT_SCENARIO.to_string(),
             start: Start::default(),
-            hover_attitude: false,
+            hover_attitude: true,
         }
     }
 }
 
 impl Params {
-    /// The scenario: the named file, or no obstacles and `start` when the name is empty.
+    /// The scenario ([`Scenario::resolve`]); an empty name gives no obstacles and `start`.
     pub fn scenario(&self, resources: Option<&Path>) -> Result<Scenario, String> {
-        if self.scenario.trim().is_empty() {
-            return Ok(Scenario::empty(self.start.clone()));
+        match Spec::parse(&self.scenario) {
+            Spec::None => Ok(Scenario::empty(self.start.clone())),
+            _ => Scenario::resolve(&self.scenario, resources).map_err(|e| e.to_string()),
         }
-        let path = PathBuf::from(&self.scenario);
-        let path = match resources {
-            Some(dir) if path.is_relative() => dir.join(path),
-            _ => path,
-        };
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("scenario {}: {e}", path.display()))?;
-        Scenario::from_json(&text).map_err(|e| format!("scenario {}: {e}", path.display()))
     }
 
-    /// The plant configuration: every quadrotor level with the payload's start yaw, every cable taut.
+    /// The plant configuration: every cable taut, every quadrotor at the payload's start yaw, level
+    /// or (`hover_attitude`) tilted along its static hover thrust.
     pub fn config(&self, resources: Option<&Path>) -> Result<PlantConfig, String> {
         let scenario = self.scenario(resources)?;
         let start = &scenario.start;

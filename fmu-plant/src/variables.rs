@@ -327,7 +327,7 @@ fn run_params(v: &mut Vec<V>) {
             s.params.hover_attitude = x;
             s.dirty = true;
         })
-        .describe("start the quadrotors tilted along their static hover thrust (else level)")
+        .describe("start the quadrotors tilted along their static hover thrust, the system in equilibrium (default); false: level")
         .parameter(Variability::Fixed),
     );
     v.push(
@@ -336,7 +336,7 @@ fn run_params(v: &mut Vec<V>) {
                 s.params.scenario = x;
                 s.dirty = true;
             })
-            .describe("scenario JSON (acts_interface format): absolute path or relative to resources/; empty for no obstacles")
+            .describe("obstacles and start pose, the same scenario as the controller's: a file in the FMU's resources (default.json, columns.json) or an absolute path, inline JSON starting with {, or empty for none (docs/interface.md)")
             .parameter(Variability::Fixed),
     );
 }

@@ -3,12 +3,13 @@
 //! measured inputs, so the order is plant outputs -> controller -> plant inputs -> step both).
 //!
 //! Run with `cargo test -p fmu-plant --features closed-loop --test closed_loop -- --nocapture`.
-//! Both FMUs must be given the same scenario: with the controller on its default (the paper's
-//! translation task, whose transversal bar encloses the plant's default start (0, 0, 2)) the
-//! obstacle potential drove the anchor references at up to 3 m/s from t = 0 (first thrusts 7.4 N
-//! against 9.25 N of statics, then slack cables and snaps of 75-250 N). With no obstacles on both
-//! sides the loop holds every tension in about [2.5, 2.8] N; the payload settles about 3.5 cm low
-//! (the anchors sit 5 cm below the centres of mass the controller tracks: Assumption 1 violated).
+//! Both FMUs run at their defaults, which agree: the same scenario (`default.json`), the plant in
+//! equilibrium (`start.hover_attitude`). They must be given the same scenario: when the plant had no
+//! obstacles and started at (0, 0, 2) by default, inside the controller's default transversal bar,
+//! the obstacle potential drove the anchor references at up to 3 m/s from t = 0 (first thrusts
+//! 7.4 N against 9.25 N of statics, then slack cables and snaps of 75-250 N). Here the loop holds
+//! every tension in about [2.5, 2.8] N; the payload settles a few cm low (the anchors sit 5 cm
+//! below the centres of mass the controller tracks: Assumption 1 violated).
 //! The SSP test `tests/tests/closed_loop.rs` runs the same loop through the master and the FMUs.
 #![cfg(feature = "closed-loop")]
 #![allow(
@@ -45,6 +46,13 @@ fn set<T>(v: &Variable<T>, m: &mut T, x: f64) {
     }
 }
 
+fn string<T>(vars: &[Variable<T>], m: &T, name: &str) -> String {
+    match vars.iter().find(|v| v.name == name).map(|v| &v.access) {
+        Some(Access::String { get, .. }) => get(m),
+        _ => panic!("no String {name}"),
+    }
+}
+
 #[test]
 fn controller_holds_the_plant_in_hover() {
     let ctx = Context::new("loop", None, &logger);
@@ -70,23 +78,10 @@ fn controller_holds_the_plant_in_hover() {
             set(&pv[*p], plant, get(&cv[*c], ctrl));
         }
     };
-    // Start in equilibrium: quadrotors tilted along their static hover thrust, cables taut.
-    match &pv
-        .iter()
-        .find(|v| v.name == "start.hover_attitude")
-        .unwrap()
-        .access
-    {
-        Access::Boolean { set: Some(set), .. } => set(&mut plant, true),
-        _ => panic!("start.hover_attitude is not a settable Boolean"),
-    }
-    // Both FMUs must see the same obstacles: the plant's default scenario is empty (start (0, 0, 2),
-    // no obstacles), the controller's is the paper's translation task, whose transversal bar
-    // encloses (0, 0, 2): its avoidance would fling the anchor references away at t = 0.
-    match &cv.iter().find(|v| v.name == "scenario").unwrap().access {
-        Access::String { set: Some(set), .. } => set(&mut ctrl, String::new()),
-        _ => panic!("scenario is not a settable String"),
-    }
+    // Both FMUs left at their defaults: the same scenario (default.json, start at rest at
+    // (15, 0, 4), obstacles 5 m away or more), the plant in equilibrium (start.hover_attitude).
+    assert_eq!(string(&pv, &plant, "scenario"), "default.json");
+    assert_eq!(string(&cv, &ctrl, "scenario"), "default.json");
     couple(&mut plant, &mut ctrl, 0.0);
     plant.initialize(&ctx, 0.0).unwrap();
     ctrl.initialize(&ctx, 0.0).unwrap();

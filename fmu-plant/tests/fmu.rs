@@ -127,11 +127,58 @@ fn noise_has_the_configured_spread_and_truth_has_none() {
     g.advance(0.002).unwrap();
 }
 
+fn set_string(vars: &[Variable<CablePlantFmu>], f: &mut CablePlantFmu, name: &str, x: &str) {
+    match &var(vars, name).access {
+        Access::String { set: Some(set), .. } => set(f, x.into()),
+        _ => panic!("{name} is not a settable String"),
+    }
+}
+
+fn get_string(vars: &[Variable<CablePlantFmu>], f: &CablePlantFmu, name: &str) -> String {
+    match &var(vars, name).access {
+        Access::String { get, .. } => get(f),
+        _ => panic!("{name} is not a String"),
+    }
+}
+
+fn get_bool(vars: &[Variable<CablePlantFmu>], f: &CablePlantFmu, name: &str) -> bool {
+    match &var(vars, name).access {
+        Access::Boolean { get, .. } => get(f),
+        _ => panic!("{name} is not a Boolean"),
+    }
+}
+
+/// Left alone, the plant is the controller's default system: the default scenario (start at rest
+/// at (15, 0, 4), its obstacles), quadrotors tilted along their hover thrust.
+#[test]
+fn defaults_are_the_default_scenario_in_equilibrium() {
+    let vars = CablePlantFmu::variables();
+    let ctx = Context::new("plant", None, &logger);
+    let f = CablePlantFmu::new(&ctx).unwrap();
+    assert_eq!(get_string(&vars, &f, "scenario"), "default.json");
+    assert!(get_bool(&vars, &f, "start.hover_attitude"));
+    let d = acts_interface::Scenario::default_scenario().unwrap();
+    for (k, x) in d.start.position.iter().enumerate() {
+        assert_eq!(get(&vars, &f, &format!("truth.payload.p[{}]", k + 1)), *x);
+    }
+    assert_eq!(f.plant().cfg.obstacles, d.obstacles);
+    let clearance = get(&vars, &f, "clearance.min");
+    assert!(
+        clearance > 1.0 && clearance < 1000.0,
+        "clearance {clearance}"
+    );
+    assert!(get(&vars, &f, "truth.quad[1].rpy[2]").abs() > 0.05);
+}
+
 #[test]
 fn parameters_rebuild_the_world_before_initialization() {
     let vars = CablePlantFmu::variables();
     let ctx = Context::new("plant", None, &logger);
     let mut f = CablePlantFmu::new(&ctx).unwrap();
+    assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 4.0);
+    // No scenario: no obstacles, the start pose of the start.* parameters.
+    set_string(&vars, &mut f, "scenario", "");
+    f.update_outputs(0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 2.0);
     set(&vars, &mut f, "start.p[3]", 3.5);
     set(&vars, &mut f, "noise.position", 0.0);
@@ -157,29 +204,44 @@ fn scenario_file_sets_obstacles_and_start() {
             "obstacles": [{"type": "sphere", "centre": [1.0, 2.0, 0.0], "radius": 0.5}]}"#,
     )
     .unwrap();
+    // The FMU's resources ship the interface's scenarios: the default is read from there.
+    std::fs::write(
+        dir.join("default.json"),
+        acts_interface::scenario::DEFAULT_SCENARIO_JSON,
+    )
+    .unwrap();
     let ctx = Context::new("plant", Some(dir.clone()), &logger);
     let vars = CablePlantFmu::variables();
     let mut f = CablePlantFmu::new(&ctx).unwrap();
-    match &var(&vars, "scenario").access {
-        Access::String { set: Some(set), .. } => set(&mut f, "s.json".into()),
-        _ => panic!(),
-    }
+    set_string(&vars, &mut f, "scenario", "s.json");
     f.initialize(&ctx, 0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[2]"), 2.0);
     assert!((get(&vars, &f, "truth.payload.rpy[3]") - 0.5).abs() < 1e-12);
     assert!((get(&vars, &f, "truth.quad[1].rpy[3]") - 0.5).abs() < 1e-12);
     // Payload bottom at z = 3 - 0.1, sphere top at z = 0.5.
     assert!((get(&vars, &f, "clearance.payload") - 2.4).abs() < 1e-9);
+    // A missing file fails the build of the world, naming the file.
+    let mut g = CablePlantFmu::new(&ctx).unwrap();
+    set_string(&vars, &mut g, "scenario", "missing.json");
+    let e = g.initialize(&ctx, 0.0).unwrap_err();
+    assert!(
+        e.contains(&dir.join("missing.json").display().to_string()),
+        "{e}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// The FMU's nominal start (quadrotors level, cables taut) held by the reference hover: every
+/// The level start (`start.hover_attitude` = false, cables taut) held by the reference hover: every
 /// tension stays inside the paper's [0.1, 10] N and the payload near its start.
 #[test]
 fn nominal_start_holds_under_the_reference_hover() {
     use fmu_plant::hover::{static_tensions, Hover};
     let vars = CablePlantFmu::variables();
-    let mut f = CablePlantFmu::standalone(Params::default()).unwrap();
+    let params = Params {
+        hover_attitude: false,
+        ..Default::default()
+    };
+    let mut f = CablePlantFmu::standalone(params).unwrap();
     let t = static_tensions(&f.plant().cfg).unwrap();
     let hover = Hover::new(f.plant(), &t);
     let mut u = fmu_plant::Inputs::zero(acts_interface::M);
