@@ -184,6 +184,13 @@ impl Harness {
         }
     }
 
+    fn fmu_string(&self, name: &str) -> String {
+        match &self.vars[self.index[name]].access {
+            Access::String { get, .. } => get(&self.fmu),
+            _ => panic!("{name} is not a String"),
+        }
+    }
+
     fn get(&self, name: &str) -> f64 {
         match &self.vars[self.index[name]].access {
             Access::Real { get, .. } => get(&self.fmu),
@@ -458,13 +465,29 @@ fn shipped_scenarios_match_the_interface() {
         read("columns.json"),
         acts_interface::scenario::COLUMNS_SCENARIO_JSON
     );
-    // The FMU resolves the parameter against its resources directory.
-    let obstacles = fmu_controller::shared::fmu::load_scenario("columns.json", Some(&dir)).unwrap();
-    assert_eq!(obstacles.len(), 4);
-    assert!(fmu_controller::shared::fmu::load_scenario("missing.json", Some(&dir)).is_err());
-    assert!(fmu_controller::shared::fmu::load_scenario("", None)
-        .unwrap()
-        .is_empty());
+    // The FMU resolves the parameter against its resources directory (acts_interface's rule).
+    let resolve = acts_interface::Scenario::resolve;
+    assert_eq!(
+        resolve("columns.json", Some(&dir)).unwrap().obstacles.len(),
+        4
+    );
+    assert!(resolve("missing.json", Some(&dir)).is_err());
+    assert!(resolve("", None).unwrap().obstacles.is_empty());
+}
+
+/// The `scenario` parameter goes through the shared rule: a missing file fails initialisation with
+/// its path, and the default is the interface's default scenario.
+#[test]
+fn scenario_parameter_uses_the_shared_rule() {
+    let ctx = Context::new("scenario", None, &log);
+    let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
+    let mut h = Harness::new();
+    let default = h.fmu_string("scenario");
+    assert_eq!(default, acts_interface::scenario::DEFAULT_SCENARIO);
+    h.set_string("scenario", "/nonexistent/scenario.json");
+    h.measure(&plant);
+    let e = h.fmu.initialize(&ctx, 0.0).unwrap_err();
+    assert!(e.contains("/nonexistent/scenario.json"), "{e}");
 }
 
 #[test]

@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use acts_interface::scenario::DEFAULT_SCENARIO_JSON;
+use acts_interface::scenario::DEFAULT_SCENARIO;
 use acts_interface::{signals as sig, Obstacle, Scenario, M};
 use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variability, Variable};
 use nalgebra::Vector3;
@@ -31,7 +31,7 @@ pub struct SharedControllerFmu {
     payload_q: [f64; 4],
     quad_q: Vec<[f64; 4]>,
     operator: Operator,
-    /// The `scenario` parameter: a file in the FMU's resources, inline JSON, or empty (no obstacles).
+    /// The `scenario` parameter, resolved by [`Scenario::resolve`] (default [`DEFAULT_SCENARIO`]).
     scenario: String,
     /// DIB reading of Eq. 32 as an FMI Integer: 0 box (as printed), 1 wrench-feasible LP.
     dib_reading: i32,
@@ -40,31 +40,9 @@ pub struct SharedControllerFmu {
     initialized: bool,
 }
 
-/// The default `scenario`: shipped in the FMU's resources (a copy of acts_interface's).
-pub const DEFAULT_SCENARIO: &str = "default.json";
-
-/// Reads the obstacles named by the `scenario` parameter.
-pub fn load_scenario(scenario: &str, resources: Option<&Path>) -> Result<Vec<Obstacle>, String> {
-    let text = scenario.trim();
-    if text.is_empty() {
-        return Ok(Vec::new());
-    }
-    let json = if text.starts_with('{') {
-        text.to_string()
-    } else {
-        match resources {
-            Some(dir) => std::fs::read_to_string(dir.join(text))
-                .map_err(|e| format!("scenario {text:?} in {}: {e}", dir.display()))?,
-            // Driven without an unpacked FMU (tests, tools): the built-in copy of the default.
-            None if text == DEFAULT_SCENARIO => DEFAULT_SCENARIO_JSON.to_string(),
-            None => {
-                return Err(format!(
-                    "scenario {text:?}: no resources directory to read it from"
-                ))
-            }
-        }
-    };
-    Scenario::from_json(&json)
+/// The obstacles named by the `scenario` parameter ([`Scenario::resolve`]: the rule both FMUs share).
+fn obstacles_of(scenario: &str, resources: Option<&Path>) -> Result<Vec<Obstacle>, String> {
+    Scenario::resolve(scenario, resources)
         .map(|s| s.obstacles)
         .map_err(|e| e.to_string())
 }
@@ -118,7 +96,7 @@ impl SharedControllerFmu {
                 ))
             }
         };
-        let obstacles = load_scenario(&self.scenario, self.resources.as_deref())?;
+        let obstacles = obstacles_of(&self.scenario, self.resources.as_deref())?;
         self.sync_measured();
         self.controller =
             SharedController::new(self.params.clone(), &obstacles, t, &self.measured)?;
@@ -637,7 +615,7 @@ fn reference_parameters(vars: &mut Vec<Var>) {
         Variable::string("scenario", |s: &SharedControllerFmu| s.scenario.clone())
             .set_string(|s, x| s.scenario = x)
             .parameter(Variability::Fixed)
-            .describe("obstacles: a scenario file in the FMU's resources (default.json, columns.json), inline JSON, or empty for none (docs/interface.md)"),
+            .describe("obstacles, the same scenario as the plant's: a file in the FMU's resources (default.json, columns.json) or an absolute path, inline JSON starting with {, or empty for none (docs/interface.md)"),
     );
     vars.push(
         fixed(
@@ -1312,7 +1290,7 @@ impl Model for SharedControllerFmu {
         let params = SharedParams::nominal(M);
         let measured = nominal_measured(M);
         let resources = ctx.resources.clone();
-        let obstacles = load_scenario(DEFAULT_SCENARIO, resources.as_deref())?;
+        let obstacles = obstacles_of(DEFAULT_SCENARIO, resources.as_deref())?;
         let mut controller = SharedController::new(params.clone(), &obstacles, 0.0, &measured)?;
         let operator = Operator::default();
         controller.evaluate(&measured, &operator);
