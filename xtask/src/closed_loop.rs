@@ -3,11 +3,11 @@
 //!
 //! Two components, sources relative to the .ssd (`../CablePlant.fmu`, `../SharedController.fmu`):
 //! every measured-state signal plant -> controller, every actuator command controller -> plant.
-//! Parameter bindings make both FMUs describe one system: the plant starts in equilibrium
+//! Parameter bindings state the system both FMUs describe: the plant starts in equilibrium
 //! (`start.hover_attitude`: quadrotors tilted along their static hover thrust, cables taut), and both
-//! read the same scenario file from their resources ([`SCENARIO`]: obstacles and start pose). Left at
-//! their defaults they would not agree: the plant's is empty (start (0, 0, 2)), the controller's the
-//! paper's translation task, whose transversal bar encloses (0, 0, 2).
+//! read the same scenario file from their resources ([`SCENARIO`]: obstacles and start pose). These
+//! are the FMUs' defaults too (docs/interface.md, "Scenario and start"); the bindings keep the
+//! system explicit, and another scenario must be bound on both components alike.
 //! The DefaultExperiment carries the step in libcosim's annotation (osp:Algorithm/osp:FixedStepAlgorithm),
 //! which `cosim` and libcosim read.
 
@@ -23,7 +23,7 @@ pub const PLANT: &str = "plant";
 pub const CONTROLLER: &str = "controller";
 /// The scenario both FMUs read (interface/scenarios, shipped in both FMUs' resources): the paper's
 /// translation task, starting at rest at (15, 0, 4), the obstacles 5 m away or more.
-pub const SCENARIO: &str = "default.json";
+pub const SCENARIO: &str = acts_interface::scenario::DEFAULT_SCENARIO;
 /// Communication step h (s): the controller's sample time T and the plant's nominal step.
 pub const STEP: f64 = 0.002;
 /// Simulated time of the scripted run (s).
