@@ -453,19 +453,9 @@ fn obstacle_avoidance_stops_short_of_a_wall() {
 }
 
 #[test]
-fn shipped_scenarios_match_the_interface() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fmus/shared-controller/resources");
-    let read = |name: &str| std::fs::read_to_string(dir.join(name)).unwrap();
-    assert_eq!(
-        read("default.json"),
-        acts_interface::scenario::DEFAULT_SCENARIO_JSON
-    );
-    assert_eq!(
-        read("columns.json"),
-        acts_interface::scenario::COLUMNS_SCENARIO_JSON
-    );
-    // The FMU resolves the parameter against its resources directory (acts_interface's rule).
+fn shipped_scenarios_resolve_with_the_interface_rule() {
+    // The FMU's resources/ is interface/scenarios itself (fmus/shared-controller/Cargo.toml).
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../interface/scenarios");
     let resolve = acts_interface::Scenario::resolve;
     assert_eq!(
         resolve("columns.json", Some(&dir)).unwrap().obstacles.len(),
