@@ -1,9 +1,9 @@
 //! The shared controller component library (paper Sections 3-4, Appendices A-B).
-pub mod tension;
-pub mod model;
 pub mod control;
 pub mod haptic;
 pub mod input_shaper;
 pub mod inputs;
+pub mod model;
 pub mod reference;
 pub mod shared;
+pub mod tension;
