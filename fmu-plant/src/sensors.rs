@@ -1,6 +1,6 @@
 //! Measurement noise: a small deterministic Gaussian generator.
 //!
-//! Our own xoshiro256++ (seeded by splitmix64) and a Box-Muller transform instead of `rand_distr`:
+//! Our own xoshiro256++ (seeded by splitmix64) and Marsaglia's polar method instead of `rand_distr`:
 //! the sample stream must stay bit-for-bit the same across dependency upgrades (reproducible runs,
 //! fmi2SetFMUstate), and its whole state (four words and a cached normal) serializes trivially.
 
@@ -44,20 +44,30 @@ impl Gaussian {
         result
     }
 
-    /// Uniform in (0, 1]: 53 random bits, never 0 (ln is taken).
-    fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 1.0) * (1.0 / (1u64 << 53) as f64)
+    /// Uniform in [-1, 1): 53 random bits.
+    fn symmetric(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (2.0 / (1u64 << 53) as f64) - 1.0
     }
 
-    /// One N(0, 1) sample (Box-Muller; the second value of each pair is kept for the next call).
+    /// One N(0, 1) sample by Marsaglia's polar method: (u, v) uniform in the unit disc, s = u^2 + v^2,
+    /// then u sqrt(-2 ln s / s) and v sqrt(-2 ln s / s) are two independent standard normals (the
+    /// second is kept for the next call). Unlike Box-Muller it needs no sin/cos: one ln and one
+    /// sqrt per pair, at 4/pi uniform pairs per accepted pair.
     pub fn standard(&mut self) -> f64 {
         if let Some(z) = self.spare.take() {
             return z;
         }
-        let r = (-2.0 * self.uniform().ln()).sqrt();
-        let phi = std::f64::consts::TAU * self.uniform();
-        self.spare = Some(r * phi.sin());
-        r * phi.cos()
+        loop {
+            let u = self.symmetric();
+            let v = self.symmetric();
+            let s = u * u + v * v;
+            // s = 0 would take ln 0; s >= 1 falls outside the disc.
+            if s > 0.0 && s < 1.0 {
+                let k = (-2.0 * s.ln() / s).sqrt();
+                self.spare = Some(v * k);
+                return u * k;
+            }
+        }
     }
 
     /// A 3-vector of N(0, sigma^2) samples.
@@ -113,6 +123,26 @@ mod tests {
         let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
         assert!(mean.abs() < 0.01, "mean {mean}");
         assert!((var - 1.0).abs() < 0.01, "var {var}");
+    }
+
+    #[test]
+    fn tails_are_normal() {
+        // P(|z| > 1) = 0.31731, P(|z| > 2) = 0.04550, P(|z| > 3) = 0.00270 for N(0, 1).
+        let mut g = Gaussian::new(11);
+        let n = 400_000;
+        let mut over = [0usize; 3];
+        for _ in 0..n {
+            let z = g.standard().abs();
+            for (k, c) in over.iter_mut().enumerate() {
+                if z > (k + 1) as f64 {
+                    *c += 1;
+                }
+            }
+        }
+        let p = over.map(|c| c as f64 / n as f64);
+        assert!((p[0] - 0.31731).abs() < 0.004, "{p:?}");
+        assert!((p[1] - 0.04550).abs() < 0.0015, "{p:?}");
+        assert!((p[2] - 0.00270).abs() < 0.0004, "{p:?}");
     }
 
     #[test]

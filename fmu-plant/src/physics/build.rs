@@ -61,11 +61,8 @@ pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
                 ))
                 .can_sleep(false),
         );
-        // parry's cylinder axis is y: turn it onto body z. Density 0: mass and inertia come
-        // only from the measured values above.
         let collider = sets.colliders.insert_with_parent(
-            ColliderBuilder::cylinder(q.half_height, q.radius)
-                .rotation(Vector::new(FRAC_PI_2, 0.0, 0.0))
+            quad_shape(q.half_height, q.radius)
                 .density(0.0)
                 .active_events(ActiveEvents::COLLISION_EVENTS),
             body,
@@ -92,6 +89,18 @@ pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
         cables,
         obstacles,
     })
+}
+
+/// The quadrotor's collision cylinder about body z (density 0: mass and inertia come only from
+/// the measured values), wrapped in a one-part compound. Why: rapier recomputes every moving
+/// collider's bounding box each step, and parry finds a cylinder's by six support-map queries
+/// (5.6 % of a whole FMU step at m = 8), a compound's by transforming its cached local box. The
+/// contact and distance geometry is still the exact cylinder; only the broad phase's box is the
+/// rotated local box, which at hover tilts is as tight as the cylinder's along z.
+fn quad_shape(half_height: f64, radius: f64) -> ColliderBuilder {
+    // parry's cylinder axis is y: turn it onto body z.
+    let part = Pose::from_parts(Vector::ZERO, Rotation::from_rotation_x(FRAC_PI_2));
+    ColliderBuilder::compound(vec![(part, SharedShape::cylinder(half_height, radius))])
 }
 
 /// A fixed collider for a scenario obstacle; cylinders stand upright (axis along world z).
