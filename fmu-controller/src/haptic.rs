@@ -6,10 +6,12 @@
 //! between commanded and executed payload velocity, F_W). tau_HD components 0-2 are forces (N),
 //! 3-5 torques (N m) on the device.
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::Vector6;
 
 /// Eq. 47 with its gains.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct HapticController {
     /// k_1 >= 0 (N s/m on the device axes).
     pub k1: f64,

@@ -6,4 +6,5 @@ pub mod inputs;
 pub mod model;
 pub mod reference;
 pub mod shared;
+pub mod state;
 pub mod tension;

@@ -14,13 +14,15 @@
 //!
 //! Inner loop, Eq. 44: zeta_i = J_i (-k_d ^Q omega + k_p E^{-1}(v) (v_r - v)), yaw error wrapped.
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::rotation::{e_inverse, rpy_from_rotation, wrap_angle};
 use crate::model::QuadParams;
 
 /// Gains of Eq. 43-44.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct JointSpaceGains {
     /// k_1 on the velocity error (1/s).
     pub k1: f64,
@@ -48,7 +50,7 @@ impl Default for JointSpaceGains {
 }
 
 /// The anchor reference (a_i,ref and derivatives, Eq. 2, 4, 5) and yaw reference of one quadrotor.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct UavReference {
     pub a: Vector3<f64>,
     pub a_dot: Vector3<f64>,
@@ -58,7 +60,7 @@ pub struct UavReference {
 }
 
 /// Measured state of one quadrotor.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct UavState {
     /// a_i (m), F_W.
     pub a: Vector3<f64>,
@@ -71,7 +73,7 @@ pub struct UavState {
 }
 
 /// Output of one joint-space controller.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct UavCommand {
     /// tau_i (N), >= 0.
     pub thrust: f64,

@@ -9,6 +9,8 @@
 //! gimbal singularity or angle wrapping of a raw Euler-angle difference. Units: f_r in N and N m
 //! (moment about the origin of F_P), F_W.
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 use crate::model::rotation::attitude_error;
@@ -16,7 +18,7 @@ use crate::model::PayloadParams;
 
 /// Diagonal gains of Eq. 35: k1 on the velocity error (1/s), k2 on the pose error (1/s^2);
 /// components 0-2 translation, 3-5 rotation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TaskSpaceGains {
     pub k1: Vector6<f64>,
     pub k2: Vector6<f64>,
@@ -34,7 +36,7 @@ impl Default for TaskSpaceGains {
 }
 
 /// The payload reference (x_v,ref, x_dot_ref, x_ddot_ref) from the trajectory generator.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PayloadReference {
     /// p_ref (m), F_W.
     pub p: Vector3<f64>,
@@ -47,7 +49,7 @@ pub struct PayloadReference {
 }
 
 /// The measured payload state.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PayloadState {
     /// p (m), F_W.
     pub p: Vector3<f64>,

@@ -29,10 +29,12 @@
 //!
 //! so the discrete filter is stable for every `T > 0` and the bounds above hold sample by sample.
 
+use serde::{Deserialize, Serialize};
+
 use core::ops::{Add, Mul, Sub};
 
 /// The transition matrix `Phi` of the filter for one sample (dimensionless, 1/s and s entries).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LowPassCoefficients {
     phi_11: f64,
     phi_12: f64,
@@ -63,7 +65,7 @@ impl LowPassCoefficients {
 }
 
 /// State of the double low-pass filter for a signal of type `S` (`f64` or a nalgebra vector).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LowPass2<S> {
     /// `v_LP`, in the unit of the input.
     pub v_lp: S,

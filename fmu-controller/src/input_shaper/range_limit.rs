@@ -38,10 +38,12 @@
 //! braking `b_max = -eta_ddot_max` (the bang-bang phase); the last step brings the velocity exactly to
 //! zero, so the limit neither reverses the motion nor chatters at the bound.
 
+use serde::{Deserialize, Serialize};
+
 use super::lowpass::{LowPass2, LowPassCoefficients};
 
 /// Gains and limits of Eq. 49, SI units (angles in rad).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RangeParams {
     /// `k_eta` (1/s): tracking gain of the rate error.
     pub k_eta: f64,
@@ -103,7 +105,7 @@ impl RangeParams {
 }
 
 /// Internal state of Eq. 49 at sample k.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RangeState {
     pub filter: LowPass2<f64>,
     /// `eta_des(k)` (rad).
@@ -124,7 +126,7 @@ impl RangeState {
 }
 
 /// Which limit decided `eta_ddot_des` at a sample.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum RangeActivity {
     /// The "otherwise" branch of Eq. 49, unsaturated.
     Free,
@@ -135,7 +137,7 @@ pub enum RangeActivity {
 }
 
 /// The desired elevation at sample k; between samples the acceleration is held.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RangeSample {
     pub eta_des: f64,
     pub eta_dot_des: f64,
@@ -179,7 +181,7 @@ pub fn max_next_rate(room: f64, w: f64, a: f64, t_s: f64) -> f64 {
 }
 
 /// Eq. 49 with its filter: a discrete system run at the sample time `T`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RangeLimiter {
     params: RangeParams,
     coefficients: LowPassCoefficients,

@@ -34,12 +34,14 @@
 //! outward), `a_ref` steps to the bound, as with any hard saturation; the tests measure this as rare
 //! (4 engagements in 48 random 12 s runs, each a step below 4 % of A).
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::Vector3;
 
 use super::lowpass::{LowPass2, LowPassCoefficients};
 
 /// Gains and limits of Eq. 48, SI units.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrackingParams {
     /// `k_r` (1/s): tracking gain of the velocity error.
     pub k_r: f64,
@@ -86,7 +88,7 @@ impl TrackingParams {
 }
 
 /// Internal state of Eq. 48 at sample k.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrackingState {
     pub filter: LowPass2<Vector3<f64>>,
     /// `x_ref(k)` (m).
@@ -107,7 +109,7 @@ impl TrackingState {
 }
 
 /// Which limit of `sat` shortened the command at a sample.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Saturation {
     None,
     /// `||a_ref|| = A`.
@@ -179,7 +181,7 @@ pub fn saturate(
 }
 
 /// Eq. 48 with its filter: a discrete system run at the sample time `T`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Tracker {
     params: TrackingParams,
     coefficients: LowPassCoefficients,

@@ -13,6 +13,8 @@
 //! evaluated at the payload's reference orientation (the command moves the reference). The
 //! elevation rate (rad/s, in F_P) is broadcast to all cables: `^P eta_dot_hmn,i = ^P eta_dot_hmn`.
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::Vector3;
 
 use crate::model::rotation::world_omega_from_rpy_rates;
@@ -29,7 +31,7 @@ pub struct HumanCommand {
 }
 
 /// The human inputs as the reference generator uses them: `x_dot_hmn = [p_dot_hmn; omega_hmn]`.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct HumanInputs {
     /// `p_dot_hmn` (m/s), F_W.
     pub p_dot: Vector3<f64>,

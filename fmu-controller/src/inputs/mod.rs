@@ -17,6 +17,6 @@ pub mod spheres;
 
 pub use distance::{ObstacleShape, Proximity};
 pub use human::{HumanCommand, HumanInputs};
-pub use obstacle::{ObstacleAvoidance, ObstacleParams};
+pub use obstacle::{ObstacleAvoidance, ObstacleParams, ObstacleState};
 pub use potential::Potential;
 pub use spheres::{SphereModel, SphereParams};

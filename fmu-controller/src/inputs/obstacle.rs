@@ -22,6 +22,8 @@
 //! the sample time T, low-passed by a first-order filter with time constant tau_d (backward Euler:
 //! `z(k) = z(k-1) + T/(tau_d + T) (raw(k) - z(k-1))`). The first sample has zero derivative.
 
+use serde::{Deserialize, Serialize};
+
 use acts_interface::Obstacle;
 use nalgebra::{Matrix3, Vector3};
 
@@ -30,7 +32,7 @@ use super::potential::Potential;
 use super::spheres::{SphereModel, SphereParams};
 
 /// Parameters of the obstacle avoidance, SI units.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ObstacleParams {
     pub potential: Potential,
     pub spheres: SphereParams,
@@ -52,7 +54,7 @@ impl Default for ObstacleParams {
 }
 
 /// A numerically differentiated, first-order filtered 3-vector signal.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct FilteredDerivative {
     last: Option<Vector3<f64>>,
     rate: Vector3<f64>,
@@ -68,6 +70,19 @@ impl FilteredDerivative {
         self.last = Some(*y);
         self.rate
     }
+}
+
+/// What [`ObstacleAvoidance`] carries between samples: the derivative filters' memories and the
+/// last outputs (p_dot_obs, omega_obs,i and their filtered derivatives, clearance), for FMU states.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ObstacleState {
+    p_dot: Vector3<f64>,
+    p_ddot: Vector3<f64>,
+    p_filter: FilteredDerivative,
+    omega: Vec<Vector3<f64>>,
+    omega_dot: Vec<Vector3<f64>>,
+    omega_filters: Vec<FilteredDerivative>,
+    min_clearance: f64,
 }
 
 /// Eq. 27-28 for a fixed set of obstacles and m cables; per-cable storage sized once.
@@ -212,6 +227,35 @@ impl ObstacleAvoidance {
             }
         }
         self.min_clearance = min;
+    }
+
+    /// The state carried between samples (allocates: for saving an FMU state).
+    pub fn state(&self) -> ObstacleState {
+        ObstacleState {
+            p_dot: self.p_dot,
+            p_ddot: self.p_ddot,
+            p_filter: self.p_filter,
+            omega: self.omega.clone(),
+            omega_dot: self.omega_dot.clone(),
+            omega_filters: self.omega_filters.clone(),
+            min_clearance: self.min_clearance,
+        }
+    }
+
+    /// Restores a [`ObstacleAvoidance::state`] of a block with as many cables.
+    pub fn set_state(&mut self, s: ObstacleState) -> Result<(), String> {
+        let m = self.omega.len();
+        crate::state::check_len("omega_obs", s.omega.len(), m)?;
+        crate::state::check_len("omega_dot_obs", s.omega_dot.len(), m)?;
+        crate::state::check_len("omega_obs filters", s.omega_filters.len(), m)?;
+        self.p_dot = s.p_dot;
+        self.p_ddot = s.p_ddot;
+        self.p_filter = s.p_filter;
+        self.omega = s.omega;
+        self.omega_dot = s.omega_dot;
+        self.omega_filters = s.omega_filters;
+        self.min_clearance = s.min_clearance;
+        Ok(())
     }
 
     /// p_dot_obs (m/s), F_W (Eq. 27).

@@ -18,8 +18,10 @@
 //! tests/reference.rs; with 10 m/s the system keeps 0.26 m). The payload's p_dot_obs is clipped to
 //! the input shaper's V in any case.
 
+use serde::{Deserialize, Serialize};
+
 /// Parameters of U, SI units.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Potential {
     /// `k` (m^3/s): gain; U(delta_min + x) ~ k / x^2 near the pole.
     pub k: f64,

@@ -7,11 +7,13 @@
 //!
 //! `l_j` is the lever arm of Eq. 28 (distance from the sphere's centre to B_i).
 
+use serde::{Deserialize, Serialize};
+
 use acts_interface::geometry::PAYLOAD_SIZE;
 use nalgebra::Vector3;
 
 /// Sizes of the spheres, m.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SphereParams {
     /// r_P (m): payload sphere radius.
     pub payload_radius: f64,

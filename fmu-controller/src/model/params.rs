@@ -1,11 +1,13 @@
 //! Parameters of the model: payload (m_P, ^C I_C, ^P c_P), quadrotors (m_i, J_i), geometry
 //! (^P b_i, rho_i) and tension bounds (Eq. 22). Defaults: acts_interface::geometry (Section 5).
 
+use serde::{Deserialize, Serialize};
+
 use acts_interface::geometry as nominal;
 use nalgebra::{Matrix3, Vector3};
 
 /// Rigid payload (Section 3.2.1).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PayloadParams {
     /// m_P (kg).
     pub mass: f64,
@@ -16,7 +18,7 @@ pub struct PayloadParams {
 }
 
 /// One quadrotor (Section 3.2.2); the controller uses the same values for all.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct QuadParams {
     /// m_i (kg).
     pub mass: f64,
@@ -25,7 +27,7 @@ pub struct QuadParams {
 }
 
 /// The whole system for m cables.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SystemParams {
     pub payload: PayloadParams,
     pub quad: QuadParams,

@@ -9,6 +9,8 @@
 //!
 //! with b_i = W R_P,ref ^P b_i; xi_dot, xi_ddot are the velocity and acceleration of B_i.
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::Vector3;
 
 use super::internal_motion::CableReference;
@@ -16,7 +18,7 @@ use super::payload_trajectory::PayloadReference;
 use crate::model::kinematics::{anchor_acceleration, anchor_position, anchor_velocity};
 
 /// a_ref,i and its two derivatives (m, m/s, m/s^2), F_W.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct AnchorReference {
     pub chi: Vector3<f64>,
     pub chi_dot: Vector3<f64>,

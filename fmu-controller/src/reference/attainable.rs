@@ -21,6 +21,8 @@
 //! cables-only box value by up to m_P g |d_z|. With c_P = 0 the hover moment is zero and
 //! tau_Lp <= tau_Box always.
 
+use serde::{Deserialize, Serialize};
+
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, SupportedConeT,
@@ -29,7 +31,7 @@ use clarabel::solver::{
 use nalgebra::{Vector3, Vector6};
 
 /// Which reading of Eq. 32.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Reading {
     /// As printed: tensions in the box, no equilibrium.
     Box,

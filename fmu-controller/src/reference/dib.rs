@@ -13,12 +13,14 @@
 //! used for that evaluation. Both configurations use the same attachment points b_i (F_W, from the
 //! reference attitude). Defaults eps_trn = 0.92, eps_rot = 0.88 (Section 5).
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::{Vector3, Vector6};
 
 use super::attainable::{box_value, AttainableLp, Axis, Reading};
 
 /// Thresholds, reading and the data of Eq. 32.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DibParams {
     /// eps_trn, eps_rot in (0, 1).
     pub eps_trn: f64,
@@ -65,7 +67,7 @@ impl DibParams {
 }
 
 /// The DIB's output at one sample, with its diagnostics.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DibOutput {
     /// p_dot_DIB (m/s), omega_DIB (rad/s), F_W.
     pub p_dot: Vector3<f64>,

@@ -16,6 +16,8 @@
 //! Storage is sized for m cables at construction; a sample allocates nothing (box reading of the
 //! DIB; the LP reading calls Clarabel four times).
 
+use serde::{Deserialize, Serialize};
+
 use acts_interface::{geometry, Geometry, Obstacle};
 use nalgebra::{Matrix3, Vector3};
 
@@ -27,7 +29,7 @@ use super::internal_motion::{
 use super::payload_trajectory::{PayloadReference, PayloadTrajectory, PayloadTrajectoryParams};
 use super::spherical::direction;
 use crate::input_shaper::{RangeLimiter, RangeParams, RangeSample, RangeState};
-use crate::inputs::{HumanCommand, HumanInputs, ObstacleAvoidance, ObstacleParams};
+use crate::inputs::{HumanCommand, HumanInputs, ObstacleAvoidance, ObstacleParams, ObstacleState};
 use crate::model::rotation::{rotation_from_rpy, rpy_from_rotation};
 use crate::model::SystemParams;
 
@@ -124,13 +126,26 @@ pub enum ObstacleSource<'a> {
 
 /// The scalar and 3-vector results of sample k; per-cable results are in
 /// [`ReferenceChain::cables`] and [`ReferenceChain::anchors`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ChainSample {
     pub human: HumanInputs,
     pub dib: DibOutput,
     pub payload: PayloadReference,
     /// ^P eta_des and its derivatives (F_P).
     pub eta: RangeSample,
+}
+
+/// What a [`ReferenceChain`] carries from one sample to the next, for FMU states: the obstacle
+/// filters, the payload trajectory integrator (both input shapers, attitude), the elevation shaper,
+/// N_ref with its derivatives, and the anchor references of the last sample. The DIB keeps nothing
+/// between samples (its LPs are solved from scratch); b_world and n_des are work space.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ChainState {
+    obstacles: ObstacleState,
+    payload: PayloadTrajectory,
+    elevation: RangeLimiter,
+    internal: (Vec<Vector3<f64>>, Vec<CableReference>),
+    anchors: Vec<AnchorReference>,
 }
 
 /// Fig. 5 (with the inputs provider) for m cables.
@@ -230,6 +245,28 @@ impl ReferenceChain {
             payload,
             eta,
         }
+    }
+
+    /// The state carried between samples (allocates: for saving an FMU state).
+    pub fn state(&self) -> ChainState {
+        ChainState {
+            obstacles: self.obstacles.state(),
+            payload: self.payload,
+            elevation: self.elevation,
+            internal: self.internal.state(),
+            anchors: self.anchors.clone(),
+        }
+    }
+
+    /// Restores a [`ReferenceChain::state`] of a chain built with the same parameters.
+    pub fn set_state(&mut self, s: ChainState) -> Result<(), String> {
+        crate::state::check_len("anchor references", s.anchors.len(), self.anchors.len())?;
+        self.obstacles.set_state(s.obstacles)?;
+        self.internal.set_state(s.internal)?;
+        self.payload = s.payload;
+        self.elevation = s.elevation;
+        self.anchors = s.anchors;
+        Ok(())
     }
 
     /// N_ref(k) and derivatives, desired and reference angles, of the last sample.

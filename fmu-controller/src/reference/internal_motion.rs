@@ -36,6 +36,8 @@
 //! unit length. In absence of obstacles the elevation and azimuth errors obey e_dot = -k e, so N_ref
 //! converges to N_des.
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::{Matrix3, Vector3};
 
 use super::spherical::{angle_accelerations, angle_rates, angles, d_direction_d_eta, direction};
@@ -44,7 +46,7 @@ use crate::model::kinematics::{n_ddot, n_dot};
 use crate::model::rotation::wrap_angle;
 
 /// Gains of Eq. 30 and the sample time.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InternalMotionParams {
     /// k_eta (1/s).
     pub k_eta: f64,
@@ -86,7 +88,7 @@ impl Default for PayloadAttitude {
 }
 
 /// One cable at sample k: reference (Eq. 6-7, 29), desired, and the angles (rad) in F_W.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct CableReference {
     /// n_ref,i, n_dot_ref,i, n_ddot_ref,i (unit, 1/s, 1/s^2), F_W.
     pub n: Vector3<f64>,
@@ -284,6 +286,23 @@ impl InternalMotionGenerator {
             *n = rotate(n, &phi).try_normalize(1e-9).unwrap_or(*n);
         }
         &self.out
+    }
+
+    /// N_ref of the next sample and the cables of the last one (allocates: for FMU states).
+    pub fn state(&self) -> (Vec<Vector3<f64>>, Vec<CableReference>) {
+        (self.n_ref.clone(), self.out.clone())
+    }
+
+    /// Restores an [`InternalMotionGenerator::state`] of a generator with as many cables.
+    pub fn set_state(
+        &mut self,
+        (n_ref, out): (Vec<Vector3<f64>>, Vec<CableReference>),
+    ) -> Result<(), String> {
+        crate::state::check_len("N_ref", n_ref.len(), self.n_ref.len())?;
+        crate::state::check_len("cable references", out.len(), self.out.len())?;
+        self.n_ref = n_ref;
+        self.out = out;
+        Ok(())
     }
 
     /// The cables of the last computed sample.

@@ -7,6 +7,8 @@
 //! `R(k+1) = exp([omega_ref T + omega_dot_ref T^2/2]_x) R(k)`, and reported as W R_P and as
 //! roll-pitch-yaw v_ref = (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi).
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3, Vector6};
 
 use crate::input_shaper::{Saturation, Tracker, TrackingParams, TrackingState};
@@ -20,7 +22,7 @@ pub struct PayloadTrajectoryParams {
 }
 
 /// x_ref, x_dot_ref, x_ddot_ref at sample k (F_W).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PayloadReference {
     /// p_ref (m), p_dot_ref (m/s), p_ddot_ref (m/s^2).
     pub p: Vector3<f64>,
@@ -54,7 +56,7 @@ fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
 }
 
 /// DIB output -> x_ref (Eq. 48 twice, attitude on SO(3)).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PayloadTrajectory {
     translation: Tracker,
     rotation: Tracker,

@@ -7,10 +7,12 @@
 //! 4. per quadrotor, thrust and torques (Eq. 43-44) tracking chi_ref with the feedforward n_i t_r,i;
 //! 5. the haptic wrench (Eq. 47).
 
+use serde::{Deserialize, Serialize};
+
 use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
 use super::params::SharedParams;
-use super::references::ReferenceGenerator;
+use super::references::{GeneratorState, ReferenceGenerator};
 use acts_interface::Obstacle;
 
 use crate::control::{
@@ -18,10 +20,10 @@ use crate::control::{
 };
 use crate::inputs::HumanCommand;
 use crate::model::kinematics::{cable_from_anchor, wrench_matrix_into};
-use crate::tension::TensionDistribution;
+use crate::tension::{TensionDistribution, TensionState};
 
 /// The measured state (plant outputs), one entry per quadrotor.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Measured {
     pub payload: PayloadState,
     pub quads: Vec<UavState>,
@@ -48,7 +50,7 @@ impl Measured {
 }
 
 /// The operator's commands and the haptic device velocity (Section 4.1.1, 4.4).
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Operator {
     /// p_dot_hmn (m/s), F_W.
     pub p_dot: Vector3<f64>,
@@ -61,7 +63,7 @@ pub struct Operator {
 }
 
 /// The controller's outputs and diagnostics of one evaluation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     pub commands: Vec<UavCommand>,
     /// tau_HD (Eq. 47).
@@ -75,6 +77,16 @@ pub struct Outputs {
     pub iterations: usize,
     /// Measured n_i (F_W).
     pub n: Vec<Vector3<f64>>,
+}
+
+/// What a [`SharedController`] carries between steps, for FMU states: its parameters (the blocks
+/// are built from them), the references, the tension distribution's memory and the outputs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControllerState {
+    pub params: SharedParams,
+    references: GeneratorState,
+    tension: TensionState,
+    out: Outputs,
 }
 
 /// The shared controller: parameters, reference generator, solvers and preallocated work space.
@@ -150,6 +162,34 @@ impl SharedController {
             t_max,
             out,
         })
+    }
+
+    /// The state carried between steps (allocates: for saving an FMU state).
+    pub fn state(&self) -> ControllerState {
+        ControllerState {
+            params: self.params.clone(),
+            references: self.references.state(),
+            tension: self.tension.state(),
+            out: self.out.clone(),
+        }
+    }
+
+    /// Restores a [`SharedController::state`] into a controller built from the same parameters
+    /// up to the tunable gains (task, joint, haptic), which are taken from the state.
+    pub fn set_state(&mut self, s: ControllerState) -> Result<(), String> {
+        if !self.params.same_structure(&s.params) {
+            return Err("saved controller state: built from other parameters".into());
+        }
+        let m = self.out.tensions.len();
+        crate::state::check_len("commands", s.out.commands.len(), m)?;
+        crate::state::check_len("tensions", s.out.tensions.len(), m)?;
+        crate::state::check_len("cable directions", s.out.n.len(), m)?;
+        self.references.set_state(s.references)?;
+        self.tension.set_state(s.tension)?;
+        self.params = s.params;
+        self.out = s.out;
+        self.refresh_gains();
+        Ok(())
     }
 
     /// Copies tunable gains into the blocks (cheap; call after changing `params`).

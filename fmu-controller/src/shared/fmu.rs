@@ -19,6 +19,8 @@ use crate::model::rotation::{rotation_from_quaternion, rpy_from_rotation};
 use crate::reference::Reading;
 use crate::tension::Solver;
 
+mod state;
+
 type Var = Variable<SharedControllerFmu>;
 
 /// The shared controller with its FMI inputs.
@@ -37,6 +39,8 @@ pub struct SharedControllerFmu {
     dib_reading: i32,
     resources: Option<PathBuf>,
     controller: SharedController,
+    /// The scenario `controller` was built from.
+    built_scenario: String,
     initialized: bool,
 }
 
@@ -100,6 +104,7 @@ impl SharedControllerFmu {
         self.sync_measured();
         self.controller =
             SharedController::new(self.params.clone(), &obstacles, t, &self.measured)?;
+        self.built_scenario.clone_from(&self.scenario);
         Ok(())
     }
 
@@ -1305,6 +1310,7 @@ impl Model for SharedControllerFmu {
             dib_reading: 0,
             resources,
             controller,
+            built_scenario: DEFAULT_SCENARIO.to_string(),
             initialized: false,
         })
     }
@@ -1334,5 +1340,15 @@ impl Model for SharedControllerFmu {
         self.sync_measured();
         self.controller.evaluate(&self.measured, &self.operator);
         Ok(StepOutcome::Completed)
+    }
+
+    const CAN_SAVE_STATE: bool = true;
+
+    fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
+        self.save(out)
+    }
+
+    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        self.load(bytes)
     }
 }

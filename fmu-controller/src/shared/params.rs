@@ -2,6 +2,8 @@
 //! (masses, controller inertia, tension bounds, alpha = 0.5), acts_interface's nominal formation for
 //! the geometry, and our own tuning for the gains it does not give.
 
+use serde::{Deserialize, Serialize};
+
 use acts_interface::geometry as nominal;
 use nalgebra::Vector3;
 
@@ -14,7 +16,7 @@ use crate::reference::{DibParams, GeneratorParams, InternalMotionParams, Payload
 use crate::tension::{Solver, DEFAULT_ALPHA};
 
 /// Everything the importer may set before initialisation.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SharedParams {
     pub system: SystemParams,
     /// ^P alpha_i (rad): azimuths of the desired configuration N_des (constant, Section 4.2.1).
@@ -162,6 +164,16 @@ impl SharedParams {
         self.shaper_trn.validate()?;
         self.shaper_rot.validate()?;
         self.shaper_eta.validate()
+    }
+
+    /// Whether a controller built from `self` has the blocks of one built from `other`: equal up
+    /// to the gains a running controller takes over (task, joint, haptic).
+    pub fn same_structure(&self, other: &SharedParams) -> bool {
+        let mut gains_equal = other.clone();
+        gains_equal.task = self.task.clone();
+        gains_equal.joint = self.joint.clone();
+        gains_equal.haptic = self.haptic.clone();
+        gains_equal == *self
     }
 
     /// Sets the sample time of every shaper with the controller's.

@@ -8,6 +8,8 @@
 //! sample extrapolated with its acceleration held (positions, anchors, W R_P,ref). So no reference
 //! depends on an input set at the same communication point.
 
+use serde::{Deserialize, Serialize};
+
 use acts_interface::Obstacle;
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
@@ -15,13 +17,15 @@ use super::params::SharedParams;
 use crate::control::{PayloadReference, UavReference};
 use crate::inputs::HumanCommand;
 use crate::model::rotation::{rpy_from_rotation, world_omega_from_rpy_rates};
-use crate::reference::{ChainSample, Formation, InitialState, ObstacleSource, ReferenceChain};
+use crate::reference::{
+    ChainSample, ChainState, Formation, InitialState, ObstacleSource, ReferenceChain,
+};
 
 /// A step longer than this many samples is refused.
 const MAX_SAMPLES_PER_STEP: f64 = 1e7;
 
 /// The references of one cable and its quadrotor, at the current time.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CableReference {
     /// n_ref,i (F_W).
     pub n: Vector3<f64>,
@@ -36,7 +40,7 @@ pub struct CableReference {
 }
 
 /// Diagnostics of the last sample: DIB ratios and flags, obstacle terms.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
 pub struct Diagnostics {
     pub ratio_trn: f64,
     pub ratio_rot: f64,
@@ -46,6 +50,19 @@ pub struct Diagnostics {
     pub p_dot_obs: Vector3<f64>,
     /// Smallest distance between the system's spheres and the obstacles (m).
     pub min_clearance: f64,
+}
+
+/// What a [`ReferenceGenerator`] carries between steps, for FMU states: the chain, the grid
+/// (t_0, samples done), the last sample and the outputs at the current time.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GeneratorState {
+    chain: ChainState,
+    t_0: f64,
+    done: u64,
+    last: Option<ChainSample>,
+    payload: PayloadReference,
+    cables: Vec<CableReference>,
+    diagnostics: Diagnostics,
 }
 
 /// The reference generator on the controller's grid, and its current output.
@@ -122,6 +139,32 @@ impl ReferenceGenerator {
         g.advance(&HumanCommand::default());
         g.evaluate(t_0);
         Ok(g)
+    }
+
+    /// The state carried between steps (allocates: for saving an FMU state).
+    pub fn state(&self) -> GeneratorState {
+        GeneratorState {
+            chain: self.chain.state(),
+            t_0: self.t_0,
+            done: self.done,
+            last: self.last,
+            payload: self.payload.clone(),
+            cables: self.cables.clone(),
+            diagnostics: self.diagnostics.clone(),
+        }
+    }
+
+    /// Restores a [`ReferenceGenerator::state`] of a generator built with the same parameters.
+    pub fn set_state(&mut self, s: GeneratorState) -> Result<(), String> {
+        crate::state::check_len("cable references", s.cables.len(), self.cables.len())?;
+        self.chain.set_state(s.chain)?;
+        self.t_0 = s.t_0;
+        self.done = s.done;
+        self.last = s.last;
+        self.payload = s.payload;
+        self.cables = s.cables;
+        self.diagnostics = s.diagnostics;
+        Ok(())
     }
 
     fn sample_time(&self, k: u64) -> f64 {

@@ -85,6 +85,20 @@ impl ActiveSet {
         &self.warm
     }
 
+    /// Sets the warm-start set (as returned by [`ActiveSet::active_set`], e.g. from an FMU state):
+    /// at most r constraints, each < 2m.
+    pub fn set_warm_start(&mut self, warm: &[usize]) -> Result<(), String> {
+        let (r, constraints) = (self.lambda.len(), 2 * self.q_lambda.len());
+        if warm.len() > r || warm.iter().any(|k| *k >= constraints) {
+            return Err(format!(
+                "active set: warm start {warm:?} is not a set of at most {r} of {constraints} constraints"
+            ));
+        }
+        self.warm.clear();
+        self.warm.extend_from_slice(warm);
+        Ok(())
+    }
+
     /// Forgets the warm-start set.
     pub fn reset_warm_start(&mut self) {
         self.warm.clear();

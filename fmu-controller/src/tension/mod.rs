@@ -18,6 +18,8 @@
 //! As in the paper (Section 4.3.1), if no feasible tension exists the last valid tensions are kept
 //! and the status says so. Units: N for tensions, N and N m for the wrench.
 
+use serde::{Deserialize, Serialize};
+
 mod active_set;
 mod clarabel_qp;
 pub mod fmu;
@@ -45,7 +47,7 @@ pub const FULL_POSE: usize = 6;
 pub const ACCEPT_TOL: f64 = 1e-6;
 
 /// Which algorithm solves Eq. 38-42.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Solver {
     /// Reduced form (Eq. 50-56) with a dual active-set method (Goldfarb-Idnani).
     ActiveSet,
@@ -105,6 +107,14 @@ enum Backend {
     ActiveSet(Box<(NullSpace, ActiveSet)>),
     Clarabel(Box<ClarabelFull>),
     ClarabelReduced(Box<(NullSpace, ClarabelReduced)>),
+}
+
+/// The state of a [`TensionDistribution`] between solves (see [`TensionDistribution::state`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TensionState {
+    t_last: Vec<f64>,
+    has_valid: bool,
+    warm: Vec<usize>,
 }
 
 /// Tension distribution for a fixed task dimension n and number of cables m.
@@ -188,6 +198,30 @@ impl TensionDistribution {
             Backend::ActiveSet(b) => b.1.active_set(),
             _ => &[],
         }
+    }
+
+    /// What a solve carries to the next, for FMU states: the last valid tensions (N), whether
+    /// there are any, and the ActiveSet warm start. The rest is work space: every solve starts
+    /// from the data (Clarabel keeps only its equilibration of the first problem, not saved).
+    pub fn state(&self) -> TensionState {
+        TensionState {
+            t_last: self.t_last.clone(),
+            has_valid: self.has_valid,
+            warm: self.active_set().to_vec(),
+        }
+    }
+
+    /// Restores a [`TensionDistribution::state`] of a distribution with as many cables.
+    pub fn set_state(&mut self, s: TensionState) -> Result<(), String> {
+        crate::state::check_len("last valid tensions", s.t_last.len(), self.t_last.len())?;
+        match &mut self.backend {
+            Backend::ActiveSet(b) => b.1.set_warm_start(&s.warm)?,
+            _ if s.warm.is_empty() => {}
+            _ => return Err("a warm start for a Clarabel tension solver".into()),
+        }
+        self.t_last = s.t_last;
+        self.has_valid = s.has_valid;
+        Ok(())
     }
 
     /// Forgets the warm start (ActiveSet), e.g. after a jump in the configuration.
