@@ -14,6 +14,7 @@ pub mod physics;
 pub mod sensors;
 pub mod truth;
 mod variables;
+pub mod ziggurat;
 
 pub use config::PlantConfig;
 pub use fmu::CablePlantFmu;

@@ -1,16 +1,19 @@
 //! Measurement noise: a small deterministic Gaussian generator.
 //!
-//! Our own xoshiro256++ (seeded by splitmix64) and Marsaglia's polar method instead of `rand_distr`:
-//! the sample stream must stay bit-for-bit the same across dependency upgrades (reproducible runs,
-//! fmi2SetFMUstate), and its whole state (four words and a cached normal) serializes trivially.
+//! Our own xoshiro256++ (seeded by splitmix64) and a ziggurat ([`crate::ziggurat`]) instead of
+//! `rand_distr`: the sample stream must stay bit-for-bit the same across dependency upgrades
+//! (reproducible runs, fmi2SetFMUstate), and its whole state (four words) serializes trivially.
+//! The ziggurat because 4 x 3 normals per body and step are a tenth of the FMU's step with
+//! Box-Muller (ln, sqrt, sin, cos per pair); the ziggurat's common path is one draw and a multiply.
 
 use serde::{Deserialize, Serialize};
+
+use crate::ziggurat;
 
 /// A seeded stream of standard normal samples.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Gaussian {
     s: [u64; 4],
-    spare: Option<f64>,
 }
 
 impl Gaussian {
@@ -26,7 +29,6 @@ impl Gaussian {
         };
         Gaussian {
             s: [next(), next(), next(), next()],
-            spare: None,
         }
     }
 
@@ -44,28 +46,47 @@ impl Gaussian {
         result
     }
 
-    /// Uniform in [-1, 1): 53 random bits.
-    fn symmetric(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (2.0 / (1u64 << 53) as f64) - 1.0
+    /// Uniform in (0, 1]: 53 random bits, never 0 (ln is taken).
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 1.0) * (1.0 / (1u64 << 53) as f64)
     }
 
-    /// One N(0, 1) sample by Marsaglia's polar method: (u, v) uniform in the unit disc, s = u^2 + v^2,
-    /// then u sqrt(-2 ln s / s) and v sqrt(-2 ln s / s) are two independent standard normals (the
-    /// second is kept for the next call). Unlike Box-Muller it needs no sin/cos: one ln and one
-    /// sqrt per pair, at 4/pi uniform pairs per accepted pair.
+    /// One N(0, 1) sample by the ziggurat (see [`crate::ziggurat`]).
     pub fn standard(&mut self) -> f64 {
-        if let Some(z) = self.spare.take() {
-            return z;
-        }
+        let layers = ziggurat::layers();
         loop {
-            let u = self.symmetric();
-            let v = self.symmetric();
-            let s = u * u + v * v;
-            // s = 0 would take ln 0; s >= 1 falls outside the disc.
-            if s > 0.0 && s < 1.0 {
-                let k = (-2.0 * s.ln() / s).sqrt();
-                self.spare = Some(v * k);
-                return u * k;
+            let hz = self.next_u64() as i64;
+            let iz = (hz & (ziggurat::LAYERS as i64 - 1)) as usize;
+            let Some(layer) = layers.get(iz) else {
+                continue;
+            };
+            let x = hz as f64 * layer.w;
+            if hz.unsigned_abs() < layer.k {
+                return x;
+            }
+            if iz == 0 {
+                return self.tail(hz > 0);
+            }
+            // The wedge: uniform height between f(x_iz) and f(x_iz-1), under the density?
+            let y = layer.f + self.uniform() * (layer.f_above - layer.f);
+            if y < (-0.5 * x * x).exp() {
+                return x;
+            }
+        }
+    }
+
+    /// |z| > r from the normal's tail (Marsaglia 1964): x = -ln(U1) / r, y = -ln(U2), accept
+    /// when 2 y >= x^2; then r + x.
+    fn tail(&mut self, positive: bool) -> f64 {
+        loop {
+            let x = -self.uniform().ln() / ziggurat::R;
+            let y = -self.uniform().ln();
+            if y + y >= x * x {
+                return if positive {
+                    ziggurat::R + x
+                } else {
+                    -(ziggurat::R + x)
+                };
             }
         }
     }
@@ -143,6 +164,17 @@ mod tests {
         assert!((p[0] - 0.31731).abs() < 0.004, "{p:?}");
         assert!((p[1] - 0.04550).abs() < 0.0015, "{p:?}");
         assert!((p[2] - 0.00270).abs() < 0.0004, "{p:?}");
+        // Beyond r = 3.44: the ziggurat's tail. P(|z| > 3.5) = 4.65e-4, P(|z| > 4) = 6.3e-5.
+        let mut g = Gaussian::new(12);
+        let (mut over35, mut over4) = (0usize, 0usize);
+        for _ in 0..n {
+            let z = g.standard().abs();
+            over35 += usize::from(z > 3.5);
+            over4 += usize::from(z > 4.0);
+        }
+        let (p35, p4) = (over35 as f64 / n as f64, over4 as f64 / n as f64);
+        assert!((p35 - 4.65e-4).abs() < 1.1e-4, "{p35}");
+        assert!((p4 - 6.3e-5).abs() < 4.5e-5, "{p4}");
     }
 
     #[test]
