@@ -7,7 +7,9 @@
 //! - restoring into a fresh instance (parameters set, or not even those) reproduces them too;
 //! - with the Clarabel tension solver and the LP reading of the DIB, a rollback in the same instance
 //!   is exact as well;
-//! - a truncated, corrupted, extended or foreign buffer is refused.
+//! - a truncated, corrupted, extended or foreign buffer is refused;
+//! - update_outputs and do_step allocate nothing, before and after a restore;
+//! - the tension distribution's state carries the ActiveSet warm start.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -15,11 +17,44 @@
     clippy::panic
 )]
 
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::collections::HashMap;
 
 use acts_interface::{signals as sig, M};
 use fmi_export::{Access, Causality, Context, LogLevel, Model, StepOutcome, Variable};
 use fmu_controller::shared::SharedControllerFmu;
+use fmu_controller::tension::{Solver, TensionDistribution};
+use nalgebra::DMatrix;
+
+// ---- allocation counter (per thread, so parallel tests do not disturb each other) ----
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}
 
 /// Communication step (s): not a multiple of the controller's T = 2 ms, so saved states fall
 /// between samples and the extrapolated references matter.
@@ -50,6 +85,8 @@ struct Harness {
     index: HashMap<String, usize>,
     plant: Plant,
     k: u64,
+    /// Heap allocations inside update_outputs and do_step (after initialization).
+    allocated: usize,
 }
 
 impl Harness {
@@ -71,6 +108,7 @@ impl Harness {
                 a: vec![[0.0; 3]; M],
             },
             k: 0,
+            allocated: 0,
         };
         h.plant.p = [0, 1, 2].map(|k| h.get(&sig::payload_position(k)));
         h.plant.a = (0..M)
@@ -166,7 +204,9 @@ impl Harness {
         for (k, x) in q.into_iter().enumerate() {
             self.set(&sig::payload_quaternion(k), x);
         }
+        let before = allocations();
         self.fmu.update_outputs(t).unwrap();
+        self.allocated += allocations() - before;
         let out = self.outputs();
         for k in 0..3 {
             let p_ref = self.get(&format!("ref.p[{}]", k + 1));
@@ -178,7 +218,9 @@ impl Harness {
         }
         self.plant.yaw += 0.3 * (self.get("ref.rpy[3]") - self.plant.yaw);
         let ctx = Context::new("state", None, &ignore);
+        let before = allocations();
         let outcome = self.fmu.do_step(&ctx, t, H).unwrap();
+        self.allocated += allocations() - before;
         assert_eq!(outcome, StepOutcome::Completed);
         self.k += 1;
         out
@@ -293,4 +335,45 @@ fn truncated_corrupted_or_foreign_buffers_are_refused() {
     let first = h.run(20);
     h.restore(&saved);
     assert_eq!(first_difference(&first, &h.run(20)), None);
+}
+
+#[test]
+fn steps_allocate_nothing_before_or_after_a_restore() {
+    let mut h = running(SAVE_AT, false);
+    assert_eq!(h.allocated, 0, "update_outputs/do_step allocated");
+    let saved = h.save();
+    h.restore(&saved);
+    h.run(100);
+    assert_eq!(
+        h.allocated, 0,
+        "update_outputs/do_step allocated after a restore"
+    );
+}
+
+#[test]
+fn the_tension_state_carries_the_active_set_warm_start() {
+    // One task row (sum of tensions = w_r) and three cables, two of them held at t_max = 2 N.
+    let w = DMatrix::from_row_slice(1, 3, &[1.0, 1.0, 1.0]);
+    let (t_min, t_max) = ([0.0; 3], [2.0, 2.0, 10.0]);
+    let mut a = TensionDistribution::with_task_dim(1, 3, Solver::ActiveSet).unwrap();
+    let t = a.solve(&w, &[11.0], &t_min, &t_max, 0.5).tensions.to_vec();
+    for (t_i, expected) in t.iter().zip([2.0, 2.0, 7.0]) {
+        assert!((t_i - expected).abs() < 1e-12, "t_r = {t:?}");
+    }
+    assert_eq!(a.active_set().len(), 2);
+    let mut b = TensionDistribution::with_task_dim(1, 3, Solver::ActiveSet).unwrap();
+    b.set_state(a.state()).unwrap();
+    assert_eq!(b.state(), a.state());
+    assert_eq!(b.active_set(), a.active_set());
+    let next = |d: &mut TensionDistribution| {
+        let r = d.solve(&w, &[10.5], &t_min, &t_max, 0.5);
+        (
+            r.tensions.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            r.iterations,
+        )
+    };
+    assert_eq!(next(&mut a), next(&mut b));
+    // A state for more cables is refused.
+    let four = TensionDistribution::with_task_dim(1, 4, Solver::ActiveSet).unwrap();
+    assert!(b.set_state(four.state()).is_err());
 }
