@@ -17,6 +17,12 @@ use crate::math::vec3;
 pub use build::initial_quad_pose;
 pub use cable::CableReading;
 
+/// Continuous collision detection off (rapier's default, 1, sweeps every fast dynamic body each
+/// step). Nothing here can tunnel: at 2 ms a quadrotor at 10 m/s moves 2 cm, less than its
+/// collider's 6 cm thickness, and obstacles are decimetres thick. Off, rapier skips the per-body
+/// motion test and the sweep bookkeeping of every step.
+pub const MAX_CCD_SUBSTEPS: usize = 0;
+
 /// The inputs held over one communication step.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Inputs {
@@ -92,6 +98,7 @@ impl Plant {
         let handles = build::build(&cfg, &mut sets)?;
         let params = IntegrationParameters {
             num_solver_iterations: cfg.solver_iterations,
+            max_ccd_substeps: MAX_CCD_SUBSTEPS,
             ..IntegrationParameters::default()
         };
         let m = cfg.m();
