@@ -5,8 +5,8 @@
 //! (`acts_interface::signals`). The actuator commands and the haptic wrench are direct feedthrough
 //! of the measured state set at the same communication point (the references are states, advanced
 //! in doStep); ModelStructure lists exactly the inputs each output reads. It can save, restore and
-//! serialize its state (canGetAndSetFMUstate, canSerializeFMUstate; module `state`), so a master can roll
-//! the whole loop back after an fmi2Discard.
+//! serialize its state (canGetAndSetFMUstate, canSerializeFMUstate; module `state`), so a master
+//! can roll the whole loop back after an fmi2Discard.
 
 use std::path::{Path, PathBuf};
 
