@@ -2,7 +2,11 @@
 //! real-time factor h / cost. Run: `cargo bench -p fmu-plant --bench step`.
 //!
 //! Measured: the plant world (rapier steps, forces, tensions), plus clearance against the default
-//! scenario's obstacles and the outputs; and the whole FMU model at this build's m.
+//! scenario's obstacles and the outputs (also with rapier's default CCD, the baseline of the
+//! plant's CCD-off setting); and the whole FMU model at this build's m (default scenario, noise,
+//! all outputs). Thread CPU time is the figure to read on a shared machine; instruction counts
+//! (`valgrind --tool=callgrind --toggle-collect='*CablePlantFmu*advance*'` on this binary) are
+//! the repeatable one.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -66,13 +70,18 @@ fn hovering(mut cfg: PlantConfig) -> (Plant, Hover) {
     (plant, h)
 }
 
-fn bench_plant(m: usize) -> (f64, f64) {
+/// `ccd_substeps`: `None` for the plant's setting, `Some(1)` for rapier's default (the baseline
+/// the plant's CCD-off setting is measured against, in the same run).
+fn bench_plant(m: usize, ccd_substeps: Option<usize>) -> (f64, f64) {
     let scenario = Scenario::default_scenario().unwrap();
     let mut cfg = PlantConfig::nominal(m, &scenario.start);
     cfg.obstacles = scenario.obstacles;
     let rounds = (0..ROUNDS)
         .map(|_| {
             let (mut plant, hover) = hovering(cfg.clone());
+            if let Some(n) = ccd_substeps {
+                plant.state.params.max_ccd_substeps = n;
+            }
             let mut u = Inputs::zero(m);
             let mut c = Clearance::new(m);
             let cost = timed(|| {
@@ -100,7 +109,12 @@ fn bench_fmu() -> (f64, f64) {
             let mut u = Inputs::zero(acts_interface::M);
             timed(|| {
                 hover.inputs(f.plant(), &mut u);
-                f.inputs_mut().clone_from(&u);
+                // Field by field, as an importer's fmi2SetReal does: the derived clone_from
+                // would allocate three vectors per step.
+                let x = f.inputs_mut();
+                x.thrust.copy_from_slice(&u.thrust);
+                x.torque.copy_from_slice(&u.torque);
+                x.f_quad.copy_from_slice(&u.f_quad);
                 f.advance(H).unwrap();
                 black_box(f.outputs());
             })
@@ -218,15 +232,18 @@ fn main() {
     for m in [8, 12] {
         report(
             &format!("plant + clearance (default scenario), m = {m}"),
-            bench_plant(m),
+            bench_plant(m, None),
         );
     }
+    let baseline = bench_plant(8, Some(1));
+    report("  the same, m = 8, rapier's default CCD", baseline);
+    let fmu = bench_fmu();
     report(
         &format!(
-            "CablePlantFmu::advance (no obstacles), m = {}",
+            "CablePlantFmu::advance (default scenario), m = {}",
             acts_interface::M
         ),
-        bench_fmu(),
+        fmu,
     );
     bench_state();
 }

@@ -47,6 +47,16 @@ impl Clearance {
 
     /// Recomputes every distance from the plant's current state (no allocation after the first).
     pub fn update(&mut self, plant: &Plant) {
+        self.update_with(plant, |i| plant.cable(i).map(|c| (c.b, c.a)));
+    }
+
+    /// As [`Clearance::update`], with cable i's ends (B_i, A_i) in F_W from `cable_ends` (the
+    /// outputs have them already: reading them again from the bodies cost 1.5 % of a step).
+    pub fn update_with(
+        &mut self,
+        plant: &Plant,
+        cable_ends: impl Fn(usize) -> Option<(Vector, Vector)>,
+    ) {
         let colliders = &plant.state.sets.colliders;
         let handles = &plant.state.handles;
         if self.obstacle_boxes.len() != handles.obstacles.len() {
@@ -94,9 +104,9 @@ impl Clearance {
             self.min = self.min.min(*d);
         }
         for (i, d) in self.cables.iter_mut().enumerate() {
-            *d = plant.cable(i).map_or(NO_OBSTACLE, |c| {
-                let bound = Aabb::new(c.b.min(c.a), c.b.max(c.a));
-                to_obstacles(&Pose::IDENTITY, &Segment::new(c.b, c.a), &bound)
+            *d = cable_ends(i).map_or(NO_OBSTACLE, |(b, a)| {
+                let bound = Aabb::new(b.min(a), b.max(a));
+                to_obstacles(&Pose::IDENTITY, &Segment::new(b, a), &bound)
             });
             self.min = self.min.min(*d);
         }

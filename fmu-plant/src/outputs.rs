@@ -1,6 +1,7 @@
 //! Everything the FMU outputs at a communication point, computed from the plant and the held noise.
 
 use acts_interface::M;
+use rapier3d_f64::prelude::Vector;
 use serde::{Deserialize, Serialize};
 
 use crate::clearance::Clearance;
@@ -26,6 +27,9 @@ impl Noise {
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CableOut {
+    /// B_i on the payload and the anchor A_i, F_W, m (the clearance's segment).
+    pub b: Vector,
+    pub a: Vector,
     pub tension: f64,
     pub tension_peak: f64,
     pub stretch: f64,
@@ -78,6 +82,8 @@ impl Outputs {
             let c = plant.cable(i).ok_or("cable missing")?;
             if let Some(out) = self.cables.get_mut(i) {
                 *out = CableOut {
+                    b: c.b,
+                    a: c.a,
                     tension: c.tension,
                     tension_peak: c.tension_peak,
                     stretch: c.stretch,
@@ -85,7 +91,9 @@ impl Outputs {
                 };
             }
         }
-        self.clearance.update(plant);
+        let cables = &self.cables;
+        self.clearance
+            .update_with(plant, |i| cables.get(i).map(|c| (c.b, c.a)));
         self.contacts = i32::try_from(plant.state.contacts).unwrap_or(i32::MAX);
         Ok(())
     }
