@@ -33,6 +33,7 @@ impl Gaussian {
     }
 
     /// xoshiro256++ next word.
+    #[inline]
     fn next_u64(&mut self) -> u64 {
         let [s0, s1, s2, s3] = self.s;
         let result = s0.wrapping_add(s3).rotate_left(23).wrapping_add(s0);
@@ -51,14 +52,26 @@ impl Gaussian {
         ((self.next_u64() >> 11) as f64 + 1.0) * (1.0 / (1u64 << 53) as f64)
     }
 
-    /// One N(0, 1) sample by the ziggurat (see [`crate::ziggurat`]).
+    /// One N(0, 1) sample by the ziggurat (see [`crate::ziggurat`]). Inlined: the common path is
+    /// a dozen instructions, a call and the state's load and store would double it.
+    #[inline]
     pub fn standard(&mut self) -> f64 {
+        let hz = self.next_u64() as i64;
+        let iz = (hz & (ziggurat::LAYERS as i64 - 1)) as usize;
+        match ziggurat::layers().get(iz) {
+            Some(layer) if hz.unsigned_abs() < layer.k => hz as f64 * layer.w,
+            _ => self.rejected(hz, iz),
+        }
+    }
+
+    /// The rare draws (1 %): the wedge test, the tail, or a fresh draw.
+    #[cold]
+    #[inline(never)]
+    fn rejected(&mut self, mut hz: i64, mut iz: usize) -> f64 {
         let layers = ziggurat::layers();
         loop {
-            let hz = self.next_u64() as i64;
-            let iz = (hz & (ziggurat::LAYERS as i64 - 1)) as usize;
             let Some(layer) = layers.get(iz) else {
-                continue;
+                return 0.0;
             };
             let x = hz as f64 * layer.w;
             if hz.unsigned_abs() < layer.k {
@@ -67,11 +80,13 @@ impl Gaussian {
             if iz == 0 {
                 return self.tail(hz > 0);
             }
-            // The wedge: uniform height between f(x_iz) and f(x_iz-1), under the density?
+            // The wedge: a uniform height between f(x_iz) and f(x_iz-1), under the density?
             let y = layer.f + self.uniform() * (layer.f_above - layer.f);
             if y < (-0.5 * x * x).exp() {
                 return x;
             }
+            hz = self.next_u64() as i64;
+            iz = (hz & (ziggurat::LAYERS as i64 - 1)) as usize;
         }
     }
 

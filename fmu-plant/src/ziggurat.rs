@@ -28,6 +28,7 @@ pub struct Layer {
 }
 
 /// The 128 layers, built once per process (the zigset recursion of the paper, in f64).
+#[inline]
 pub fn layers() -> &'static [Layer; LAYERS] {
     static TABLES: OnceLock<[Layer; LAYERS]> = OnceLock::new();
     TABLES.get_or_init(build)
