@@ -323,7 +323,9 @@ pub unsafe fn reset<M: Model>(c: Fmi2Component) -> Fmi2Status {
     unsafe { with_instance::<M>(c, "fmi2Reset", state::RESET, |inst| ok(inst.reset())) }
 }
 
-/// Generates one get/set wrapper per FMI type around the matching `Instance` method.
+/// Generates one get/set wrapper per FMI type around the matching `Instance` method. `$convert`
+/// turns the C array `$v` into what the method takes: the slice itself for numbers (no allocation
+/// per call: masters set inputs every step), owned strings for fmi2SetString.
 macro_rules! value_access {
     ($get:ident, $set:ident, $c_get:literal, $c_set:literal, $t:ty, $in:ty,
      $inst_get:ident, $inst_set:ident, |$v:ident| $convert:expr) => {
@@ -356,13 +358,9 @@ macro_rules! value_access {
             unsafe {
                 with_instance::<M>(c, $c_set, state::SET, |inst| {
                     let vrs = slice(vr, nvr, $c_set, "vr[]").map_err(|m| (Fmi2Status::Error, m))?;
-                    let raw =
+                    let $v =
                         slice(value, nvr, $c_set, "value[]").map_err(|m| (Fmi2Status::Error, m))?;
-                    let values = raw
-                        .iter()
-                        .map(|$v| $convert)
-                        .collect::<Result<Vec<_>>>()
-                        .map_err(|m| (Fmi2Status::Error, m))?;
+                    let values = $convert.map_err(|m: String| (Fmi2Status::Error, m))?;
                     ok(inst.$inst_set(vrs, &values))
                 })
             }
@@ -379,7 +377,7 @@ value_access!(
     f64,
     get_real,
     set_real,
-    |x| Ok(*x)
+    |raw| Ok::<_, String>(raw)
 );
 value_access!(
     get_integer,
@@ -390,7 +388,7 @@ value_access!(
     Fmi2Integer,
     get_integer,
     set_integer,
-    |x| Ok(*x)
+    |raw| Ok::<_, String>(raw)
 );
 value_access!(
     get_boolean,
@@ -401,7 +399,7 @@ value_access!(
     Fmi2Boolean,
     get_boolean,
     set_boolean,
-    |x| Ok(*x)
+    |raw| Ok::<_, String>(raw)
 );
 value_access!(
     get_string,
@@ -412,9 +410,12 @@ value_access!(
     Fmi2String,
     get_string,
     set_string,
-    |p| string(*p)
-        .map(str::to_string)
-        .ok_or_else(|| "fmi2SetString: a value is NULL or not UTF-8".to_string())
+    |raw| raw
+        .iter()
+        .map(|p| string(*p)
+            .map(str::to_string)
+            .ok_or_else(|| "fmi2SetString: a value is NULL or not UTF-8".to_string()))
+        .collect::<Result<Vec<_>>>()
 );
 
 /// # Safety

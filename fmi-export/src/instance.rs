@@ -133,7 +133,7 @@ impl<M: Model> Instance<M> {
         let vars = M::variables();
         let built = {
             let log = |level: LogLevel, msg: &str| logger.model_log(level, msg);
-            let ctx = Context::new(args.name, args.resources.clone(), &log);
+            let ctx = Context::new(args.name, args.resources.as_deref(), &log);
             M::new(&ctx).and_then(|model| Ok((describe::describe(&model, &vars)?, model)))
         };
         let (md, model) = match built {
@@ -198,7 +198,7 @@ impl<M: Model> Instance<M> {
         let logger = &self.logger;
         let log = |level: LogLevel, msg: &str| logger.model_log(level, msg);
         let name = logger.instance_name.to_str().unwrap_or_default();
-        let ctx = Context::new(name, self.resources.clone(), &log);
+        let ctx = Context::new(name, self.resources.as_deref(), &log);
         f(&mut self.model, &ctx)
     }
 
@@ -378,10 +378,32 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+    /// The frame of every fmi2Set*: nothing is written unless every value is acceptable, then the
+    /// outputs are marked stale.
+    fn set_values<T>(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Variable<M>, u32, &T) -> Result<()>,
+        apply: impl Fn(&Access<M>, &mut M, &T),
+    ) -> Result<()> {
         for (vr, x) in vrs.iter().zip(values) {
-            let v = self.variable("fmi2SetReal", *vr)?;
-            self.check_settable("fmi2SetReal", *vr, v)?;
+            let v = self.variable(function, *vr)?;
+            self.check_settable(function, *vr, v)?;
+            check(v, *vr, x)?;
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            if let Some(v) = usize::try_from(*vr).ok().and_then(|i| self.vars.get(i)) {
+                apply(&v.access, &mut self.model, x);
+            }
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
+        let check = |v: &Variable<M>, vr: u32, x: &f64| {
             if !matches!(v.access, Access::Real { .. }) {
                 return Err(format!("fmi2SetReal: value reference {vr} is not a Real"));
             }
@@ -399,87 +421,56 @@ impl<M: Model> Instance<M> {
                     v.max.unwrap_or(f64::INFINITY)
                 ));
             }
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            if let Some(Access::Real { set: Some(set), .. }) = usize::try_from(*vr)
-                .ok()
-                .and_then(|i| self.vars.get(i))
-                .map(|v| &v.access)
-            {
-                set(&mut self.model, *x);
+            Ok(())
+        };
+        self.set_values("fmi2SetReal", vrs, values, check, |a, m, x| {
+            if let Access::Real { set: Some(set), .. } = a {
+                set(m, *x);
             }
-        }
-        self.dirty = true;
-        Ok(())
+        })
     }
 
     pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
-        for vr in vrs {
-            let v = self.variable("fmi2SetInteger", *vr)?;
-            self.check_settable("fmi2SetInteger", *vr, v)?;
-            if !matches!(v.access, Access::Integer { .. }) {
-                return Err(format!(
-                    "fmi2SetInteger: value reference {vr} is not an Integer"
-                ));
+        let check = |v: &Variable<M>, vr: u32, _: &i32| match v.access {
+            Access::Integer { .. } => Ok(()),
+            _ => Err(format!(
+                "fmi2SetInteger: value reference {vr} is not an Integer"
+            )),
+        };
+        self.set_values("fmi2SetInteger", vrs, values, check, |a, m, x| {
+            if let Access::Integer { set: Some(set), .. } = a {
+                set(m, *x);
             }
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            if let Some(Access::Integer { set: Some(set), .. }) = usize::try_from(*vr)
-                .ok()
-                .and_then(|i| self.vars.get(i))
-                .map(|v| &v.access)
-            {
-                set(&mut self.model, *x);
-            }
-        }
-        self.dirty = true;
-        Ok(())
+        })
     }
 
+    /// `values` are fmi2Boolean ints: 0 is false, anything else true.
     pub(crate) fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
-        for vr in vrs {
-            let v = self.variable("fmi2SetBoolean", *vr)?;
-            self.check_settable("fmi2SetBoolean", *vr, v)?;
-            if !matches!(v.access, Access::Boolean { .. }) {
-                return Err(format!(
-                    "fmi2SetBoolean: value reference {vr} is not a Boolean"
-                ));
+        let check = |v: &Variable<M>, vr: u32, _: &i32| match v.access {
+            Access::Boolean { .. } => Ok(()),
+            _ => Err(format!(
+                "fmi2SetBoolean: value reference {vr} is not a Boolean"
+            )),
+        };
+        self.set_values("fmi2SetBoolean", vrs, values, check, |a, m, x| {
+            if let Access::Boolean { set: Some(set), .. } = a {
+                set(m, *x != 0);
             }
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            if let Some(Access::Boolean { set: Some(set), .. }) = usize::try_from(*vr)
-                .ok()
-                .and_then(|i| self.vars.get(i))
-                .map(|v| &v.access)
-            {
-                set(&mut self.model, *x != 0);
-            }
-        }
-        self.dirty = true;
-        Ok(())
+        })
     }
 
     pub(crate) fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Result<()> {
-        for vr in vrs {
-            let v = self.variable("fmi2SetString", *vr)?;
-            self.check_settable("fmi2SetString", *vr, v)?;
-            if !matches!(v.access, Access::String { .. }) {
-                return Err(format!(
-                    "fmi2SetString: value reference {vr} is not a String"
-                ));
+        let check = |v: &Variable<M>, vr: u32, _: &String| match v.access {
+            Access::String { .. } => Ok(()),
+            _ => Err(format!(
+                "fmi2SetString: value reference {vr} is not a String"
+            )),
+        };
+        self.set_values("fmi2SetString", vrs, values, check, |a, m, x| {
+            if let Access::String { set: Some(set), .. } = a {
+                set(m, x.clone());
             }
-        }
-        for (vr, x) in vrs.iter().zip(values) {
-            if let Some(Access::String { set: Some(set), .. }) = usize::try_from(*vr)
-                .ok()
-                .and_then(|i| self.vars.get(i))
-                .map(|v| &v.access)
-            {
-                set(&mut self.model, x.clone());
-            }
-        }
-        self.dirty = true;
-        Ok(())
+        })
     }
 
     /// fmi2DoStep from `t` over `h` (both in s).

@@ -5,7 +5,7 @@
 //! layer ([`crate::instance`], [`crate::export_fmu!`]) does everything else: the state machine, argument
 //! checks, value-reference lookup, logging, panics, resource URIs and modelDescription.xml.
 
-use std::path::PathBuf;
+use std::path::Path;
 
 use crate::variable::Variable;
 
@@ -29,8 +29,9 @@ pub struct ModelInfo {
 pub struct Context<'a> {
     /// Name given to fmi2Instantiate.
     pub instance_name: &'a str,
-    /// The FMU's unpacked `resources/` directory, when it can be found.
-    pub resources: Option<PathBuf>,
+    /// The FMU's unpacked `resources/` directory, when it can be found (borrowed: building a
+    /// context for every doStep must not allocate).
+    pub resources: Option<&'a Path>,
     pub(crate) logger: &'a dyn Fn(LogLevel, &str),
 }
 
@@ -38,7 +39,7 @@ impl<'a> Context<'a> {
     /// A context for driving a [`Model`] directly (tests, benchmarks, composite models).
     pub fn new(
         instance_name: &'a str,
-        resources: Option<PathBuf>,
+        resources: Option<&'a Path>,
         logger: &'a dyn Fn(LogLevel, &str),
     ) -> Self {
         Context {

@@ -569,3 +569,51 @@ fn description_matches_the_abi() {
         fmi_export::describe::model_description::<M>().unwrap().guid
     );
 }
+
+/// Counts heap allocations made on threads that opted in, so parallel tests don't interfere.
+struct Counting;
+
+static ALLOCATIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
+thread_local! {
+    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+unsafe impl std::alloc::GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        if COUNTING.with(|c| c.get()) {
+            ALLOCATIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
+        unsafe { std::alloc::System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn a_step_of_set_do_step_get_does_not_allocate() {
+    let _serial = serial();
+    let c = instantiate("alloc");
+    unsafe {
+        init(c);
+        let (mut y, mut flag) = (0.0, 0);
+        COUNTING.with(|on| on.set(true));
+        for k in 0..1000 {
+            let t = f64::from(k) * 1e-3;
+            abi::set_real::<M>(c, &U, 1, &1.0);
+            abi::set_boolean::<M>(c, &FLAG, 1, &0);
+            abi::do_step::<M>(c, t, 1e-3, 1);
+            abi::get_real::<M>(c, &Y, 1, &mut y);
+            abi::get_boolean::<M>(c, &FLAG, 1, &mut flag);
+        }
+        COUNTING.with(|on| on.set(false));
+        assert_eq!(ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed), 0);
+        assert!((y - 1.0).abs() < 1e-9, "y = {y}");
+        abi::free_instance::<M>(c);
+    }
+}

@@ -113,7 +113,10 @@ impl Model for CablePlantFmu {
 
     fn new(ctx: &Context) -> Result<Self, String> {
         // The default scenario comes from the FMU's own resources, as any other would.
-        CablePlantFmu::with_resources(Params::default(), ctx.resources.clone())
+        CablePlantFmu::with_resources(
+            Params::default(),
+            ctx.resources.map(std::path::Path::to_path_buf),
+        )
     }
 
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {

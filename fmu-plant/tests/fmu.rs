@@ -210,7 +210,7 @@ fn scenario_file_sets_obstacles_and_start() {
         acts_interface::scenario::DEFAULT_SCENARIO_JSON,
     )
     .unwrap();
-    let ctx = Context::new("plant", Some(dir.clone()), &logger);
+    let ctx = Context::new("plant", Some(dir.as_path()), &logger);
     let vars = CablePlantFmu::variables();
     let mut f = CablePlantFmu::new(&ctx).unwrap();
     set_string(&vars, &mut f, "scenario", "s.json");

@@ -1296,7 +1296,7 @@ impl Model for SharedControllerFmu {
     fn new(ctx: &Context) -> Result<Self, String> {
         let params = SharedParams::nominal(M);
         let measured = nominal_measured(M);
-        let resources = ctx.resources.clone();
+        let resources = ctx.resources.map(std::path::Path::to_path_buf);
         let obstacles = obstacles_of(DEFAULT_SCENARIO, resources.as_deref())?;
         let mut controller = SharedController::new(params.clone(), &obstacles, 0.0, &measured)?;
         let operator = Operator::default();
