@@ -208,6 +208,45 @@ pub enum Initial {
     Calculated,
 }
 
+/// The XML spellings of the enumerated attributes, one table per type so reader, writer and every
+/// report agree.
+macro_rules! xml_names {
+    ($t:ty { $($v:ident = $s:literal),* $(,)? }) => {
+        impl $t {
+            /// The attribute value as the XSD spells it.
+            pub fn xml_name(self) -> &'static str {
+                match self { $(<$t>::$v => $s),* }
+            }
+
+            /// The value for an XSD spelling, if it is one.
+            pub fn from_xml_name(text: &str) -> Option<Self> {
+                match text { $($s => Some(<$t>::$v),)* _ => None }
+            }
+        }
+    };
+}
+
+xml_names!(Causality {
+    Parameter = "parameter",
+    CalculatedParameter = "calculatedParameter",
+    Input = "input",
+    Output = "output",
+    Local = "local",
+    Independent = "independent",
+});
+xml_names!(Variability {
+    Constant = "constant",
+    Fixed = "fixed",
+    Tunable = "tunable",
+    Discrete = "discrete",
+    Continuous = "continuous",
+});
+xml_names!(Initial {
+    Exact = "exact",
+    Approx = "approx",
+    Calculated = "calculated",
+});
+
 /// `<ScalarVariable>`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ScalarVariable {

@@ -3,9 +3,7 @@
 
 use std::fmt::Write;
 
-use model_description::{
-    Causality, Initial, ModelDescription, ScalarVariable, TypeKind, Variability, VariableKind,
-};
+use model_description::{Initial, ModelDescription, ScalarVariable, TypeKind, VariableKind};
 
 /// The page for `md`; every text taken from the description is HTML-escaped.
 pub fn index_html(md: &ModelDescription) -> String {
@@ -94,9 +92,11 @@ fn variables(page: &mut String, md: &ModelDescription) {
             v.name.clone(),
             v.value_reference.to_string(),
             format!("{:?}", v.kind.base_type()),
-            causality(v.causality()).to_string(),
-            variability(v.variability()).to_string(),
-            v.resolved_initial().map_or("", initial).to_string(),
+            v.causality().xml_name().to_string(),
+            v.variability().xml_name().to_string(),
+            v.resolved_initial()
+                .map_or("", Initial::xml_name)
+                .to_string(),
             unit(md, v).unwrap_or_default(),
             start(&v.kind),
             v.description.clone().unwrap_or_default(),
@@ -145,36 +145,6 @@ fn start(kind: &VariableKind) -> String {
     .unwrap_or_default()
 }
 
-/// The XML spelling of the attribute values, which readers of the page know from the standard.
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
-}
-
 /// Escapes text for HTML element content and attribute values.
 pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
@@ -200,7 +170,7 @@ pub fn escape(text: &str) -> String {
 )]
 mod tests {
     use super::*;
-    use model_description::{CoSimulation, RealAttributes};
+    use model_description::{Causality, CoSimulation, RealAttributes, Variability};
 
     fn real(
         name: &str,

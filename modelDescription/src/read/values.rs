@@ -75,35 +75,15 @@ fn dependency_kind(text: &str) -> Result<DependencyKind, String> {
 }
 
 pub(crate) fn causality(text: &str) -> Result<Causality, String> {
-    match text.trim() {
-        "parameter" => Ok(Causality::Parameter),
-        "calculatedParameter" => Ok(Causality::CalculatedParameter),
-        "input" => Ok(Causality::Input),
-        "output" => Ok(Causality::Output),
-        "local" => Ok(Causality::Local),
-        "independent" => Ok(Causality::Independent),
-        _ => Err(invalid("causality", text)),
-    }
+    Causality::from_xml_name(text.trim()).ok_or_else(|| invalid("causality", text))
 }
 
 pub(crate) fn variability(text: &str) -> Result<Variability, String> {
-    match text.trim() {
-        "constant" => Ok(Variability::Constant),
-        "fixed" => Ok(Variability::Fixed),
-        "tunable" => Ok(Variability::Tunable),
-        "discrete" => Ok(Variability::Discrete),
-        "continuous" => Ok(Variability::Continuous),
-        _ => Err(invalid("variability", text)),
-    }
+    Variability::from_xml_name(text.trim()).ok_or_else(|| invalid("variability", text))
 }
 
 pub(crate) fn initial(text: &str) -> Result<Initial, String> {
-    match text.trim() {
-        "exact" => Ok(Initial::Exact),
-        "approx" => Ok(Initial::Approx),
-        "calculated" => Ok(Initial::Calculated),
-        _ => Err(invalid("initial", text)),
-    }
+    Initial::from_xml_name(text.trim()).ok_or_else(|| invalid("initial", text))
 }
 
 pub(crate) fn naming_convention(text: &str) -> Result<NamingConvention, String> {

@@ -11,9 +11,9 @@ pub(super) fn scalar_variable(w: &mut Xml, v: &ScalarVariable) {
         .str("name", &v.name)
         .u32("valueReference", v.value_reference)
         .opt_str("description", v.description.as_deref())
-        .opt_str("causality", v.causality.map(causality))
-        .opt_str("variability", v.variability.map(variability))
-        .opt_str("initial", v.initial.map(initial))
+        .opt_str("causality", v.causality.map(Causality::xml_name))
+        .opt_str("variability", v.variability.map(Variability::xml_name))
+        .opt_str("initial", v.initial.map(Initial::xml_name))
         .opt_bool(
             "canHandleMultipleSetPerTimeInstant",
             v.can_handle_multiple_set_per_time_instant,
@@ -88,33 +88,4 @@ pub(super) fn integer_attributes(tag: Tag, a: &IntegerAttributes) -> Tag {
     tag.opt_str("quantity", a.quantity.as_deref())
         .opt_i32("min", a.min)
         .opt_i32("max", a.max)
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Constant => "constant",
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
-fn initial(i: Initial) -> &'static str {
-    match i {
-        Initial::Exact => "exact",
-        Initial::Approx => "approx",
-        Initial::Calculated => "calculated",
-    }
 }
