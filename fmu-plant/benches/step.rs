@@ -100,10 +100,11 @@ fn bench_plant(m: usize, ccd_substeps: Option<usize>) -> (f64, f64) {
     medians(rounds)
 }
 
-fn bench_fmu() -> (f64, f64) {
+/// The whole FMU step with `params`.
+fn bench_fmu(params: &Params) -> (f64, f64) {
     let rounds = (0..ROUNDS)
         .map(|_| {
-            let mut f = CablePlantFmu::standalone(Params::default()).unwrap();
+            let mut f = CablePlantFmu::standalone(params.clone()).unwrap();
             let t = hover::static_tensions(&f.plant().cfg).unwrap();
             let hover = Hover::new(f.plant(), &t);
             let mut u = Inputs::zero(acts_interface::M);
@@ -133,32 +134,113 @@ fn report(what: &str, (wall, cpu): (f64, f64)) {
     );
 }
 
-/// Plant steps alone (no obstacles, no clearance): how the cost splits over m and substeps.
+/// Plant steps alone (no obstacles, no clearance), hovering at the statics: cost and accuracy of
+/// rapier's solver settings (substeps x PGS sweeps, stabilization pass). Accuracy against the
+/// statics, as a fraction of the mean static tension (at m = 12 some cables carry little): the
+/// worst cable's time-averaged tension over steps 250..1500, the worst instantaneous one there,
+/// the step from which every cable stays within 2 %, and the largest rope stretch.
 fn explore() {
-    for (m, substeps, iters, stab) in [
-        (8, 1, 2, 1),
-        (8, 1, 2, 0),
-        (12, 1, 2, 1),
-        (8, 1, 4, 1),
-        (8, 1, 1, 1),
-    ] {
-        let mut cfg = PlantConfig::nominal(m, &acts_interface::Start::default());
-        cfg.substeps = substeps;
-        cfg.solver_iterations = iters;
+    struct Setting {
+        m: usize,
+        iters: usize,
+        pgs: usize,
+        stab: usize,
+    }
+    let settings = [
+        Setting {
+            m: 8,
+            iters: 2,
+            pgs: 1,
+            stab: 1,
+        },
+        Setting {
+            m: 8,
+            iters: 1,
+            pgs: 1,
+            stab: 1,
+        },
+        Setting {
+            m: 8,
+            iters: 1,
+            pgs: 2,
+            stab: 1,
+        },
+        Setting {
+            m: 8,
+            iters: 1,
+            pgs: 4,
+            stab: 1,
+        },
+        Setting {
+            m: 8,
+            iters: 1,
+            pgs: 4,
+            stab: 0,
+        },
+        Setting {
+            m: 8,
+            iters: 2,
+            pgs: 4,
+            stab: 1,
+        },
+        Setting {
+            m: 12,
+            iters: 2,
+            pgs: 1,
+            stab: 1,
+        },
+        Setting {
+            m: 12,
+            iters: 1,
+            pgs: 4,
+            stab: 1,
+        },
+    ];
+    for s in settings {
+        let mut cfg = PlantConfig::nominal(s.m, &acts_interface::Start::default());
+        cfg.substeps = 1;
+        cfg.solver_iterations = s.iters;
+        cfg.pgs_iterations = s.pgs;
+        let t_static = hover::static_tensions(&cfg).unwrap();
         let (mut plant, hover) = hovering(cfg);
-        plant.state.params.num_internal_stabilization_iterations = stab;
-        let mut u = Inputs::zero(m);
-        let mut stretch: f64 = 0.0;
-        let t0 = Instant::now();
-        for _ in 0..STEPS {
+        plant.state.params.num_internal_stabilization_iterations = s.stab;
+        let mut u = Inputs::zero(s.m);
+        let t_scale = t_static.iter().sum::<f64>() / s.m as f64;
+        let (mut stretch, mut inst, mut settled): (f64, f64, usize) = (0.0, 0.0, 0);
+        let mut sum = vec![0.0; s.m];
+        let mut cpu = 0.0;
+        for k in 0..1500 {
             hover.inputs(&plant, &mut u);
+            let c0 = cpu_time();
             plant.step(&u, H).unwrap();
-            stretch = stretch.max(plant.cable(0).unwrap().stretch.abs());
+            cpu += cpu_time() - c0;
+            for (i, t0) in t_static.iter().enumerate() {
+                let c = plant.cable(i).unwrap();
+                stretch = stretch.max(c.stretch.abs());
+                let rel = (c.tension - t0).abs() / t_scale;
+                if rel > 0.02 {
+                    settled = k + 1;
+                }
+                if k >= 250 {
+                    inst = inst.max(rel);
+                    sum[i] += c.tension;
+                }
+            }
         }
-        let cost = t0.elapsed().as_secs_f64() / STEPS as f64;
+        let mean = t_static
+            .iter()
+            .zip(&sum)
+            .map(|(t0, s)| (s / 1250.0 - t0).abs() / t_scale)
+            .fold(0.0, f64::max);
         println!(
-            "m = {m:2}, substeps {substeps}, iterations {iters}, stabilization {stab}: {:7.1} us (cable 1 |stretch| <= {stretch:.1e} m)",
-            cost * 1e6
+            "m = {:2}, {} substep(s) x {} PGS, stabilization {}: {:5.1} us; tension error: \
+             mean {mean:.1e}, instantaneous {inst:.1e}, within 2 % from step {settled}; \
+             |stretch| <= {stretch:.1e} m",
+            s.m,
+            s.iters,
+            s.pgs,
+            s.stab,
+            cpu / 1500.0 * 1e6
         );
     }
 }
@@ -237,13 +319,26 @@ fn main() {
     }
     let baseline = bench_plant(8, Some(1));
     report("  the same, m = 8, rapier's default CCD", baseline);
-    let fmu = bench_fmu();
+    let fmu = bench_fmu(&Params::default());
     report(
         &format!(
             "CablePlantFmu::advance (default scenario), m = {}",
             acts_interface::M
         ),
         fmu,
+    );
+    // Baseline in the same run: rapier's solver as the plant first shipped it (2 substeps of
+    // 1 PGS sweep, 2.6e-3 tension error at hover against 4.2e-4 now).
+    let two_by_one = Params {
+        solver_iterations: 2,
+        pgs_iterations: 1,
+        ..Params::default()
+    };
+    let baseline = bench_fmu(&two_by_one);
+    report("  the same, 2 solver substeps x 1 PGS sweep", baseline);
+    println!(
+        "  cost ratio default / 2 x 1: {:.2} (cpu)",
+        fmu.1 / baseline.1
     );
     bench_state();
 }

@@ -69,8 +69,14 @@ pub struct PlantConfig {
     pub gravity: f64,
     /// rapier steps per communication step (dt = h / substeps).
     pub substeps: usize,
-    /// rapier's solver substeps inside each rapier step (`num_solver_iterations`).
+    /// rapier's solver substeps inside each rapier step (`num_solver_iterations`): each one
+    /// rebuilds every joint constraint from the current poses, the expensive part of a step.
     pub solver_iterations: usize,
+    /// Projected Gauss-Seidel sweeps inside each solver substep (`num_internal_pgs_iterations`):
+    /// cheap (no rebuild), and what couples the m cables sharing the payload. Defaults 1 substep x
+    /// 4 sweeps: at h = 2 ms hover tensions within 0.05 % of the statics (2 x 1: 0.27 %), at 0.75x
+    /// the cost of 2 x 1 (fmu-plant README, `PLANT_BENCH_EXPLORE=1 cargo bench --bench step`).
+    pub pgs_iterations: usize,
     pub noise: NoiseConfig,
     pub seed: u64,
 }
@@ -135,7 +141,8 @@ impl PlantConfig {
             obstacles: Vec::new(),
             gravity: nominal::GRAVITY,
             substeps: 1,
-            solver_iterations: 2,
+            solver_iterations: 1,
+            pgs_iterations: 4,
             noise: NoiseConfig::default(),
             seed: 1,
         }

@@ -33,6 +33,7 @@ pub struct Params {
     pub gravity: f64,
     pub substeps: i32,
     pub solver_iterations: i32,
+    pub pgs_iterations: i32,
     pub noise: NoiseConfig,
     pub seed: i32,
     /// The scenario as [`Scenario::resolve`] names it (default [`DEFAULT_SCENARIO`], as the
@@ -71,6 +72,7 @@ impl Default for Params {
             gravity: nominal::GRAVITY,
             substeps: cfg.substeps as i32,
             solver_iterations: cfg.solver_iterations as i32,
+            pgs_iterations: cfg.pgs_iterations as i32,
             noise: NoiseConfig::default(),
             seed: 1,
             scenario: DEFAULT_SCENARIO.to_string(),
@@ -120,6 +122,7 @@ impl Params {
         cfg.gravity = self.gravity;
         cfg.substeps = positive(self.substeps, "substeps")?;
         cfg.solver_iterations = positive(self.solver_iterations, "solver_iterations")?;
+        cfg.pgs_iterations = positive(self.pgs_iterations, "pgs_iterations")?;
         cfg.noise = self.noise;
         cfg.seed = self.seed as u32 as u64;
         if self.hover_attitude {

@@ -314,6 +314,12 @@ fn run_params(v: &mut Vec<V>) {
         |p, x| p.solver_iterations = x,
     ));
     v.push(int_param(
+        "pgs_iterations",
+        "rapier Gauss-Seidel sweeps per solver substep",
+        |p| p.pgs_iterations,
+        |p, x| p.pgs_iterations = x,
+    ));
+    v.push(int_param(
         "seed",
         "seed of the measurement noise",
         |p| p.seed,

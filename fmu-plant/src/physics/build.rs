@@ -148,8 +148,8 @@ fn check(cfg: &PlantConfig) -> Result<(), String> {
     if cfg.cables.iter().any(bad) {
         return Err("cable lengths must be > 0, 0 <= slack0 < length, directions non-zero".into());
     }
-    if cfg.substeps == 0 || cfg.solver_iterations == 0 {
-        return Err("substeps and solver iterations must be >= 1".into());
+    if cfg.substeps == 0 || cfg.solver_iterations == 0 || cfg.pgs_iterations == 0 {
+        return Err("substeps, solver iterations and PGS iterations must be >= 1".into());
     }
     Ok(())
 }

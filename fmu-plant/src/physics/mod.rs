@@ -98,6 +98,7 @@ impl Plant {
         let handles = build::build(&cfg, &mut sets)?;
         let params = IntegrationParameters {
             num_solver_iterations: cfg.solver_iterations,
+            num_internal_pgs_iterations: cfg.pgs_iterations,
             max_ccd_substeps: MAX_CCD_SUBSTEPS,
             ..IntegrationParameters::default()
         };
