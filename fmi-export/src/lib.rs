@@ -13,7 +13,8 @@
 pub mod abi;
 pub mod describe;
 mod export;
-pub mod ffi;
+/// The FMI 2.0 C types, shared with the importer (`co-sim-master`).
+pub use fmi2_abi as ffi;
 mod fmu_state;
 mod instance;
 pub mod model;

@@ -112,7 +112,7 @@ impl Instance {
         let component = unsafe {
             f(
                 c_name.as_ptr(),
-                ffi::FMI2_COSIMULATION,
+                ffi::FMI2_CO_SIMULATION,
                 c_guid.as_ptr(),
                 c_uri.as_ptr(),
                 &*callbacks,
