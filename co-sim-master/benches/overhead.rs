@@ -44,7 +44,7 @@ fn chain(fmu: &Path, n: usize) -> System {
             start_connector: "y".into(),
             end_element: format!("c{i}"),
             end_connector: "u".into(),
-            linear: None,
+            transformation: None,
             suppress_unit_conversion: false,
             origin: Origin::default(),
         })

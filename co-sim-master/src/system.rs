@@ -32,7 +32,7 @@ pub struct Component {
     pub origin: Origin,
 }
 
-/// `ssd:Connector`: a declared port of a component.
+/// `ssd:Connector`: a declared port of a component or of the root system.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Connector {
     pub name: String,
@@ -44,18 +44,58 @@ pub struct Connector {
     pub origin: Origin,
 }
 
-/// `ssd:Connection` from an output to an input, with `ssc:LinearTransformation` (end = factor * start
-/// + offset) when present.
+/// `ssd:Connection` from an output to an input, after flattening (SSP 1.0 Section 5.3.5): both ends are
+/// component connectors, except that an empty `start_element` names an input connector of the root
+/// system (driven by `--set`/`--input`) and an empty `end_element` an output connector of the root
+/// system (a result column named after it).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Connection {
     pub start_element: String,
     pub start_connector: String,
     pub end_element: String,
     pub end_connector: String,
-    pub linear: Option<(f64, f64)>,
+    /// The transformation of the connection, composed along the chain of system connectors it was
+    /// resolved through.
+    pub transformation: Option<Transformation>,
     /// `suppressUnitConversion="true"`: values pass as they are, whatever the units.
     pub suppress_unit_conversion: bool,
     pub origin: Origin,
+}
+
+/// `ssc:GTransformationChoice` on a connection (SSP 1.0 Section 5.3.5, SystemStructureCommon.xsd).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Transformation {
+    /// `ssc:LinearTransformation`: end = factor * start + offset (Reals, after unit conversion).
+    Linear { factor: f64, offset: f64 },
+    /// `ssc:BooleanMappingTransformation`: (source, target) map entries.
+    Boolean(Vec<(bool, bool)>),
+    /// `ssc:IntegerMappingTransformation` (Integers and Enumerations by value): (source, target).
+    Integer(Vec<(i64, i64)>),
+    /// `ssc:EnumerationMappingTransformation`: (source, target) enumeration item names.
+    Enumeration(Vec<(String, String)>),
+}
+
+impl Transformation {
+    /// The transformation of `self` followed by `then` (`self` is nearer the source): linear ones
+    /// compose as f2 (f1 x + o1) + o2; a mapping composes with nothing.
+    pub fn then(self, then: Transformation) -> Result<Transformation, &'static str> {
+        match (self, then) {
+            (
+                Transformation::Linear {
+                    factor: f1,
+                    offset: o1,
+                },
+                Transformation::Linear {
+                    factor: f2,
+                    offset: o2,
+                },
+            ) => Ok(Transformation::Linear {
+                factor: f2 * f1,
+                offset: f2 * o1 + o2,
+            }),
+            _ => Err("a mapping transformation cannot be composed with another transformation on the same chain of connections"),
+        }
+    }
 }
 
 /// A value given for a variable before initialization (ParameterBinding, `--set`), as text; it is parsed
@@ -87,6 +127,8 @@ pub struct System {
     pub bare_names: bool,
     /// `ssd:Units`: used for unit conversion where an FMU does not define a unit itself.
     pub units: Vec<model_description::Unit>,
+    /// Connectors of the root system (inputs and outputs of the whole system).
+    pub connectors: Vec<Connector>,
 }
 
 impl System {
@@ -108,5 +150,24 @@ impl System {
 
     pub fn component_index(&self, name: &str) -> Option<usize> {
         self.components.iter().position(|c| c.name == name)
+    }
+
+    /// Splits "path.of.Component.variable" into the component (the longest component name that is a
+    /// prefix followed by '.') and the variable name; nested components have dotted names.
+    pub fn split_qualified<'a>(&self, name: &'a str) -> Option<(usize, &'a str)> {
+        self.components
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| {
+                let rest = name.strip_prefix(c.name.as_str())?.strip_prefix('.')?;
+                Some((c.name.len(), i, rest))
+            })
+            .max_by_key(|(len, _, _)| *len)
+            .map(|(_, i, rest)| (i, rest))
+    }
+
+    /// The root system's connector named `name`.
+    pub fn connector(&self, name: &str) -> Option<&Connector> {
+        self.connectors.iter().find(|c| c.name == name)
     }
 }

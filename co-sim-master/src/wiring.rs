@@ -5,7 +5,7 @@
 use crate::fmu::Fmu;
 use crate::graph::strongly_connected;
 use crate::output::Value;
-use crate::system::{Origin, System};
+use crate::system::{Connection, Origin, System, Transformation};
 use model_description::{
     BaseType, Causality, Initial, ModelDescription, ScalarVariable, Variability, VariableKind,
 };
@@ -41,13 +41,74 @@ pub struct VarRef {
     pub unit: Option<String>,
 }
 
-/// A checked connection: `to = factor * from + offset` for Reals (unit conversion folded in).
+/// A checked connection: `to = factor * from + offset` for Reals (unit conversion folded in),
+/// `to = map(from)` for Integers, Enumerations and Booleans with a mapping transformation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Wire {
     pub from: VarRef,
     pub to: VarRef,
     pub factor: f64,
     pub offset: f64,
+    pub map: Option<ValueMap>,
+}
+
+/// A mapping transformation at run time (SSP 1.0 Boolean-, Integer- and
+/// EnumerationMappingTransformation, enumeration item names already turned into values): (source,
+/// target) pairs over fmi2Integer values, Booleans as 0/1, sorted by source. A value without an entry
+/// passes unchanged: the standard's schema and text define a table of entries and nothing for other
+/// values, and passing them on is what a table that lists only the values to change means.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ValueMap {
+    entries: Vec<(i32, i32)>,
+    boolean: bool,
+}
+
+impl ValueMap {
+    fn new(mut entries: Vec<(i32, i32)>, boolean: bool) -> ValueMap {
+        entries.sort_unstable_by_key(|e| e.0);
+        ValueMap { entries, boolean }
+    }
+
+    /// The target of `x` (binary search, no allocation: this runs every step).
+    pub fn apply(&self, x: i32) -> i32 {
+        let x = if self.boolean { i32::from(x != 0) } else { x };
+        match self.entries.binary_search_by_key(&x, |e| e.0) {
+            Ok(i) => self.entries.get(i).map_or(x, |e| e.1),
+            Err(_) => x,
+        }
+    }
+}
+
+/// An input connector of the root system, resolved to one component input it drives, with the
+/// transformation of the connection.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RootInput {
+    pub name: String,
+    pub to: VarRef,
+    pub factor: f64,
+    pub offset: f64,
+    pub map: Option<ValueMap>,
+    pub origin: Origin,
+}
+
+impl RootInput {
+    /// The target value for a value `x` given at the root connector.
+    pub fn transform(&self, x: &Value) -> Value {
+        match (x, &self.map) {
+            (Value::Real(v), _) => Value::Real(self.factor * v + self.offset),
+            (Value::Integer(i), Some(m)) => Value::Integer(m.apply(*i)),
+            (Value::Boolean(b), Some(m)) => Value::Boolean(m.apply(i32::from(*b)) != 0),
+            (other, _) => other.clone(),
+        }
+    }
+}
+
+/// An output connector of the root system: a result column named after it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RootOutput {
+    pub name: String,
+    pub from: VarRef,
+    pub origin: Origin,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -64,6 +125,11 @@ pub struct Wiring {
     pub gauss_seidel_order: Vec<usize>,
     /// Each algebraic loop as the names of the variables on it.
     pub algebraic_loops: Vec<Vec<String>>,
+    /// Root input connectors by target (one entry per component input a connector drives).
+    pub root_inputs: Vec<RootInput>,
+    /// Root input connectors given a value by a start value (`--set NAME=VALUE`).
+    pub root_inputs_set: Vec<String>,
+    pub root_outputs: Vec<RootOutput>,
 }
 
 /// Looks up `variable` of component `slot`.
@@ -135,6 +201,11 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
                 message,
             })
         };
+        if c.start_element.is_empty() || c.end_element.is_empty() {
+            root_connection(system, fmus, c, &mut wiring)
+                .unwrap_or_else(|m| m.into_iter().for_each(&mut bad));
+            continue;
+        }
         let ends = (
             system.component_index(&c.start_element),
             system.component_index(&c.end_element),
@@ -158,12 +229,8 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
                 continue;
             }
         };
-        let linear = match (c.linear, c.suppress_unit_conversion) {
-            (None, true) => Some((1.0, 0.0)),
-            (l, _) => l,
-        };
-        match check_connection(&from, &to, linear, fmus, &system.units) {
-            Ok((factor, offset)) => {
+        match check_connection(&from, &to, c, fmus, &system.units) {
+            Ok((factor, offset, map)) => {
                 if let Some(first) = fed.insert((e, to.vr), &c.origin) {
                     bad(format!(
                         "{} is already driven by the connection at {first}",
@@ -175,6 +242,7 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
                     to,
                     factor,
                     offset,
+                    map,
                 });
             }
             Err(messages) => messages.into_iter().for_each(&mut bad),
@@ -189,15 +257,18 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
     Ok(wiring)
 }
 
-/// Causality, type and unit rules of one connection; `(factor, offset)` on success. An explicit
-/// `linear` transformation (or suppressed unit conversion, passed as identity) replaces the unit check.
+/// The linear part and the map of a connection (factor, offset, map).
+type Conversion = (f64, f64, Option<ValueMap>);
+
+/// Causality, type and unit rules of one connection; its conversion on success. An explicit
+/// LinearTransformation (or suppressed unit conversion, identity) replaces the unit check.
 fn check_connection(
     from: &VarRef,
     to: &VarRef,
-    linear: Option<(f64, f64)>,
+    c: &Connection,
     fmus: &[Fmu],
     system_units: &[model_description::Unit],
-) -> Result<(f64, f64), Vec<String>> {
+) -> Result<Conversion, Vec<String>> {
     let mut errors = Vec::new();
     if !matches!(
         from.causality,
@@ -220,21 +291,196 @@ fn check_connection(
             from.qualified, from.base, to.qualified, to.base
         ));
     }
-    if linear.is_some() && from.base != BaseType::Real {
-        errors.push(format!(
-            "LinearTransformation on non-Real connection {} -> {}",
-            from.qualified, to.qualified
-        ));
-    }
-    let conversion = match linear {
-        Some(l) => Some(l),
-        None => unit_conversion(from, to, fmus, system_units)
+    let conversion = match transformation(from, to, c.transformation.as_ref(), fmus) {
+        Ok(Some(conversion)) => Some(conversion),
+        Ok(None) if c.suppress_unit_conversion => Some((1.0, 0.0, None)),
+        Ok(None) => unit_conversion(from, to, fmus, system_units)
+            .map(|(f, o)| (f, o, None))
             .map_err(|e| errors.push(e))
             .ok(),
+        Err(e) => {
+            errors.push(e);
+            None
+        }
     };
     match (errors.is_empty(), conversion) {
         (true, Some(c)) => Ok(c),
         _ => Err(errors),
+    }
+}
+
+/// The conversion a transformation asks for, checked against the types of its ends.
+fn transformation(
+    from: &VarRef,
+    to: &VarRef,
+    t: Option<&Transformation>,
+    fmus: &[Fmu],
+) -> Result<Option<Conversion>, String> {
+    let ends = || format!("{} -> {}", from.qualified, to.qualified);
+    let fits = |bases: &[BaseType], what: &str| {
+        if bases.contains(&from.base) && bases.contains(&to.base) {
+            Ok(())
+        } else {
+            Err(format!(
+                "{what} on a {:?} -> {:?} connection {}",
+                from.base,
+                to.base,
+                ends()
+            ))
+        }
+    };
+    let int = |x: i64| {
+        i32::try_from(x)
+            .map_err(|_| format!("map entry {x} does not fit an fmi2Integer ({})", ends()))
+    };
+    match t {
+        None => Ok(None),
+        Some(Transformation::Linear { factor, offset }) => {
+            fits(&[BaseType::Real], "LinearTransformation")
+                .map_err(|_| format!("LinearTransformation on non-Real connection {}", ends()))?;
+            Ok(Some((*factor, *offset, None)))
+        }
+        Some(Transformation::Boolean(entries)) => {
+            fits(&[BaseType::Boolean], "BooleanMappingTransformation")?;
+            let e = entries
+                .iter()
+                .map(|(s, t)| (i32::from(*s), i32::from(*t)))
+                .collect();
+            Ok(Some((1.0, 0.0, Some(ValueMap::new(e, true)))))
+        }
+        Some(Transformation::Integer(entries)) => {
+            fits(
+                &[BaseType::Integer, BaseType::Enumeration],
+                "IntegerMappingTransformation",
+            )?;
+            let e = entries
+                .iter()
+                .map(|(s, t)| Ok((int(*s)?, int(*t)?)))
+                .collect::<Result<_, String>>()?;
+            Ok(Some((1.0, 0.0, Some(ValueMap::new(e, false)))))
+        }
+        Some(Transformation::Enumeration(entries)) => {
+            fits(&[BaseType::Enumeration], "EnumerationMappingTransformation")?;
+            let e = entries
+                .iter()
+                .map(|(s, t)| Ok((enum_value(fmus, from, s)?, enum_value(fmus, to, t)?)))
+                .collect::<Result<_, String>>()?;
+            Ok(Some((1.0, 0.0, Some(ValueMap::new(e, false)))))
+        }
+    }
+}
+
+/// The value of enumeration item `item` in the declared type of `v`.
+fn enum_value(fmus: &[Fmu], v: &VarRef, item: &str) -> Result<i32, String> {
+    let md = fmus.get(v.slot).map(|f| &f.description);
+    let declared = md
+        .and_then(|md| md.variable_by_name(&v.name))
+        .and_then(|var| match &var.kind {
+            VariableKind::Enumeration { declared_type, .. } => Some(declared_type),
+            _ => None,
+        });
+    let items = md.zip(declared).and_then(|(md, d)| {
+        md.type_definitions
+            .iter()
+            .find(|t| &t.name == d)
+            .and_then(|t| match &t.kind {
+                model_description::TypeKind::Enumeration { items, .. } => Some(items),
+                _ => None,
+            })
+    });
+    items
+        .and_then(|items| items.iter().find(|i| i.name == item))
+        .map(|i| i.value)
+        .ok_or_else(|| format!("{}: its enumeration type has no item {item:?}", v.qualified))
+}
+
+/// A connection from a root input connector (empty start element) or to a root output connector
+/// (empty end element).
+fn root_connection(
+    system: &System,
+    fmus: &[Fmu],
+    c: &Connection,
+    wiring: &mut Wiring,
+) -> Result<(), Vec<String>> {
+    let component = |element: &str, connector: &str| {
+        let slot = system
+            .component_index(element)
+            .ok_or_else(|| vec![format!("connection names unknown element {element:?}")])?;
+        lookup(system, fmus, slot, connector).map_err(|e| vec![e])
+    };
+    match (c.start_element.is_empty(), c.end_element.is_empty()) {
+        (true, true) => Err(vec![format!(
+            "root input {:?} connected straight to root output {:?}: connect both to a component",
+            c.start_connector, c.end_connector
+        )]),
+        (true, false) => {
+            let to = component(&c.end_element, &c.end_connector)?;
+            let mut from = to.clone();
+            from.qualified = c.start_connector.clone();
+            from.causality = Causality::Output;
+            let mut errors = Vec::new();
+            if to.causality != Causality::Input {
+                errors.push(format!(
+                    "{} has causality {:?}; root input {:?} must drive an input",
+                    to.qualified, to.causality, c.start_connector
+                ));
+            }
+            let declared = system
+                .connector(&c.start_connector)
+                .and_then(|k| k.type_name.clone());
+            if declared
+                .as_ref()
+                .is_some_and(|t| *t != format!("{:?}", to.base))
+            {
+                errors.push(format!(
+                    "root input {:?} is declared {} but drives {} of type {:?}",
+                    c.start_connector,
+                    declared.unwrap_or_default(),
+                    to.qualified,
+                    to.base
+                ));
+            }
+            let (factor, offset, map) = transformation(&from, &to, c.transformation.as_ref(), fmus)
+                .map_err(|e| vec![e])?
+                .unwrap_or((1.0, 0.0, None));
+            if !errors.is_empty() {
+                return Err(errors);
+            }
+            wiring.root_inputs.push(RootInput {
+                name: c.start_connector.clone(),
+                to,
+                factor,
+                offset,
+                map,
+                origin: c.origin.clone(),
+            });
+            Ok(())
+        }
+        (false, _) => {
+            let from = component(&c.start_element, &c.start_connector)?;
+            if c.transformation.is_some() {
+                return Err(vec![format!(
+                    "a transformation on the connection to root output {:?} is not supported: the result column records {} as it is",
+                    c.end_connector, from.qualified
+                )]);
+            }
+            if wiring
+                .root_outputs
+                .iter()
+                .any(|o| o.name == c.end_connector)
+            {
+                return Err(vec![format!(
+                    "root output {:?} is driven twice",
+                    c.end_connector
+                )]);
+            }
+            wiring.root_outputs.push(RootOutput {
+                name: c.end_connector.clone(),
+                from,
+                origin: c.origin.clone(),
+            });
+            Ok(())
+        }
     }
 }
 
@@ -333,6 +579,9 @@ fn check_connectors(system: &System, fmus: &[Fmu], problems: &mut Vec<Problem>) 
     }
 }
 
+/// Start values: on a component variable ("element.variable", nested components by their longest
+/// dotted path), or on a root input connector (empty element), passed through its transformation to
+/// every input it drives.
 fn resolve_starts(system: &System, fmus: &[Fmu], wiring: &mut Wiring, problems: &mut Vec<Problem>) {
     for s in &system.start_values {
         let mut bad = |message: String| {
@@ -341,11 +590,41 @@ fn resolve_starts(system: &System, fmus: &[Fmu], wiring: &mut Wiring, problems: 
                 message,
             })
         };
-        let Some(slot) = system.component_index(&s.element) else {
+        if s.element.is_empty() {
+            let targets: Vec<RootInput> = wiring
+                .root_inputs
+                .iter()
+                .filter(|r| r.name == s.variable)
+                .cloned()
+                .collect();
+            if targets.is_empty() {
+                bad(format!(
+                    "{:?} is no input connector of the root system that drives a component",
+                    s.variable
+                ));
+            }
+            for r in targets {
+                match parse_value(r.to.base, &s.value) {
+                    Ok(v) => wiring.starts.push(StartSetting {
+                        value: r.transform(&v),
+                        target: r.to,
+                    }),
+                    Err(e) => bad(format!("{}: {e}", s.variable)),
+                }
+            }
+            wiring.root_inputs_set.push(s.variable.clone());
+            continue;
+        }
+        let qualified = format!("{}.{}", s.element, s.variable);
+        let found = match system.component_index(&s.element) {
+            Some(slot) => Some((slot, s.variable.as_str())),
+            None => system.split_qualified(&qualified),
+        };
+        let Some((slot, variable)) = found else {
             bad(format!("unknown element {:?}", s.element));
             continue;
         };
-        let target = match lookup(system, fmus, slot, &s.variable) {
+        let target = match lookup(system, fmus, slot, variable) {
             Ok(t) => t,
             Err(e) => {
                 bad(e);
@@ -506,5 +785,20 @@ mod tests {
         assert!(parse_value(BaseType::Integer, "1.5").is_err());
         assert!(parse_value(BaseType::Boolean, "yes").is_err());
         assert!(parse_value(BaseType::Real, "x").is_err());
+    }
+
+    #[test]
+    fn value_maps_pass_values_without_an_entry() {
+        let m = ValueMap::new(vec![(3, 30), (1, 10), (-2, 7)], false);
+        assert_eq!([m.apply(1), m.apply(3), m.apply(-2)], [10, 30, 7]);
+        assert_eq!(m.apply(2), 2, "no entry: unchanged");
+        let not = ValueMap::new(vec![(1, 0), (0, 1)], true);
+        assert_eq!(
+            [not.apply(0), not.apply(1), not.apply(-1)],
+            [1, 0, 0],
+            "any nonzero is true"
+        );
+        let only_true = ValueMap::new(vec![(1, 0)], true);
+        assert_eq!(only_true.apply(0), 0);
     }
 }

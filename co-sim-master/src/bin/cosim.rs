@@ -256,9 +256,8 @@ fn run_system(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
         let (target, value) = s
             .split_once('=')
             .ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
-        let (element, var) = target
-            .split_once('.')
-            .ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
+        // No dot: an input connector of the root system.
+        let (element, var) = target.split_once('.').unwrap_or(("", target));
         system.start_values.push(StartValue {
             element: element.to_owned(),
             variable: var.to_owned(),

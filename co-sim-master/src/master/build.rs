@@ -39,13 +39,14 @@ fn column_name(system: &System, slot: usize, variable: &str) -> String {
     }
 }
 
-/// Splits a column name into (component index, variable name), inverse of [`column_name`].
+/// Splits a column name into (component index, variable name), inverse of [`column_name`] (nested
+/// components have dotted names: the longest component path wins).
 fn split_name(system: &System, name: &str) -> Option<(usize, String)> {
     if system.bare_names && system.components.len() == 1 {
         return Some((0, name.to_owned()));
     }
-    let (element, variable) = name.split_once('.')?;
-    Some((system.component_index(element)?, variable.to_owned()))
+    let (slot, variable) = system.split_qualified(name)?;
+    Some((slot, variable.to_owned()))
 }
 
 impl Run {
@@ -83,14 +84,16 @@ impl Run {
                     to,
                     factor: w.factor,
                     offset: w.offset,
+                    map: w.map.clone(),
                 });
             }
         }
-        let recorder = recorder(system, fmus, &mut outputs, recording)?;
+        let recorder = recorder(system, fmus, wiring, &mut outputs, recording)?;
         let signals = match recording.inputs {
-            Some(table) => input_signals(system, fmus, &mut slots, table)?,
+            Some(table) => input_signals(system, fmus, wiring, &mut slots, table)?,
             None => Vec::new(),
         };
+        undriven_root_inputs(wiring, recording.inputs)?;
         let rollback = settings.max_retries > 0 && fmus.iter().all(Fmu::can_get_and_set_state);
         let order = match settings.algorithm {
             Algorithm::GaussSeidel => wiring.gauss_seidel_order.clone(),
@@ -112,29 +115,43 @@ impl Run {
 fn recorder(
     system: &System,
     fmus: &[Fmu],
+    wiring: &Wiring,
     outputs: &mut [Values],
     recording: &Recording<'_>,
 ) -> Result<Recorder, BuildError> {
-    let names: Vec<(usize, String)> = match &recording.variables {
+    // (component, variable, header); root output connectors are columns named after themselves.
+    let root = |o: &wiring::RootOutput| (o.from.slot, o.from.name.clone(), o.name.clone());
+    let names: Vec<(usize, String, String)> = match &recording.variables {
         Some(list) => list
             .iter()
             .map(|n| {
+                if let Some(o) = wiring.root_outputs.iter().find(|o| o.name == *n) {
+                    return Ok(root(o));
+                }
                 split_name(system, n)
+                    .map(|(slot, v)| (slot, v, n.clone()))
                     .ok_or_else(|| BuildError::Setup(format!("unknown variable {n:?} to record")))
             })
             .collect::<Result<_, _>>()?,
-        None => all_outputs(fmus),
+        None => all_outputs(fmus)
+            .into_iter()
+            .map(|(slot, v)| {
+                let header = column_name(system, slot, &v);
+                (slot, v, header)
+            })
+            .chain(wiring.root_outputs.iter().map(root))
+            .collect(),
     };
     let mut columns = Vec::with_capacity(names.len());
     let mut headers = Vec::with_capacity(names.len());
-    for (slot, variable) in names {
+    for (slot, variable, header) in names {
         let v = wiring::lookup(system, fmus, slot, &variable).map_err(BuildError::Setup)?;
         let place = outputs
             .get_mut(slot)
             .map(|o| o.place(&v))
             .ok_or_else(|| BuildError::Setup(format!("no component #{slot}")))?;
         columns.push((slot, place));
-        headers.push(column_name(system, slot, &variable));
+        headers.push(header);
     }
     let writer = match recording.csv {
         Some(path) => Some(
@@ -171,18 +188,83 @@ fn all_outputs(fmus: &[Fmu]) -> Vec<(usize, String)> {
     out
 }
 
+/// Every root input connector needs a value: `--set NAME=VALUE` or an input column NAME.
+fn undriven_root_inputs(wiring: &Wiring, table: Option<&InputTable>) -> Result<(), BuildError> {
+    let mut undriven: Vec<String> = Vec::new();
+    for r in &wiring.root_inputs {
+        let driven = wiring.root_inputs_set.contains(&r.name)
+            || table.is_some_and(|t| t.names.contains(&r.name));
+        if !driven
+            && !undriven
+                .iter()
+                .any(|u| u.contains(&format!("{:?}", r.name)))
+        {
+            undriven.push(format!(
+                "{}: input connector {:?} of the root system has no source: give --set {}=VALUE or an --input column {:?}",
+                r.origin, r.name, r.name, r.name
+            ));
+        }
+    }
+    if undriven.is_empty() {
+        Ok(())
+    } else {
+        Err(BuildError::Setup(undriven.join("\n  ")))
+    }
+}
+
 fn input_signals(
     system: &System,
     fmus: &[Fmu],
+    wiring: &Wiring,
     slots: &mut [Slot],
     table: &InputTable,
 ) -> Result<Vec<InputSignal>, BuildError> {
     let mut signals = Vec::new();
     for (column, name) in table.names.iter().enumerate() {
-        let (slot, variable) = split_name(system, name).ok_or_else(|| {
-            BuildError::Setup(format!("input column {name:?} names no component"))
-        })?;
-        let v = wiring::lookup(system, fmus, slot, &variable).map_err(BuildError::Setup)?;
+        // A root input connector: its component inputs, which must take the value unchanged.
+        let root: Vec<&wiring::RootInput> = wiring
+            .root_inputs
+            .iter()
+            .filter(|r| r.name == *name)
+            .collect();
+        let targets: Vec<(usize, String)> = if root.is_empty() {
+            vec![split_name(system, name).ok_or_else(|| {
+                BuildError::Setup(format!("input column {name:?} names no component"))
+            })?]
+        } else {
+            if root
+                .iter()
+                .any(|r| r.factor != 1.0 || r.offset != 0.0 || r.map.is_some())
+            {
+                return Err(BuildError::Setup(format!(
+                    "input column {name:?}: the root input's connection has a transformation, which input columns do not apply; use --set or drop the transformation"
+                )));
+            }
+            root.iter()
+                .map(|r| (r.to.slot, r.to.name.clone()))
+                .collect()
+        };
+        for (slot, variable) in targets {
+            signals.push(input_signal(
+                system, fmus, slots, name, column, slot, &variable,
+            )?);
+        }
+    }
+    Ok(signals)
+}
+
+/// The input column `name` driving `variable` of component `slot`.
+fn input_signal(
+    system: &System,
+    fmus: &[Fmu],
+    slots: &mut [Slot],
+    name: &str,
+    column: usize,
+    slot: usize,
+    variable: &str,
+) -> Result<InputSignal, BuildError> {
+    {
+        let v = wiring::lookup(system, fmus, slot, variable).map_err(BuildError::Setup)?;
         if v.causality != Causality::Input {
             return Err(BuildError::Setup(format!(
                 "input column {name:?} is not an input variable"
@@ -205,12 +287,11 @@ fn input_signals(
             )));
         }
         let place = s.inputs.place(&v);
-        signals.push(InputSignal {
+        Ok(InputSignal {
             slot,
             place,
             column,
             hold: v.base != BaseType::Real,
-        });
+        })
     }
-    Ok(signals)
 }

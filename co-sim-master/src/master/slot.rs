@@ -4,7 +4,7 @@
 
 use crate::fmi2::{CallError, FmuState, Instance, Status};
 use crate::output::Value;
-use crate::wiring::VarRef;
+use crate::wiring::{ValueMap, VarRef};
 use model_description::BaseType;
 use std::time::Duration;
 
@@ -146,14 +146,16 @@ impl Values {
     }
 }
 
-/// A connection at run time: `inputs[to] = factor * outputs_of(source)[from] + offset`.
-#[derive(Clone, Copy, Debug)]
+/// A connection at run time: `inputs[to] = factor * outputs_of(source)[from] + offset` (Reals),
+/// `inputs[to] = map(outputs_of(source)[from])` (Integers, Booleans with a mapping transformation).
+#[derive(Clone, Debug)]
 pub struct Link {
     pub source: usize,
     pub from: Place,
     pub to: Place,
     pub factor: f64,
     pub offset: f64,
+    pub map: Option<ValueMap>,
 }
 
 pub struct Slot {
@@ -195,7 +197,7 @@ impl Slot {
                         src.integer.values.get(link.from.index),
                         self.inputs.integer.values.get_mut(link.to.index),
                     ) {
-                        *y = *x;
+                        *y = link.map.as_ref().map_or(*x, |m| m.apply(*x));
                     }
                 }
                 BaseType::Boolean => {
@@ -203,7 +205,7 @@ impl Slot {
                         src.boolean.values.get(link.from.index),
                         self.inputs.boolean.values.get_mut(link.to.index),
                     ) {
-                        *y = *x;
+                        *y = link.map.as_ref().map_or(*x, |m| m.apply(*x));
                     }
                 }
                 BaseType::String => {

@@ -1,18 +1,23 @@
 //! SSP 1.0 system structure: `.ssd` files and zipped `.ssp` packages, read into a [`System`].
 //!
-//! Read: System/Elements/Component (source relative to the .ssd), Connectors (kind, type, unit),
-//! Connections with ssc:LinearTransformation, ParameterBindings (inline ssv:ParameterSet or a .ssv
-//! file, on components or on the system with "element." prefixed names), DefaultExperiment, and the
+//! Read: System/Elements/Component (source relative to the .ssd), nested ssd:System elements to any
+//! depth (flattened at read time, see [`flatten`]: components named by their dotted path), Connectors
+//! (kind, type, unit) of components and systems, Connections with their transformation ([`transform`]),
+//! ParameterBindings (inline ssv:ParameterSet or a .ssv file, on components or on a system with names
+//! relative to it, "element.variable"), DefaultExperiment, and the
 //! step-size annotations of libcosim (`com.opensimulationplatform`: osp:FixedStepAlgorithm
 //! baseStepSize on the DefaultExperiment, osp:StepSizeHint on a component) and OMSimulator
 //! (`org.openmodelica`: oms:FixedStepMaster stepSize on the system).
 
 pub mod dom;
+pub mod flatten;
 mod ssv;
+mod transform;
 
 use crate::archive::{self, Limits, Unpacked};
-use crate::system::{Component, Connection, Connector, Experiment, Origin, StartValue, System};
+use crate::system::{Component, Connector, Experiment, Origin, StartValue, System};
 use dom::Element;
+use flatten::{End, Raw, Systems};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, thiserror::Error)]
@@ -57,6 +62,9 @@ pub fn read_ssd(path: &Path) -> Result<System, SspError> {
         file: path.to_path_buf(),
         base,
         problems: Vec::new(),
+        raw: Vec::new(),
+        systems: Systems::new(),
+        hints: Vec::new(),
     }
     .system(&root)
 }
@@ -65,6 +73,29 @@ struct Reader {
     file: PathBuf,
     base: PathBuf,
     problems: Vec<(Origin, String)>,
+    /// Connections of every system, ends as full paths (see [`flatten`]).
+    raw: Vec<Raw>,
+    /// Every system's full path ("" = root) and declared connector names.
+    systems: Systems,
+    /// osp:StepSizeHint per component: (full name, hint [s], where it was written).
+    hints: Vec<(String, f64, Origin)>,
+}
+
+/// Where a ParameterBinding's names point: a component's variables, or "element.variable" names
+/// relative to the system at this path ("" = root).
+#[derive(Clone, Copy)]
+enum Scope<'a> {
+    Component(&'a str),
+    System(&'a str),
+}
+
+/// The full path of element `name` in the system at `path` ("" = root: names stay plain).
+fn join(path: &str, name: &str) -> String {
+    if path.is_empty() {
+        name.to_owned()
+    } else {
+        format!("{path}.{name}")
+    }
 }
 
 /// A component `source` (a URI reference, SSP 1.0 Section 5.3.1) as a path: `file:` scheme removed and
@@ -149,36 +180,11 @@ impl Reader {
             name: sys.attr("name").unwrap_or("system").to_owned(),
             ..System::default()
         };
-        if let Some(elements) = sys.child("Elements") {
-            for e in &elements.children {
-                match e.name.as_str() {
-                    "Component" => {
-                        if let Some((c, starts)) = self.component(e) {
-                            system.components.push(c);
-                            system.start_values.extend(starts);
-                        }
-                    }
-                    other => self.problem(
-                        e,
-                        format!("<{other}> elements are not supported (only FMU components)"),
-                    ),
-                }
-            }
-        }
-        if let Some(conns) = sys.child("Connections") {
-            for c in conns.children_named("Connection") {
-                if let Some(c) = self.connection(c) {
-                    system.connections.push(c);
-                }
-            }
-        }
-        if let Some(bindings) = sys.child("ParameterBindings") {
-            let values = self.bindings(bindings, None);
-            system.start_values.extend(values);
-        }
+        system.connectors = self.elements_of(sys, "", &mut system);
+        system.connections = flatten::flatten(&self.raw, &self.systems, &mut self.problems);
         system.experiment = self.experiment(root, sys);
         system.units = self.units(root);
-        self.step_multiples(&mut system, sys);
+        self.step_multiples(&mut system);
         if self.problems.is_empty() {
             Ok(system)
         } else {
@@ -186,20 +192,56 @@ impl Reader {
         }
     }
 
-    fn component(&mut self, e: &Element) -> Option<(Component, Vec<StartValue>)> {
-        let (Some(name), Some(source)) = (e.attr("name"), e.attr("source")) else {
-            self.problem(e, "<ssd:Component> needs name and source".into());
-            return None;
-        };
-        if let Some(t) = e.attr("type") {
-            if t != "application/x-fmu-sharedlibrary" {
-                self.problem(
+    /// One system (the root at path "", or a nested one): its components and subsystems into
+    /// `system`, its connections into `self.raw`, its bindings; returns its declared connectors.
+    fn elements_of(&mut self, sys: &Element, path: &str, system: &mut System) -> Vec<Connector> {
+        let connectors = self.connectors(sys);
+        self.systems.insert(
+            path.to_owned(),
+            connectors.iter().map(|c| c.name.clone()).collect(),
+        );
+        for e in sys.child("Elements").iter().flat_map(|el| &el.children) {
+            let Some(name) = e.attr("name") else {
+                self.problem(e, format!("<{}> without name", e.name));
+                continue;
+            };
+            let full = join(path, name);
+            match e.name.as_str() {
+                "Component" => {
+                    if let Some((c, starts)) = self.component(e, &full) {
+                        system.components.push(c);
+                        system.start_values.extend(starts);
+                    }
+                }
+                "System" => {
+                    self.elements_of(e, &full, system);
+                }
+                other => self.problem(
                     e,
-                    format!("component {name:?} has type {t:?}; only FMUs are supported"),
-                );
+                    format!(
+                        "<{other}> elements are not supported (only FMU components and systems)"
+                    ),
+                ),
             }
         }
-        let source = self.base.join(source_path(source));
+        for c in sys
+            .child("Connections")
+            .into_iter()
+            .flat_map(|c| c.children_named("Connection"))
+        {
+            if let Some(r) = self.connection(c, path) {
+                self.raw.push(r);
+            }
+        }
+        if let Some(bindings) = sys.child("ParameterBindings") {
+            let values = self.bindings(bindings, Scope::System(path));
+            system.start_values.extend(values);
+        }
+        connectors
+    }
+
+    /// `<ssd:Connectors>` of a component or system.
+    fn connectors(&mut self, e: &Element) -> Vec<Connector> {
         let mut connectors = Vec::new();
         for c in e
             .child("Connectors")
@@ -224,8 +266,29 @@ impl Reader {
                 origin: self.origin(c),
             });
         }
+        connectors
+    }
+
+    /// A component named `full` (its dotted path).
+    fn component(&mut self, e: &Element, full: &str) -> Option<(Component, Vec<StartValue>)> {
+        let Some(source) = e.attr("source") else {
+            self.problem(e, "<ssd:Component> needs name and source".into());
+            return None;
+        };
+        let name = full;
+        if let Some(t) = e.attr("type") {
+            if t != "application/x-fmu-sharedlibrary" {
+                self.problem(
+                    e,
+                    format!("component {name:?} has type {t:?}; only FMUs are supported"),
+                );
+            }
+        }
+        let source = self.base.join(source_path(source));
+        let connectors = self.connectors(e);
+        self.hint(e, full);
         let starts = match e.child("ParameterBindings") {
-            Some(b) => self.bindings(b, Some(name)),
+            Some(b) => self.bindings(b, Scope::Component(name)),
             None => Vec::new(),
         };
         let component = Component {
@@ -238,48 +301,36 @@ impl Reader {
         Some((component, starts))
     }
 
-    fn connection(&mut self, c: &Element) -> Option<Connection> {
-        let attrs = [
-            "startElement",
-            "startConnector",
-            "endElement",
-            "endConnector",
-        ]
-        .map(|a| c.attr(a));
-        let [Some(se), Some(sc), Some(ee), Some(ec)] = attrs else {
-            self.problem(c, "<ssd:Connection> needs startElement, startConnector, endElement and endConnector (connections to the system's own connectors are not supported)".into());
+    /// A connection of the system at `path`, its ends as full paths; a missing or empty
+    /// startElement/endElement is the system's own connector.
+    fn connection(&mut self, c: &Element, path: &str) -> Option<Raw> {
+        let (Some(sc), Some(ec)) = (c.attr("startConnector"), c.attr("endConnector")) else {
+            self.problem(
+                c,
+                "<ssd:Connection> needs startConnector and endConnector".into(),
+            );
             return None;
         };
-        let linear = c.child("LinearTransformation").map(|l| {
-            (
-                self.num(l, "factor").unwrap_or(1.0),
-                self.num(l, "offset").unwrap_or(0.0),
-            )
-        });
-        for other in [
-            "MapTransformation",
-            "BooleanMappingTransformation",
-            "IntegerMappingTransformation",
-            "EnumerationMappingTransformation",
-        ] {
-            if let Some(m) = c.child(other) {
-                self.problem(m, format!("<ssc:{other}> is not supported"));
-            }
-        }
-        Some(Connection {
-            start_element: se.to_owned(),
-            start_connector: sc.to_owned(),
-            end_element: ee.to_owned(),
-            end_connector: ec.to_owned(),
-            linear,
+        let end = |element: Option<&str>, connector: &str| End {
+            element: match element {
+                Some(e) if !e.is_empty() => join(path, e),
+                _ => path.to_owned(),
+            },
+            connector: connector.to_owned(),
+        };
+        Some(Raw {
+            start: end(c.attr("startElement"), sc),
+            end: end(c.attr("endElement"), ec),
+            transformation: self.transformation(c),
             suppress_unit_conversion: c.attr("suppressUnitConversion") == Some("true"),
             origin: self.origin(c),
         })
     }
 
-    /// ParameterBindings of a component (`element` given: names are its variables) or of the system
-    /// (names are "element.variable").
-    fn bindings(&mut self, b: &Element, element: Option<&str>) -> Vec<StartValue> {
+    /// ParameterBindings of a component (names are its variables) or of a system (names are
+    /// "element.variable" relative to it; a nested element's variables as "Inner.Comp.var", split by
+    /// the wiring at the longest component path).
+    fn bindings(&mut self, b: &Element, scope: Scope<'_>) -> Vec<StartValue> {
         let mut out = Vec::new();
         for binding in b.children_named("ParameterBinding") {
             let prefix = binding.attr("prefix").unwrap_or("");
@@ -321,10 +372,10 @@ impl Reader {
             };
             for p in parameters {
                 let name = p.name.strip_prefix(prefix).unwrap_or(&p.name).to_owned();
-                let (el, var) = match element {
-                    Some(e) => (e.to_owned(), name),
-                    None => match name.split_once('.') {
-                        Some((e, v)) => (e.to_owned(), v.to_owned()),
+                let (el, var) = match scope {
+                    Scope::Component(e) => (e.to_owned(), name),
+                    Scope::System(path) => match name.split_once('.') {
+                        Some((e, v)) => (join(path, e), v.to_owned()),
                         None => {
                             self.problems.push((p.origin.clone(), format!("system-level parameter {name:?} must be named element.variable")));
                             continue;
@@ -418,43 +469,38 @@ impl Reader {
         ex
     }
 
-    /// osp:StepSizeHint per component -> step multiple of the base step (rounded, at least 1).
-    fn step_multiples(&mut self, system: &mut System, sys: &Element) {
-        let Some(elements) = sys.child("Elements") else {
+    /// Notes a component's osp:StepSizeHint (applied once the base step is known).
+    fn hint(&mut self, e: &Element, full: &str) {
+        let Some(hint_el) = e
+            .annotations("com.opensimulationplatform")
+            .find_map(|a| a.find("StepSizeHint"))
+        else {
             return;
         };
-        for e in elements.children_named("Component") {
-            let Some(hint_el) = e
-                .annotations("com.opensimulationplatform")
-                .find_map(|a| a.find("StepSizeHint"))
-            else {
-                continue;
-            };
-            let Some(hint) = self.num(hint_el, "value") else {
-                continue;
-            };
+        if let Some(hint) = self.num(hint_el, "value") {
+            let o = self.origin(hint_el);
+            self.hints.push((full.to_owned(), hint, o));
+        }
+    }
+
+    /// osp:StepSizeHint per component -> step multiple of the base step (rounded, at least 1).
+    fn step_multiples(&mut self, system: &mut System) {
+        for (name, hint, origin) in std::mem::take(&mut self.hints) {
             let Some(base) = system.experiment.step_size else {
-                self.problem(
-                    hint_el,
+                self.problems.push((
+                    origin,
                     "osp:StepSizeHint without a base step (osp:FixedStepAlgorithm baseStepSize)"
                         .into(),
-                );
+                ));
                 continue;
             };
             let multiple = (hint / base).round().max(1.0);
             if ((multiple * base) - hint).abs() > 1e-9 * hint.abs().max(1e-300) {
                 log::warn!(
-                    "{}:{}: step size hint {hint} rounded to {} x base step {base}",
-                    self.file.display(),
-                    hint_el.line,
-                    multiple
+                    "{origin}: step size hint {hint} rounded to {multiple} x base step {base}"
                 );
             }
-            if let Some(c) = system
-                .components
-                .iter_mut()
-                .find(|c| Some(c.name.as_str()) == e.attr("name"))
-            {
+            if let Some(c) = system.components.iter_mut().find(|c| c.name == name) {
                 c.step_multiple = multiple as u64;
             }
         }
