@@ -1,7 +1,8 @@
 //! `cargo xtask demo`: the project's main job. Packages every FMU (and the closed loop's SSP system),
 //! runs the closed loop of SharedController.fmu and CablePlant.fmu through our master (`cosim`,
 //! Gauss-Seidel, h = 2 ms, 20 s) with the operator's script `scenarios/translate-and-yaw.csv`, writes
-//! `results/closed-loop.csv` and `results/closed-loop-summary.json` and prints the figures; then
+//! `results/closed-loop.csv`, `results/closed-loop-summary.json` and the figure `results/closed-loop.svg`
+//! and prints the figures; then
 //! simulates each FMU alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
 
 use std::path::{Path, PathBuf};
@@ -10,6 +11,7 @@ use std::process::Command;
 use acts_interface::M;
 
 use crate::closed_loop::{self, CONTROLLER, PLANT};
+use crate::loop_plot;
 use crate::loop_summary::{self, Table};
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
@@ -91,14 +93,22 @@ fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
         .arg("--output-variables")
         .arg(recorded().join(",")))?;
     let figures = loop_summary::run_figures(&run_json)?;
-    let summary = loop_summary::summarize(&Table::read(&csv)?, &Table::read(&script)?, M, figures)?;
+    let table = Table::read(&csv)?;
+    let summary = loop_summary::summarize(&table, &Table::read(&script)?, M, figures)?;
     let out = results.join("closed-loop-summary.json");
     std::fs::write(&out, serde_json::to_string_pretty(&summary)?)?;
+    let figure = results.join("closed-loop.svg");
+    loop_plot::plot(&table, M, &figure)?;
     println!("closed loop, script {SCRIPT}:");
     for (what, value) in loop_summary::report(&summary) {
         println!("  {what:<32} {value}");
     }
-    println!("wrote {} and {}", csv.display(), out.display());
+    println!(
+        "wrote {}, {} and {}",
+        csv.display(),
+        out.display(),
+        figure.display()
+    );
     if !summary.tensions_within_0_1_and_10_n {
         return Err("a cable tension left [0.1, 10] N in the closed loop".into());
     }

@@ -13,6 +13,7 @@ mod describe;
 mod dist;
 mod docs_html;
 mod files;
+mod loop_plot;
 mod loop_summary;
 mod process;
 mod python;

@@ -1,0 +1,181 @@
+//! The closed loop's figure, `results/closed-loop.svg`, from the recorded run (`results/closed-loop.csv`):
+//! the payload's position and yaw against the controller's reference (F_W, m and rad), and every cable's
+//! tension against the bounds [t_min, t_max] = [0.1, 10] N of Eq. 22.
+
+use std::ops::Range;
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::loop_summary::Table;
+use crate::Result;
+
+/// Eq. 22's tension bounds, N (the paper's Section 5 values, also the closed-loop test's bounds).
+const T_MIN: f64 = 0.1;
+const T_MAX: f64 = 10.0;
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+/// One panel's curves: (label, samples, colour).
+type Curves<'a> = Vec<(String, &'a [f64], RGBColor)>;
+
+/// Writes the figure of the run in `r` (m cables) to `path`.
+pub fn plot(r: &Table, m: usize, path: &Path) -> Result<()> {
+    let t = r.col("time")?;
+    let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (top, bottom) = root.split_vertically(450);
+    let (top_left, top_right) = top.split_horizontally(600);
+    let (bottom_left, bottom_right) = bottom.split_horizontally(600);
+    let (truth, reference) = ("plant.truth.payload.", "controller.ref.");
+    let pair = |what: &str, k: usize| -> Result<Curves> {
+        Ok(vec![
+            (
+                format!("{what}[{k}], plant (truth)"),
+                r.col(&format!("{truth}{what}[{k}]"))?,
+                BLUE,
+            ),
+            (
+                format!("{what}[{k}], controller reference"),
+                r.col(&format!("{reference}{what}[{k}]"))?,
+                RED,
+            ),
+        ])
+    };
+    let panels: [(&str, &str, Curves); 3] = [
+        ("payload x in F_W", "x [m]", pair("p", 1)?),
+        ("payload z in F_W", "z [m]", pair("p", 3)?),
+        ("payload yaw", "yaw [rad]", pair("rpy", 3)?),
+    ];
+    let areas = [&top_left, &top_right, &bottom_left];
+    for (area, (title, y_desc, curves)) in areas.into_iter().zip(panels) {
+        panel(area, title, y_desc, t, &curves, &[])?;
+    }
+    let tensions = (1..=m)
+        .map(|i| {
+            let colour = Palette99::pick(i).to_rgba();
+            let c = RGBColor(colour.0, colour.1, colour.2);
+            Ok((
+                format!("t_{i}"),
+                r.col(&format!("plant.cable[{i}].tension"))?,
+                c,
+            ))
+        })
+        .collect::<Result<Curves>>()?;
+    panel(
+        &bottom_right,
+        "cable tensions (step means), bounds of Eq. 22 dashed",
+        "t_i [N]",
+        t,
+        &tensions,
+        &[T_MIN, T_MAX],
+    )?;
+    root.present()?;
+    Ok(())
+}
+
+/// The y range of `curves` and `marks`, padded by 5 % (and at least 1 mm so that a flat line shows).
+fn y_range(curves: &Curves, marks: &[f64]) -> Range<f64> {
+    let values = curves.iter().flat_map(|(_, y, _)| y.iter()).chain(marks);
+    let (lo, hi) = values
+        .filter(|y| y.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
+            (lo.min(*y), hi.max(*y))
+        });
+    if lo > hi {
+        return 0.0..1.0;
+    }
+    let pad = (0.05 * (hi - lo)).max(1e-3);
+    lo - pad..hi + pad
+}
+
+/// One chart: `curves` over time `t`, horizontal dashed lines at `marks`.
+fn panel(
+    area: &Area,
+    title: &str,
+    y_desc: &str,
+    t: &[f64],
+    curves: &Curves,
+    marks: &[f64],
+) -> Result<()> {
+    let t_end = t.last().copied().unwrap_or(1.0);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..t_end, y_range(curves, marks))?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(y_desc)
+        .draw()?;
+    for (label, y, colour) in curves {
+        let colour = *colour;
+        chart
+            .draw_series(LineSeries::new(
+                t.iter().copied().zip(y.iter().copied()),
+                colour,
+            ))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour));
+    }
+    for mark in marks {
+        chart.draw_series(DashedLineSeries::new(
+            [(0.0, *mark), (t_end, *mark)],
+            6,
+            4,
+            BLACK.stroke_width(1),
+        ))?;
+    }
+    if curves.len() <= 2 {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_figure_draws_every_curve_and_the_bounds() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut csv = String::from("time");
+        let what = ["p[1]", "p[3]", "rpy[3]"];
+        for w in what {
+            csv += &format!(",plant.truth.payload.{w},controller.ref.{w}");
+        }
+        csv += ",plant.cable[1].tension,plant.cable[2].tension\n";
+        for k in 0..50 {
+            let t = k as f64 * 0.002;
+            csv += &format!("{t},{t},{t},4,4,0,0,2.5,{}\n", 2.5 + t);
+        }
+        let path = dir.path().join("run.csv");
+        std::fs::write(&path, csv).unwrap();
+        let svg = dir.path().join("run.svg");
+        plot(&Table::read(&path).unwrap(), 2, &svg).unwrap();
+        let text = std::fs::read_to_string(&svg).unwrap();
+        // 3 panels x 2 curves, 2 tensions, 2 dashed bounds (one path per dash).
+        assert!(text.matches("<polyline").count() >= 8, "{text}");
+        assert!(text.contains("cable tensions"));
+        assert!(text.contains("controller reference"));
+        assert!(text.matches("<line").count() + text.matches("<path").count() > 10);
+    }
+
+    #[test]
+    fn a_missing_column_is_an_error_naming_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.csv");
+        std::fs::write(&path, "time,plant.truth.payload.p[1]\n0,1\n").unwrap();
+        let e = plot(&Table::read(&path).unwrap(), 1, &dir.path().join("x.svg")).unwrap_err();
+        assert!(e.to_string().contains("controller.ref.p[1]"), "{e}");
+    }
+}
