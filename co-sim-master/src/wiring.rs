@@ -621,7 +621,10 @@ fn resolve_starts(system: &System, fmus: &[Fmu], wiring: &mut Wiring, problems: 
             None => system.split_qualified(&qualified),
         };
         let Some((slot, variable)) = found else {
-            bad(format!("unknown element {:?}", s.element));
+            bad(format!(
+                "unknown element {:?} ({qualified:?} names no component; nested ones go by their dotted path)",
+                s.element
+            ));
             continue;
         };
         let target = match lookup(system, fmus, slot, variable) {

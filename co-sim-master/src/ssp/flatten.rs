@@ -34,7 +34,9 @@ pub type Systems = HashMap<String, Vec<String>>;
 pub type Problems = Vec<(Origin, String)>;
 
 /// The flat connections: component to component, or from a root input ("" start) or to a root
-/// output ("" end). Connections ending at a nested system's connector are consumed on the way.
+/// output ("" end). Connections ending at a nested system's connector are consumed on the way. A
+/// flat connection carries the origin of its last link (where the component input was written),
+/// or for a root input that of its first (where the root connector was connected).
 pub fn flatten(raw: &[Raw], systems: &Systems, problems: &mut Problems) -> Vec<Connection> {
     let mut by_end: HashMap<&End, Vec<&Raw>> = HashMap::new();
     for r in raw {
@@ -84,6 +86,8 @@ fn trace(
     let mut transformation = last.transformation.clone();
     let mut suppress = last.suppress_unit_conversion;
     let mut start = &last.start;
+    // Where the chain's first connection was written: a root input is reported there.
+    let mut first = &last.origin;
     let mut steps = 0;
     while !start.element.is_empty() && systems.contains_key(&start.element) {
         let drivers = by_end.get(start).map_or(&[][..], Vec::as_slice);
@@ -128,7 +132,13 @@ fn trace(
         };
         suppress |= driver.suppress_unit_conversion;
         start = &driver.start;
+        first = &driver.origin;
     }
+    let origin = if start.element.is_empty() {
+        first
+    } else {
+        &last.origin
+    };
     Some(Connection {
         start_element: start.element.clone(),
         start_connector: start.connector.clone(),
@@ -136,7 +146,7 @@ fn trace(
         end_connector: last.end.connector.clone(),
         transformation,
         suppress_unit_conversion: suppress,
-        origin: last.origin.clone(),
+        origin: origin.clone(),
     })
 }
 
@@ -235,6 +245,10 @@ mod tests {
         assert_eq!(flat[0].start_element, "");
         assert_eq!(flat[0].start_connector, "x");
         assert_eq!(flat[0].transformation, lin(2.0, 0.0));
+        assert_eq!(
+            flat[0].origin.line, 3,
+            "a root input is reported where it is connected"
+        );
         assert_eq!(
             (flat[1].end_element.as_str(), flat[1].end_connector.as_str()),
             ("", "out")
