@@ -76,7 +76,8 @@ struct RunArgs {
     /// Comma-separated variables to record (default: all outputs).
     #[arg(long, value_delimiter = ',')]
     output_variables: Option<Vec<String>>,
-    /// Start value: `var=value` (run-single) or `element.var=value` (run). Repeatable.
+    /// Start value: `var=value` (run-single), `element.var=value` (run; nested components by their
+    /// dotted path) or `connector=value` for an input connector of the root system. Repeatable.
     #[arg(long = "set", value_name = "VAR=VALUE")]
     set: Vec<String>,
     /// Input signals CSV: time first, one column per input.
