@@ -190,15 +190,13 @@ fn all_outputs(fmus: &[Fmu]) -> Vec<(usize, String)> {
 
 /// Every root input connector needs a value: `--set NAME=VALUE` or an input column NAME.
 fn undriven_root_inputs(wiring: &Wiring, table: Option<&InputTable>) -> Result<(), BuildError> {
+    let mut named: Vec<&str> = Vec::new();
     let mut undriven: Vec<String> = Vec::new();
     for r in &wiring.root_inputs {
         let driven = wiring.root_inputs_set.contains(&r.name)
             || table.is_some_and(|t| t.names.contains(&r.name));
-        if !driven
-            && !undriven
-                .iter()
-                .any(|u| u.contains(&format!("{:?}", r.name)))
-        {
+        if !driven && !named.contains(&r.name.as_str()) {
+            named.push(&r.name);
             undriven.push(format!(
                 "{}: input connector {:?} of the root system has no source: give --set {}=VALUE or an --input column {:?}",
                 r.origin, r.name, r.name, r.name
