@@ -2,7 +2,7 @@
 //!
 //! Read: System/Elements/Component (source relative to the .ssd), nested ssd:System elements to any
 //! depth (flattened at read time, see [`flatten`]: components named by their dotted path), Connectors
-//! (kind, type, unit) of components and systems, Connections with their transformation ([`transform`]),
+//! (kind, type, unit) of components and systems, Connections with their transformation (the `transform` module),
 //! ParameterBindings (inline ssv:ParameterSet or a .ssv file, on components or on a system with names
 //! relative to it, "element.variable"), DefaultExperiment, and the
 //! step-size annotations of libcosim (`com.opensimulationplatform`: osp:FixedStepAlgorithm
