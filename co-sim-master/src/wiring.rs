@@ -415,45 +415,8 @@ fn root_connection(
         )]),
         (true, false) => {
             let to = component(&c.end_element, &c.end_connector)?;
-            let mut from = to.clone();
-            from.qualified = c.start_connector.clone();
-            from.causality = Causality::Output;
-            let mut errors = Vec::new();
-            if to.causality != Causality::Input {
-                errors.push(format!(
-                    "{} has causality {:?}; root input {:?} must drive an input",
-                    to.qualified, to.causality, c.start_connector
-                ));
-            }
-            let declared = system
-                .connector(&c.start_connector)
-                .and_then(|k| k.type_name.clone());
-            if declared
-                .as_ref()
-                .is_some_and(|t| *t != format!("{:?}", to.base))
-            {
-                errors.push(format!(
-                    "root input {:?} is declared {} but drives {} of type {:?}",
-                    c.start_connector,
-                    declared.unwrap_or_default(),
-                    to.qualified,
-                    to.base
-                ));
-            }
-            let (factor, offset, map) = transformation(&from, &to, c.transformation.as_ref(), fmus)
-                .map_err(|e| vec![e])?
-                .unwrap_or((1.0, 0.0, None));
-            if !errors.is_empty() {
-                return Err(errors);
-            }
-            wiring.root_inputs.push(RootInput {
-                name: c.start_connector.clone(),
-                to,
-                factor,
-                offset,
-                map,
-                origin: c.origin.clone(),
-            });
+            let input = root_input(system, fmus, c, to)?;
+            wiring.root_inputs.push(input);
             Ok(())
         }
         (false, _) => {
@@ -482,6 +445,52 @@ fn root_connection(
             Ok(())
         }
     }
+}
+
+/// Root input connector `c.start_connector` driving component input `to`: causality, declared type
+/// and transformation checked (the connector stands in as the source, of `to`'s type).
+fn root_input(
+    system: &System,
+    fmus: &[Fmu],
+    c: &Connection,
+    to: VarRef,
+) -> Result<RootInput, Vec<String>> {
+    let name = &c.start_connector;
+    let mut errors = Vec::new();
+    if to.causality != Causality::Input {
+        errors.push(format!(
+            "{} has causality {:?}; root input {name:?} must drive an input",
+            to.qualified, to.causality
+        ));
+    }
+    if let Some(t) = system.connector(name).and_then(|k| k.type_name.as_ref()) {
+        if *t != format!("{:?}", to.base) {
+            errors.push(format!(
+                "root input {name:?} is declared {t} but drives {} of type {:?}",
+                to.qualified, to.base
+            ));
+        }
+    }
+    let mut from = to.clone();
+    from.qualified.clone_from(name);
+    let (factor, offset, map) = match transformation(&from, &to, c.transformation.as_ref(), fmus) {
+        Ok(conversion) => conversion.unwrap_or((1.0, 0.0, None)),
+        Err(e) => {
+            errors.push(e);
+            (1.0, 0.0, None)
+        }
+    };
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    Ok(RootInput {
+        name: name.clone(),
+        to,
+        factor,
+        offset,
+        map,
+        origin: c.origin.clone(),
+    })
 }
 
 /// `(factor, offset)` turning a value in `from`'s unit into `to`'s, via the SI base units of the two
