@@ -1,5 +1,5 @@
 //! The FMU's variables. Signal names the controller reads or writes come from
-//! `acts_interface::signals` (one source); plant-only names (parameters, disturbances, truth,
+//! `acts_interface::signals` (one source); plant-only names (parameters, truth,
 //! diagnostics) are defined here.
 
 use acts_interface::signals as sig;
@@ -387,10 +387,9 @@ fn inputs(v: &mut Vec<V>) {
     }
     for (k, ax) in XYZ.iter().enumerate() {
         v.push(
-            Variable::real(
-                format!("payload.f_ext[{}]", k + 1),
-                move |s: &CablePlantFmu| at(&s.inputs.f_payload, k),
-            )
+            Variable::real(sig::payload_disturbance(k), move |s: &CablePlantFmu| {
+                at(&s.inputs.f_payload, k)
+            })
             .set_real(move |s, x| put(&mut s.inputs.f_payload, k, x))
             .unit("N")
             .describe(format!("disturbance force on the payload, {} in F_W", ax))
@@ -400,10 +399,9 @@ fn inputs(v: &mut Vec<V>) {
     for i in 0..M {
         for (k, ax) in XYZ.iter().enumerate() {
             v.push(
-                Variable::real(
-                    format!("quad[{}].f_ext[{}]", i + 1, k + 1),
-                    move |s: &CablePlantFmu| s.inputs.f_quad.get(i).map_or(0.0, |f| at(f, k)),
-                )
+                Variable::real(sig::quad_disturbance(i, k), move |s: &CablePlantFmu| {
+                    s.inputs.f_quad.get(i).map_or(0.0, |f| at(f, k))
+                })
                 .set_real(move |s, x| {
                     if let Some(f) = s.inputs.f_quad.get_mut(i) {
                         put(f, k, x)

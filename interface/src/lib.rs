@@ -5,6 +5,7 @@
 //! - [`geometry`]: nominal physical parameters (paper Section 5) and the default cable formation.
 //! - [`signals`]: FMI structured variable names with units and frames of every exchanged signal.
 //! - [`scenario`]: the obstacle scenario file format (JSON) and its parser.
+//! - [`disturbances`]: the external forces of the paper's robustness test (Section 5.2, D1-D4).
 //!
 //! Conventions (see docs/interface.md): world frame F_W with z up and gravity along -z; payload frame
 //! F_P at the payload's centre of mass; quadrotor body frames north-west-up (x forward, y left, z up,
@@ -13,6 +14,7 @@
 
 include!(concat!(env!("OUT_DIR"), "/quadrotors.rs"));
 
+pub mod disturbances;
 pub mod geometry;
 pub mod scenario;
 pub mod signals;

@@ -64,6 +64,15 @@ pub fn quad_thrust(i: usize) -> String {
 pub fn quad_torque(i: usize, k: usize) -> String {
     format!("quad[{}].torque[{}]", i + 1, k + 1)
 }
+/// External disturbance force on the payload's centre of mass (N), F_W: a plant input for the
+/// robustness tests of the paper's Section 5.2 ([`crate::disturbances`]); not wired to the controller.
+pub fn payload_disturbance(k: usize) -> String {
+    format!("payload.f_ext[{}]", k + 1)
+}
+/// External disturbance force on quadrotor i's centre of mass (N), F_W (as [`payload_disturbance`]).
+pub fn quad_disturbance(i: usize, k: usize) -> String {
+    format!("quad[{}].f_ext[{}]", i + 1, k + 1)
+}
 /// Cable i tension t_i (N) as measured by the plant (>= 0; 0 when slack). For plots and checks.
 pub fn cable_tension(i: usize) -> String {
     format!("cable[{}].tension", i + 1)

@@ -17,13 +17,12 @@
     clippy::panic
 )]
 
-use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::Path;
 
 use acts_interface::{signals as sig, M};
-use co_sim_master::input::InputTable;
-use co_sim_master::master::{Algorithm, End, Recording};
-use co_sim_master::{session, ssp, LoadOptions};
+use common::Table;
 
 /// The script's phases (s) and commands.
 const HOVER_END: f64 = 3.0;
@@ -31,47 +30,6 @@ const TRANSLATION: (f64, f64, f64) = (3.0, 8.0, 0.3);
 const YAW: (f64, f64, f64) = (11.0, 15.0, 0.2);
 const T_MIN: f64 = 0.1;
 const T_MAX: f64 = 10.0;
-
-fn dist_dir() -> PathBuf {
-    std::env::var_os("ACTS_DIST")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            panic!("ACTS_DIST is not set: run the tests with `cargo xtask test` (it builds dist/ and the closed loop's SSP)")
-        })
-}
-
-/// The recorded columns by name.
-struct Table {
-    columns: HashMap<String, Vec<f64>>,
-}
-
-impl Table {
-    fn read(path: &Path) -> Table {
-        let text = std::fs::read_to_string(path).unwrap();
-        let mut lines = text.lines();
-        let names: Vec<String> = lines
-            .next()
-            .unwrap()
-            .split(',')
-            .map(|n| n.trim_matches('"').to_string())
-            .collect();
-        let mut columns: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-        for line in lines.filter(|l| !l.is_empty()) {
-            for (c, cell) in columns.iter_mut().zip(line.split(',')) {
-                c.push(cell.parse().unwrap());
-            }
-        }
-        Table {
-            columns: names.into_iter().zip(columns).collect(),
-        }
-    }
-
-    fn col(&self, name: &str) -> &[f64] {
-        self.columns
-            .get(name)
-            .unwrap_or_else(|| panic!("no column {name}"))
-    }
-}
 
 fn recorded() -> Vec<String> {
     let mut v = Vec::new();
@@ -91,39 +49,13 @@ fn recorded() -> Vec<String> {
     v
 }
 
-/// Runs the system through the library (load, check, Gauss-Seidel) into `csv`.
-fn run_closed_loop(csv: &Path) -> co_sim_master::master::Summary {
-    let ssd = dist_dir().join("ClosedLoop").join("ClosedLoop.ssd");
-    assert!(
-        ssd.exists(),
-        "{} is missing: run `cargo xtask test` (its dist step writes it)",
-        ssd.display()
-    );
-    let (system, _unpacked) = ssp::read_system(&ssd).unwrap();
-    let fmus = session::load_fmus(&system, &LoadOptions::default()).unwrap();
-    let wiring = session::check(&system, &fmus).unwrap();
-    assert!(
-        wiring.algebraic_loops.is_empty(),
-        "{:?}",
-        wiring.algebraic_loops
-    );
-    let mut settings = session::default_settings(&system, &fmus, None, None);
-    assert_eq!((settings.stop_time, settings.step_size), (20.0, 0.002));
-    settings.algorithm = Algorithm::GaussSeidel;
+/// Runs the system with the operator's script into `csv`.
+fn run_script(csv: &Path) -> co_sim_master::master::Summary {
     let script = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("..")
         .join("scenarios")
         .join("translate-and-yaw.csv");
-    let inputs = InputTable::read(&script).unwrap();
-    let recording = Recording {
-        variables: Some(recorded()),
-        csv: Some(csv),
-        inputs: Some(&inputs),
-    };
-    let summary =
-        session::execute(&system, &fmus, &wiring, settings, &recording, &mut |_| {}).unwrap();
-    assert_eq!(summary.end, End::Completed, "{:?}", summary.end);
-    summary
+    common::run_closed_loop(&script, None, recorded(), csv)
 }
 
 fn wrap(a: f64) -> f64 {
@@ -134,7 +66,7 @@ fn wrap(a: f64) -> f64 {
 fn shared_controller_carries_the_payload_through_the_script() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("closed-loop.csv");
-    let summary = run_closed_loop(&csv);
+    let summary = run_script(&csv);
     let r = Table::read(&csv);
     let t = r.col("time");
     assert_eq!(t.len(), 10_001);

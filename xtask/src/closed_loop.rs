@@ -14,6 +14,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use acts_interface::disturbances::{self, Schedule};
 use acts_interface::{signals, M};
 
 use crate::Result;
@@ -41,6 +42,23 @@ pub fn write(dist_dir: &Path) -> Result<PathBuf> {
         std::fs::create_dir_all(dir)?;
     }
     std::fs::write(&path, ssd())?;
+    Ok(path)
+}
+
+/// Where the disturbance script goes: `dist/ClosedLoop/disturbances-d1-d4.csv`.
+pub fn disturbances_path(dist_dir: &Path) -> PathBuf {
+    dist_dir.join("ClosedLoop").join("disturbances-d1-d4.csv")
+}
+
+/// Writes the input table of the paper's robustness test (Section 5.2, D1-D4: forces on the plant's
+/// payload and quadrotors, `acts_interface::disturbances`) beside the system; returns its path.
+pub fn write_disturbances(dist_dir: &Path) -> Result<PathBuf> {
+    let path = disturbances_path(dist_dir);
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir)?;
+    }
+    let schedule = Schedule::paper(M, disturbances::SEED);
+    std::fs::write(&path, schedule.input_csv(PLANT))?;
     Ok(path)
 }
 

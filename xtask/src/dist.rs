@@ -40,6 +40,8 @@ pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
     }
     // The closed loop of SharedController and CablePlant, wired from the interface's names.
     println!("{}", closed_loop::write(&dist_dir)?.display());
+    // The paper's disturbance test (D1-D4) as the plant's input script for the same system.
+    println!("{}", closed_loop::write_disturbances(&dist_dir)?.display());
     if !failures.is_empty() {
         let n = failures.len();
         return Err(format!("{n} FMU(s) not packaged:\n{}", failures.join("\n")).into());

@@ -1,0 +1,153 @@
+//! The paper's robustness test (Section 5.2) on the packaged loop: `dist/ClosedLoop/ClosedLoop.ssd`
+//! hovering at its start pose with no operator commands while the plant's disturbance inputs follow
+//! `dist/ClosedLoop/disturbances-d1-d4.csv` (`acts_interface::disturbances`: D1 5 N step on the
+//! payload, D2 plus 2 N on every quadrotor, D3 2 N sinusoids on the payload, D4 plus 1 N sinusoids on
+//! every quadrotor; 5 s without forces between them), 75 s through our master.
+//!
+//! Checked, as the paper claims them: the payload stays stable with bounded position and orientation
+//! deviations under every sequence, converges back to its hover pose once the forces are removed, the
+//! quadrotors stay within their tilt limit, and nothing touches. Printed per sequence: the largest
+//! deviations, the quadrotors' largest tilt, the tension range, the steps with a slack cable and the
+//! snap peaks. The paper's SimScape cables cannot go slack; rapier's ropes can, and under the steps
+//! the cables facing the force do (the anchors hold their reference positions while the payload is
+//! pushed towards them): the tension range is reported, not bounded to [0.1, 10] N.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+mod common;
+
+use acts_interface::disturbances::{self, Schedule};
+use acts_interface::{signals as sig, M};
+use common::Table;
+
+/// Bounds of the checks. Deviations: from the hover pose just before D1.
+const MAX_DEVIATION: f64 = 0.5; // m
+const MAX_TILT: f64 = 0.5; // rad, payload roll and pitch
+const RETURNED: f64 = 0.01; // m, at the end of each quiet interval
+const RETURNED_TILT: f64 = 0.02; // rad
+const QUAD_MAX_TILT: f64 = std::f64::consts::FRAC_PI_4; // the controller's `joint.max_tilt`
+const SLACK: f64 = 0.1; // N: below t_min of Eq. 22
+
+fn recorded() -> Vec<String> {
+    let mut v = Vec::new();
+    for k in 1..=3 {
+        v.push(format!("plant.truth.payload.p[{k}]"));
+        v.push(format!("plant.truth.payload.rpy[{k}]"));
+    }
+    for i in 0..M {
+        v.push(format!("plant.{}", sig::cable_tension(i)));
+        v.push(format!("plant.cable[{}].tension_peak", i + 1));
+        for k in 1..=2 {
+            v.push(format!("plant.truth.quad[{}].rpy[{k}]", i + 1));
+        }
+    }
+    v.push(format!("plant.{}", sig::payload_disturbance(0)));
+    v.push("plant.contacts".into());
+    v
+}
+
+/// Figures over the rows in [t0, t1).
+#[derive(Debug, Default)]
+struct Window {
+    deviation: f64,
+    tilt: f64,
+    quad_tilt: f64,
+    t_min: f64,
+    t_peak: f64,
+    slack_steps: usize,
+    /// Deviation and tilt at the window's last row.
+    end_deviation: f64,
+    end_tilt: f64,
+}
+
+fn window(r: &Table, p0: [f64; 3], t0: f64, t1: f64) -> Window {
+    let t = r.col("time");
+    let p = |k: usize| r.col(&format!("plant.truth.payload.p[{k}]"));
+    let rpy = |k: usize| r.col(&format!("plant.truth.payload.rpy[{k}]"));
+    let mut w = Window {
+        t_min: f64::INFINITY,
+        ..Window::default()
+    };
+    for j in (0..t.len()).filter(|j| t0 <= t[*j] && t[*j] < t1 && t[*j] > 0.0) {
+        let d = ((p(1)[j] - p0[0]).powi(2) + (p(2)[j] - p0[1]).powi(2) + (p(3)[j] - p0[2]).powi(2))
+            .sqrt();
+        let tilt = rpy(1)[j].abs().max(rpy(2)[j].abs());
+        w.deviation = w.deviation.max(d);
+        w.tilt = w.tilt.max(tilt);
+        (w.end_deviation, w.end_tilt) = (d, tilt);
+        let mut slack = false;
+        for i in 1..=M {
+            let mean = r.col(&format!("plant.cable[{i}].tension"))[j];
+            w.t_min = w.t_min.min(mean);
+            w.t_peak = w
+                .t_peak
+                .max(r.col(&format!("plant.cable[{i}].tension_peak"))[j]);
+            slack |= mean < SLACK;
+            for k in 1..=2 {
+                let q = r.col(&format!("plant.truth.quad[{i}].rpy[{k}]"))[j];
+                w.quad_tilt = w.quad_tilt.max(q.abs());
+            }
+        }
+        w.slack_steps += usize::from(slack);
+    }
+    w
+}
+
+#[test]
+fn the_loop_rides_out_the_papers_disturbances_and_returns() {
+    let schedule = Schedule::paper(M, disturbances::SEED);
+    let script = common::closed_loop_file("disturbances-d1-d4.csv");
+    assert_eq!(
+        std::fs::read_to_string(&script).unwrap(),
+        schedule.input_csv("plant"),
+        "dist/ClosedLoop/disturbances-d1-d4.csv is not this build's schedule: run `cargo xtask dist`"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("disturbances.csv");
+    let summary = common::run_closed_loop(&script, Some(schedule.stop_time()), recorded(), &csv);
+    let r = Table::read(&csv);
+    let t = r.col("time");
+    let steps = (schedule.stop_time() / common::STEP).round() as usize;
+    assert_eq!(t.len(), steps + 1);
+    // The disturbance reached the plant: the recorded input follows the schedule.
+    let f = r.col(&format!("plant.{}", sig::payload_disturbance(0)));
+    let j = t.iter().position(|x| *x >= 6.0).unwrap();
+    assert!((f[j] - schedule.force(0, t[j])[0]).abs() < 1e-9);
+
+    let sequences = schedule.sequences();
+    let first = sequences.first().unwrap().start;
+    let j0 = t.iter().rposition(|x| *x < first).unwrap();
+    let p0 = [1, 2, 3].map(|k| r.col(&format!("plant.truth.payload.p[{k}]"))[j0]);
+    let hover = window(&r, p0, 0.0, first);
+    println!("{:24} {hover:.3?}", "hover before D1");
+    assert!(SLACK <= hover.t_min && hover.t_peak <= 10.0, "{hover:?}");
+    for (n, s) in sequences.iter().enumerate() {
+        let quiet_end = sequences
+            .get(n + 1)
+            .map_or(schedule.stop_time(), |x| x.start);
+        let during = window(&r, p0, s.start, s.end);
+        let after = window(&r, p0, s.end, quiet_end + 1e-9);
+        println!(
+            "{:24} {during:.3?}",
+            format!("{} ({}-{} s)", s.name, s.start, s.end)
+        );
+        println!("{:24} {after:.3?}", format!("  quiet after {}", s.name));
+        for w in [&during, &after] {
+            assert!(w.deviation < MAX_DEVIATION, "{}: {w:?}", s.name);
+            assert!(w.tilt < MAX_TILT, "{}: {w:?}", s.name);
+            assert!(w.quad_tilt < QUAD_MAX_TILT, "{}: {w:?}", s.name);
+            assert!(w.t_peak.is_finite(), "{}: {w:?}", s.name);
+        }
+        assert!(
+            after.end_deviation < RETURNED && after.end_tilt < RETURNED_TILT,
+            "not back after {}: {after:?}",
+            s.name
+        );
+    }
+    assert_eq!(*r.col("plant.contacts").last().unwrap(), 0.0, "contacts");
+    println!("{:.1}x real time", summary.real_time_factor);
+}
