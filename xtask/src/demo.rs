@@ -2,13 +2,15 @@
 //! runs the closed loop of SharedController.fmu and CablePlant.fmu through our master (`cosim`,
 //! Gauss-Seidel, h = 2 ms, 20 s) with the operator's script `scenarios/translate-and-yaw.csv`, writes
 //! `results/closed-loop.csv`, `results/closed-loop-summary.json` and the figure `results/closed-loop.svg`
-//! and prints the figures; then
+//! and prints the figures; runs the same system under the paper's disturbances D1-D4
+//! (`results/disturbances.csv`, `results/disturbances.svg`); then
 //! simulates each FMU alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use acts_interface::M;
+use acts_interface::disturbances::{self, Schedule};
+use acts_interface::{signals, M};
 
 use crate::closed_loop::{self, CONTROLLER, PLANT};
 use crate::loop_plot;
@@ -31,6 +33,8 @@ pub fn demo() -> Result<()> {
     std::fs::create_dir_all(&results)?;
     phase("closed loop: SharedController + CablePlant through cosim");
     closed_loop_run(&ws, &results)?;
+    phase("closed loop under the paper's disturbances D1-D4 (Section 5.2)");
+    disturbance_run(&ws, &results)?;
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(&ws, true)?;
     phase("simulate each FMU alone with fmpy and libcosimpy");
@@ -67,8 +71,8 @@ fn recorded() -> Vec<String> {
     v
 }
 
-/// Builds `cosim`, runs the system, writes the summary and prints it.
-fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
+/// Builds `cosim`; returns its path.
+fn cosim(ws: &Workspace) -> Result<PathBuf> {
     run(cargo().current_dir(&ws.root).args([
         "build",
         "--release",
@@ -77,7 +81,12 @@ fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
         "--bin",
         "cosim",
     ]))?;
-    let cosim: PathBuf = ws.target_dir.join("release").join("cosim");
+    Ok(ws.target_dir.join("release").join("cosim"))
+}
+
+/// Builds `cosim`, runs the system, writes the summary and prints it.
+fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
+    let cosim = cosim(ws)?;
     let csv = results.join("closed-loop.csv");
     let run_json = ws.target_dir.join("closed-loop-run.json");
     let script = ws.root.join(SCRIPT);
@@ -112,5 +121,69 @@ fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
     if !summary.tensions_within_0_1_and_10_n {
         return Err("a cable tension left [0.1, 10] N in the closed loop".into());
     }
+    Ok(())
+}
+
+/// The columns of `results/disturbances.csv`.
+fn recorded_disturbed() -> Vec<String> {
+    let mut v = Vec::new();
+    for k in 1..=3 {
+        for what in ["p", "rpy"] {
+            v.push(format!("{PLANT}.truth.payload.{what}[{k}]"));
+        }
+        v.push(format!("{PLANT}.{}", signals::payload_disturbance(k - 1)));
+    }
+    for i in 1..=M {
+        for what in ["tension", "tension_peak"] {
+            v.push(format!("{PLANT}.cable[{i}].{what}"));
+        }
+    }
+    v.push(format!("{PLANT}.contacts"));
+    v
+}
+
+/// Runs the system with the disturbance script of `cargo xtask dist`, writes its figure and prints,
+/// per sequence, the payload's largest displacement and tilt and how often a cable went slack.
+fn disturbance_run(ws: &Workspace, results: &Path) -> Result<()> {
+    let cosim = cosim(ws)?;
+    let schedule = Schedule::paper(M, disturbances::SEED);
+    let csv = results.join("disturbances.csv");
+    run(Command::new(&cosim)
+        .arg("run")
+        .arg(closed_loop::ssd_path(&ws.dist_dir()))
+        .args(["--algorithm", "gauss-seidel", "--stop-time"])
+        .arg(schedule.stop_time().to_string())
+        .arg("--input")
+        .arg(closed_loop::disturbances_path(&ws.dist_dir()))
+        .arg("--output")
+        .arg(&csv)
+        .arg("--output-variables")
+        .arg(recorded_disturbed().join(",")))?;
+    let table = Table::read(&csv)?;
+    let sequences: Vec<(f64, f64)> = schedule
+        .sequences()
+        .iter()
+        .map(|s| (s.start, s.end))
+        .collect();
+    let t_hover = sequences.first().map_or(0.0, |s| s.0);
+    let figure = results.join("disturbances.svg");
+    loop_plot::plot_disturbances(&table, M, &sequences, t_hover, &figure)?;
+    println!(
+        "disturbances D1-D4 (paper Section 5.2), displacement from the hover pose at {t_hover} s:"
+    );
+    for s in schedule.sequences() {
+        let w = loop_summary::disturbed(&table, M, t_hover, s.start, s.end)?;
+        println!(
+            "  {} ({:>2}-{:>2} s): displacement <= {:.3} m, roll/pitch <= {:.3} rad, a cable slack in {:.0} % of the steps, tension peak {:.1} N",
+            s.name,
+            s.start,
+            s.end,
+            w.displacement,
+            w.tilt,
+            100.0 * w.slack_fraction,
+            w.peak
+        );
+    }
+    println!("wrote {} and {}", csv.display(), figure.display());
     Ok(())
 }

@@ -1,5 +1,7 @@
-//! The closed loop's figure, `results/closed-loop.svg`, from the recorded run (`results/closed-loop.csv`):
-//! the payload's position and yaw against the controller's reference (F_W, m and rad), and every cable's
+//! The closed loop's figures from its recorded runs: `results/closed-loop.svg` (the scripted
+//! translation and yaw: the payload's position and yaw against the controller's reference, F_W, m and
+//! rad) and `results/disturbances.svg` (the paper's D1-D4, sequences shaded: the payload's displacement
+//! from its hover pose, its roll and pitch, the disturbance force on it); both with every cable's
 //! tension against the bounds [t_min, t_max] = [0.1, 10] N of Eq. 22.
 
 use std::ops::Range;
@@ -20,14 +22,37 @@ type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 /// One panel's curves: (label, samples, colour).
 type Curves<'a> = Vec<(String, &'a [f64], RGBColor)>;
 
-/// Writes the figure of the run in `r` (m cables) to `path`.
-pub fn plot(r: &Table, m: usize, path: &Path) -> Result<()> {
-    let t = r.col("time")?;
-    let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
+/// The figure white, in four panels: top left, top right, bottom left, bottom right.
+fn quadrants<'a>(root: &Area<'a>) -> Result<[Area<'a>; 4]> {
     root.fill(&WHITE)?;
     let (top, bottom) = root.split_vertically(450);
     let (top_left, top_right) = top.split_horizontally(600);
     let (bottom_left, bottom_right) = bottom.split_horizontally(600);
+    Ok([top_left, top_right, bottom_left, bottom_right])
+}
+
+/// Every cable's measured tension (step means), one colour each.
+fn tensions(r: &Table, m: usize) -> Result<Curves<'_>> {
+    (1..=m)
+        .map(|i| {
+            let colour = Palette99::pick(i).to_rgba();
+            let c = RGBColor(colour.0, colour.1, colour.2);
+            Ok((
+                format!("t_{i}"),
+                r.col(&format!("plant.cable[{i}].tension"))?,
+                c,
+            ))
+        })
+        .collect()
+}
+
+const TENSION_TITLE: &str = "cable tensions (step means), bounds of Eq. 22 dashed";
+
+/// Writes the figure of the scripted run in `r` (m cables) to `path`.
+pub fn plot(r: &Table, m: usize, path: &Path) -> Result<()> {
+    let t = r.col("time")?;
+    let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
+    let [top_left, top_right, bottom_left, bottom_right] = quadrants(&root)?;
     let (truth, reference) = ("plant.truth.payload.", "controller.ref.");
     let pair = |what: &str, k: usize| -> Result<Curves> {
         Ok(vec![
@@ -50,26 +75,90 @@ pub fn plot(r: &Table, m: usize, path: &Path) -> Result<()> {
     ];
     let areas = [&top_left, &top_right, &bottom_left];
     for (area, (title, y_desc, curves)) in areas.into_iter().zip(panels) {
-        panel(area, title, y_desc, t, &curves, &[])?;
+        panel(area, title, y_desc, t, &curves, &[], &[])?;
     }
-    let tensions = (1..=m)
-        .map(|i| {
-            let colour = Palette99::pick(i).to_rgba();
-            let c = RGBColor(colour.0, colour.1, colour.2);
-            Ok((
-                format!("t_{i}"),
-                r.col(&format!("plant.cable[{i}].tension"))?,
-                c,
-            ))
-        })
-        .collect::<Result<Curves>>()?;
+    let tensions = tensions(r, m)?;
+    let bounds = [T_MIN, T_MAX];
     panel(
         &bottom_right,
-        "cable tensions (step means), bounds of Eq. 22 dashed",
+        TENSION_TITLE,
         "t_i [N]",
         t,
         &tensions,
-        &[T_MIN, T_MAX],
+        &bounds,
+        &[],
+    )?;
+    root.present()?;
+    Ok(())
+}
+
+/// Writes the figure of the disturbance run in `r` (m cables) to `path`; `sequences` (start, end in
+/// s) are shaded, the displacement is taken from the payload's position at `t_hover`.
+pub fn plot_disturbances(
+    r: &Table,
+    m: usize,
+    sequences: &[(f64, f64)],
+    t_hover: f64,
+    path: &Path,
+) -> Result<()> {
+    let t = r.col("time")?;
+    let j0 = t.iter().rposition(|x| *x <= t_hover).unwrap_or(0);
+    let p = |k: usize| r.col(&format!("plant.truth.payload.p[{k}]"));
+    let displacement = (1..=3)
+        .map(|k| {
+            let p = p(k)?;
+            let p0 = p.get(j0).copied().unwrap_or(0.0);
+            Ok(p.iter().map(|x| x - p0).collect::<Vec<f64>>())
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let colours = [BLUE, RED, GREEN];
+    let axes = ["x", "y", "z"];
+    let moved: Curves = displacement
+        .iter()
+        .zip(axes.iter().zip(colours))
+        .map(|(d, (a, c))| (format!("p_{a} - p_{a}(hover)"), d.as_slice(), c))
+        .collect();
+    let col = |name: String| r.col(&name);
+    let tilt: Curves = vec![
+        (
+            "roll".into(),
+            col("plant.truth.payload.rpy[1]".into())?,
+            BLUE,
+        ),
+        (
+            "pitch".into(),
+            col("plant.truth.payload.rpy[2]".into())?,
+            RED,
+        ),
+    ];
+    let force: Curves = (1..=2)
+        .zip(colours)
+        .map(|(k, c)| {
+            Ok((
+                format!("f_ext[{k}]"),
+                col(format!("plant.payload.f_ext[{k}]"))?,
+                c,
+            ))
+        })
+        .collect::<Result<_>>()?;
+    let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
+    let [top_left, top_right, bottom_left, bottom_right] = quadrants(&root)?;
+    let title = "payload displacement from hover, F_W (D1-D4 shaded)";
+    panel(&top_left, title, "[m]", t, &moved, &[], sequences)?;
+    let title = "payload roll and pitch";
+    panel(&top_right, title, "[rad]", t, &tilt, &[], sequences)?;
+    let title = "disturbance force on the payload, F_W";
+    panel(&bottom_left, title, "[N]", t, &force, &[], sequences)?;
+    let bounds = [T_MIN, T_MAX];
+    let tensions = tensions(r, m)?;
+    panel(
+        &bottom_right,
+        TENSION_TITLE,
+        "t_i [N]",
+        t,
+        &tensions,
+        &bounds,
+        sequences,
     )?;
     root.present()?;
     Ok(())
@@ -90,7 +179,8 @@ fn y_range(curves: &Curves, marks: &[f64]) -> Range<f64> {
     lo - pad..hi + pad
 }
 
-/// One chart: `curves` over time `t`, horizontal dashed lines at `marks`.
+/// One chart: `curves` over time `t`, horizontal dashed lines at `marks`, the time intervals
+/// `shade` in light grey.
 fn panel(
     area: &Area,
     title: &str,
@@ -98,14 +188,22 @@ fn panel(
     t: &[f64],
     curves: &Curves,
     marks: &[f64],
+    shade: &[(f64, f64)],
 ) -> Result<()> {
     let t_end = t.last().copied().unwrap_or(1.0);
+    let y = y_range(curves, marks);
     let mut chart = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 18))
         .margin(12)
         .x_label_area_size(36)
         .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, y_range(curves, marks))?;
+        .build_cartesian_2d(0.0..t_end, y.clone())?;
+    chart.draw_series(shade.iter().map(|(t0, t1)| {
+        Rectangle::new(
+            [(*t0, y.start), (*t1, y.end)],
+            RGBColor(225, 225, 225).filled(),
+        )
+    }))?;
     chart
         .configure_mesh()
         .x_desc("t [s]")
@@ -129,7 +227,7 @@ fn panel(
             BLACK.stroke_width(1),
         ))?;
     }
-    if curves.len() <= 2 {
+    if curves.len() <= 3 {
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::LowerRight)

@@ -332,6 +332,62 @@ pub fn report(s: &Summary) -> Vec<(String, String)> {
     out
 }
 
+/// The payload and cables during one disturbance sequence.
+#[derive(Debug, PartialEq)]
+pub struct Disturbed {
+    /// Largest |p - p(t_hover)| (m).
+    pub displacement: f64,
+    /// Largest |roll| or |pitch| (rad).
+    pub tilt: f64,
+    /// Share of the steps with a cable below t_min = 0.1 N (step mean).
+    pub slack_fraction: f64,
+    /// Largest in-step tension (N).
+    pub peak: f64,
+}
+
+/// [`Disturbed`] over the rows with t0 <= t < t1 of the run `r` (m cables).
+pub fn disturbed(r: &Table, m: usize, t_hover: f64, t0: f64, t1: f64) -> Result<Disturbed> {
+    let t = r.col("time")?;
+    let j0 = t.iter().rposition(|x| *x <= t_hover).unwrap_or(0);
+    let p0 = pose(r, "plant.truth.payload.", "rpy", j0)?;
+    let mut w = Disturbed {
+        displacement: 0.0,
+        tilt: 0.0,
+        slack_fraction: 0.0,
+        peak: 0.0,
+    };
+    let rows: Vec<usize> = (0..t.len())
+        .filter(|j| t.get(*j).is_some_and(|x| t0 <= *x && *x < t1))
+        .collect();
+    let columns = |what: &str| -> Result<Vec<&[f64]>> {
+        (1..=m)
+            .map(|i| r.col(&format!("plant.cable[{i}].{what}")))
+            .collect()
+    };
+    let (means, peaks) = (columns("tension")?, columns("tension_peak")?);
+    let tilts = [
+        r.col("plant.truth.payload.rpy[1]")?,
+        r.col("plant.truth.payload.rpy[2]")?,
+    ];
+    let mut slack = 0usize;
+    for &j in &rows {
+        let p = pose(r, "plant.truth.payload.", "rpy", j)?;
+        let d = ((p[0] - p0[0]).powi(2) + (p[1] - p0[1]).powi(2) + (p[2] - p0[2]).powi(2)).sqrt();
+        w.displacement = w.displacement.max(d);
+        for c in tilts {
+            w.tilt = w.tilt.max(at(c, j)?.abs());
+        }
+        let mut any = false;
+        for (mean, peak) in means.iter().zip(&peaks) {
+            any |= at(mean, j)? < 0.1;
+            w.peak = w.peak.max(at(peak, j)?);
+        }
+        slack += usize::from(any);
+    }
+    w.slack_fraction = slack as f64 / rows.len().max(1) as f64;
+    Ok(w)
+}
+
 #[cfg(test)]
 #[allow(
     clippy::unwrap_used,
