@@ -9,40 +9,9 @@
 )]
 mod common;
 
+use common::ssd::{component, connection, experiment, HEAD};
 use common::{c_fmu, column, read_csv, run_cosim, CFmu};
 use std::path::Path;
-
-const HEAD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
-<ssd:SystemStructureDescription version="1.0" name="test"
-    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
-    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
-    xmlns:osp="http://opensimulationplatform.com/SSP/OSPAnnotations">
-"#;
-
-fn experiment(stop: f64, step: f64) -> String {
-    format!(
-        r#"  <ssd:DefaultExperiment startTime="0" stopTime="{stop}">
-    <ssd:Annotations><ssc:Annotation type="com.opensimulationplatform">
-      <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="{step}"/></osp:Algorithm>
-    </ssc:Annotation></ssd:Annotations>
-  </ssd:DefaultExperiment>
-"#
-    )
-}
-
-fn component(name: &str, source: &Path, extra: &str) -> String {
-    format!(
-        "      <ssd:Component name=\"{name}\" source=\"{}\">{extra}</ssd:Component>\n",
-        source.display()
-    )
-}
-
-fn connection(from: &str, to: &str, extra: &str) -> String {
-    let (se, sc) = from.split_once('.').unwrap();
-    let (ee, ec) = to.split_once('.').unwrap();
-    format!("      <ssd:Connection startElement=\"{se}\" startConnector=\"{sc}\" endElement=\"{ee}\" endConnector=\"{ec}\">{extra}</ssd:Connection>\n")
-}
 
 fn ssd(components: &[String], connections: &[String], tail: &str) -> String {
     format!(

@@ -13,6 +13,8 @@
     clippy::panic
 )]
 
+pub mod ssd;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
