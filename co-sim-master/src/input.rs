@@ -1,4 +1,4 @@
-//! Input signals from a CSV file (the fmpy `--input-file` convention): first column time [s],
+//! Input signals from a CSV file (the fmpy `--input-file` convention): first column time (s),
 //! increasing; one column per input variable. Real inputs are interpolated linearly, Integer and Boolean
 //! held from the last row at or before t; before the first row the first row applies, after the last
 //! the last.

@@ -16,7 +16,7 @@ pub enum Algorithm {
 pub struct Settings {
     pub start_time: f64,
     pub stop_time: f64,
-    /// Base communication step h [s]; t_k = start_time + k h.
+    /// Base communication step h (s); t_k = start_time + k h.
     pub step_size: f64,
     pub algorithm: Algorithm,
     /// A result row every `output_every` base steps (and at the end).
