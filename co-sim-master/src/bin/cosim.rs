@@ -62,7 +62,7 @@ struct RunArgs {
     start_time: Option<f64>,
     #[arg(long)]
     stop_time: Option<f64>,
-    /// Base communication step [s].
+    /// Base communication step (s).
     #[arg(long)]
     step: Option<f64>,
     #[arg(long, value_enum, default_value = "jacobi")]
