@@ -1,11 +1,11 @@
 //! `cargo xtask demo`: the project's main job. Packages every FMU (and the closed loop's SSP system),
 //! runs the closed loop of SharedController.fmu and CablePlant.fmu through our master (`cosim`,
-//! Gauss-Seidel, h = 2 ms, 20 s) with the operator's script `scenarios/translate-and-yaw.csv`, writes
-//! `results/closed-loop.csv`, `results/closed-loop-summary.json` and the figure `results/closed-loop.svg`
-//! and prints the figures; runs the same system under the paper's disturbances D1-D4
-//! (`results/disturbances.csv`, `results/disturbances.svg`); then
-//! simulates each FMU alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
-
+//! Gauss-Seidel, h = 2 ms) with each operator's script of [`SCRIPTS`]: `scenarios/translate-and-yaw.csv`
+//! (20 s: `results/closed-loop.csv`, `results/closed-loop-summary.json`, the figure
+//! `results/closed-loop.svg`) and `scenarios/narrow-passage.csv` (74 s, the paper's translation task:
+//! `results/narrow-passage.*`), printing the figures; runs the same system under the paper's
+//! disturbances D1-D4 (`results/disturbances.csv`, `results/disturbances.svg`); then simulates each FMU
+//! alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -22,8 +22,13 @@ use crate::{dist, Result};
 
 /// Simulated time of the single-FMU runs, s.
 const STOP_TIME: &str = "10";
-/// The operator's script of the closed loop, relative to the workspace root.
-const SCRIPT: &str = "scenarios/translate-and-yaw.csv";
+/// The operator's scripts of the closed loop (relative to the workspace root), the name of their
+/// results and their length (s): the scripted translation and yaw, and the paper's translation task
+/// through the narrow passage of the default scenario to its goal (Section 5.1.1).
+const SCRIPTS: [(&str, &str, f64); 2] = [
+    ("scenarios/translate-and-yaw.csv", "closed-loop", 20.0),
+    ("scenarios/narrow-passage.csv", "narrow-passage", 74.0),
+];
 
 pub fn demo() -> Result<()> {
     let ws = Workspace::load()?;
@@ -31,8 +36,12 @@ pub fn demo() -> Result<()> {
     let fmus = dist::dist(&ws)?;
     let results = ws.root.join("results");
     std::fs::create_dir_all(&results)?;
-    phase("closed loop: SharedController + CablePlant through cosim");
-    closed_loop_run(&ws, &results)?;
+    for (script, name, stop_time) in SCRIPTS {
+        phase(&format!(
+            "closed loop: SharedController + CablePlant through cosim, {script}"
+        ));
+        closed_loop_run(&ws, &results, script, name, stop_time)?;
+    }
     phase("closed loop under the paper's disturbances D1-D4 (Section 5.2)");
     disturbance_run(&ws, &results)?;
     phase("python venv (target/py-venv)");
@@ -84,16 +93,25 @@ fn cosim(ws: &Workspace) -> Result<PathBuf> {
     Ok(ws.target_dir.join("release").join("cosim"))
 }
 
-/// Builds `cosim`, runs the system, writes the summary and prints it.
-fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
+/// Builds `cosim`, runs the system with the operator's `script` for `stop_time` seconds, writes
+/// results/<name>.csv, its summary and figure, and prints the summary.
+fn closed_loop_run(
+    ws: &Workspace,
+    results: &Path,
+    script_name: &str,
+    name: &str,
+    stop_time: f64,
+) -> Result<()> {
     let cosim = cosim(ws)?;
-    let csv = results.join("closed-loop.csv");
-    let run_json = ws.target_dir.join("closed-loop-run.json");
-    let script = ws.root.join(SCRIPT);
+    let csv = results.join(format!("{name}.csv"));
+    let run_json = ws.target_dir.join(format!("{name}-run.json"));
+    let script = ws.root.join(script_name);
     run(Command::new(&cosim)
         .arg("run")
         .arg(closed_loop::ssd_path(&ws.dist_dir()))
-        .args(["--algorithm", "gauss-seidel", "--input"])
+        .args(["--algorithm", "gauss-seidel", "--stop-time"])
+        .arg(stop_time.to_string())
+        .arg("--input")
         .arg(&script)
         .arg("--output")
         .arg(&csv)
@@ -104,11 +122,11 @@ fn closed_loop_run(ws: &Workspace, results: &Path) -> Result<()> {
     let figures = loop_summary::run_figures(&run_json)?;
     let table = Table::read(&csv)?;
     let summary = loop_summary::summarize(&table, &Table::read(&script)?, M, figures)?;
-    let out = results.join("closed-loop-summary.json");
+    let out = results.join(format!("{name}-summary.json"));
     std::fs::write(&out, serde_json::to_string_pretty(&summary)?)?;
-    let figure = results.join("closed-loop.svg");
+    let figure = results.join(format!("{name}.svg"));
     loop_plot::plot(&table, M, &figure)?;
-    println!("closed loop, script {SCRIPT}:");
+    println!("closed loop, script {script_name}:");
     for (what, value) in loop_summary::report(&summary) {
         println!("  {what:<32} {value}");
     }
