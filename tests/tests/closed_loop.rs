@@ -55,7 +55,7 @@ fn run_script(csv: &Path) -> co_sim_master::master::Summary {
         .join("..")
         .join("scenarios")
         .join("translate-and-yaw.csv");
-    common::run_closed_loop(&script, None, recorded(), csv)
+    common::run_closed_loop(&script, None, None, recorded(), csv)
 }
 
 fn wrap(a: f64) -> f64 {

@@ -108,7 +108,8 @@ fn the_loop_rides_out_the_papers_disturbances_and_returns() {
     );
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("disturbances.csv");
-    let summary = common::run_closed_loop(&script, Some(schedule.stop_time()), recorded(), &csv);
+    let summary =
+        common::run_closed_loop(&script, Some(schedule.stop_time()), None, recorded(), &csv);
     let r = Table::read(&csv);
     let t = r.col("time");
     let steps = (schedule.stop_time() / common::STEP).round() as usize;

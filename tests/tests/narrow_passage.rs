@@ -63,7 +63,7 @@ fn the_formation_narrows_through_the_passage_and_reaches_the_goal() {
         .join("narrow-passage.csv");
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("narrow-passage.csv");
-    let summary = common::run_closed_loop(&script, Some(STOP_TIME), recorded(), &csv);
+    let summary = common::run_closed_loop(&script, Some(STOP_TIME), None, recorded(), &csv);
     let r = Table::read(&csv);
     let t = r.col("time");
     let p = |k: usize| r.col(&format!("plant.truth.payload.p[{k}]"));

@@ -22,12 +22,39 @@ use crate::{dist, Result};
 
 /// Simulated time of the single-FMU runs, s.
 const STOP_TIME: &str = "10";
-/// The operator's scripts of the closed loop (relative to the workspace root), the name of their
-/// results and their length (s): the scripted translation and yaw, and the paper's translation task
-/// through the narrow passage of the default scenario to its goal (Section 5.1.1).
-const SCRIPTS: [(&str, &str, f64); 2] = [
-    ("scenarios/translate-and-yaw.csv", "closed-loop", 20.0),
-    ("scenarios/narrow-passage.csv", "narrow-passage", 74.0),
+/// One scripted run of the closed loop.
+struct Scripted {
+    /// The operator's input table, relative to the workspace root.
+    script: &'static str,
+    /// results/<name>.csv, -summary.json, .svg.
+    name: &'static str,
+    stop_time: f64,
+    /// The scenario both FMUs read instead of the system's `default.json`.
+    scenario: Option<&'static str>,
+}
+
+/// The scripted translation and yaw, the paper's translation task through the narrow passage of
+/// the default scenario to its goal (Section 5.1.1), and its rotation task among four columns
+/// (Section 5.1.2).
+const SCRIPTS: [Scripted; 3] = [
+    Scripted {
+        script: "scenarios/translate-and-yaw.csv",
+        name: "closed-loop",
+        stop_time: 20.0,
+        scenario: None,
+    },
+    Scripted {
+        script: "scenarios/narrow-passage.csv",
+        name: "narrow-passage",
+        stop_time: 74.0,
+        scenario: None,
+    },
+    Scripted {
+        script: "scenarios/rotation-among-columns.csv",
+        name: "rotation-among-columns",
+        stop_time: 24.0,
+        scenario: Some("columns.json"),
+    },
 ];
 
 pub fn demo() -> Result<()> {
@@ -36,11 +63,12 @@ pub fn demo() -> Result<()> {
     let fmus = dist::dist(&ws)?;
     let results = ws.root.join("results");
     std::fs::create_dir_all(&results)?;
-    for (script, name, stop_time) in SCRIPTS {
+    for run in &SCRIPTS {
+        let script = run.script;
         phase(&format!(
             "closed loop: SharedController + CablePlant through cosim, {script}"
         ));
-        closed_loop_run(&ws, &results, script, name, stop_time)?;
+        closed_loop_run(&ws, &results, run)?;
     }
     phase("closed loop under the paper's disturbances D1-D4 (Section 5.2)");
     disturbance_run(&ws, &results)?;
@@ -93,15 +121,21 @@ fn cosim(ws: &Workspace) -> Result<PathBuf> {
     Ok(ws.target_dir.join("release").join("cosim"))
 }
 
-/// Builds `cosim`, runs the system with the operator's `script` for `stop_time` seconds, writes
-/// results/<name>.csv, its summary and figure, and prints the summary.
-fn closed_loop_run(
-    ws: &Workspace,
-    results: &Path,
-    script_name: &str,
-    name: &str,
-    stop_time: f64,
-) -> Result<()> {
+/// Builds `cosim`, runs the system with the operator's script, writes results/<name>.csv, its
+/// summary and figure, and prints the summary.
+fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Result<()> {
+    let Scripted {
+        script: script_name,
+        name,
+        stop_time,
+        scenario,
+    } = *scripted;
+    // Both FMUs must read the same scenario (docs/interface.md, "Scenario and start").
+    let scenario_sets: Vec<String> = scenario
+        .iter()
+        .flat_map(|s| [PLANT, CONTROLLER].map(|e| format!("{e}.scenario={s}")))
+        .flat_map(|set| ["--set".to_string(), set])
+        .collect();
     let cosim = cosim(ws)?;
     let csv = results.join(format!("{name}.csv"));
     let run_json = ws.target_dir.join(format!("{name}-run.json"));
@@ -111,6 +145,7 @@ fn closed_loop_run(
         .arg(closed_loop::ssd_path(&ws.dist_dir()))
         .args(["--algorithm", "gauss-seidel", "--stop-time"])
         .arg(stop_time.to_string())
+        .args(&scenario_sets)
         .arg("--input")
         .arg(&script)
         .arg("--output")

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use co_sim_master::input::InputTable;
 use co_sim_master::master::{Algorithm, End, Recording, Summary};
+use co_sim_master::system::{Origin, StartValue};
 use co_sim_master::{session, ssp, LoadOptions};
 
 /// Communication step of the packaged loop (s), the controller's sample time.
@@ -65,15 +66,27 @@ impl Table {
 }
 
 /// Runs the closed loop (load, check, Gauss-Seidel at [`STEP`]) with the input table `script`
-/// until `stop_time` (the system's 20 s if `None`), recording `variables` into `csv`.
+/// until `stop_time` (the system's 20 s if `None`), both FMUs given `scenario` if set (the system
+/// binds `default.json`), recording `variables` into `csv`.
 pub fn run_closed_loop(
     script: &Path,
     stop_time: Option<f64>,
+    scenario: Option<&str>,
     variables: Vec<String>,
     csv: &Path,
 ) -> Summary {
     let ssd = closed_loop_file("ClosedLoop.ssd");
-    let (system, _unpacked) = ssp::read_system(&ssd).unwrap();
+    let (mut system, _unpacked) = ssp::read_system(&ssd).unwrap();
+    if let Some(scenario) = scenario {
+        for element in ["plant", "controller"] {
+            system.start_values.push(StartValue {
+                element: element.into(),
+                variable: "scenario".into(),
+                value: scenario.into(),
+                origin: Origin::default(),
+            });
+        }
+    }
     let fmus = session::load_fmus(&system, &LoadOptions::default()).unwrap();
     let wiring = session::check(&system, &fmus).unwrap();
     assert!(
