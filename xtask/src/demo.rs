@@ -13,7 +13,7 @@ use acts_interface::disturbances::{self, Schedule};
 use acts_interface::{signals, M};
 
 use crate::closed_loop::{self, CONTROLLER, PLANT};
-use crate::loop_plot;
+use crate::loop_plot::{self, Coordinate, ROTATION, TRANSLATION};
 use crate::loop_summary::{self, Table};
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
@@ -31,6 +31,8 @@ struct Scripted {
     stop_time: f64,
     /// The scenario both FMUs read instead of the system's `default.json`.
     scenario: Option<&'static str>,
+    /// What the figure shows against the reference, besides the tensions.
+    coordinates: [Coordinate; 3],
 }
 
 /// The scripted translation and yaw, the paper's translation task through the narrow passage of
@@ -42,18 +44,21 @@ const SCRIPTS: [Scripted; 3] = [
         name: "closed-loop",
         stop_time: 20.0,
         scenario: None,
+        coordinates: TRANSLATION,
     },
     Scripted {
         script: "scenarios/narrow-passage.csv",
         name: "narrow-passage",
         stop_time: 74.0,
         scenario: None,
+        coordinates: TRANSLATION,
     },
     Scripted {
         script: "scenarios/rotation-among-columns.csv",
         name: "rotation-among-columns",
         stop_time: 24.0,
         scenario: Some("columns.json"),
+        coordinates: ROTATION,
     },
 ];
 
@@ -129,6 +134,7 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         name,
         stop_time,
         scenario,
+        coordinates,
     } = *scripted;
     // Both FMUs must read the same scenario (docs/interface.md, "Scenario and start").
     let scenario_sets: Vec<String> = scenario
@@ -160,7 +166,7 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
     let out = results.join(format!("{name}-summary.json"));
     std::fs::write(&out, serde_json::to_string_pretty(&summary)?)?;
     let figure = results.join(format!("{name}.svg"));
-    loop_plot::plot(&table, M, &figure)?;
+    loop_plot::plot(&table, M, coordinates, &figure)?;
     println!("closed loop, script {script_name}:");
     for (what, value) in loop_summary::report(&summary) {
         println!("  {what:<32} {value}");

@@ -48,8 +48,38 @@ fn tensions(r: &Table, m: usize) -> Result<Curves<'_>> {
 
 const TENSION_TITLE: &str = "cable tensions (step means), bounds of Eq. 22 dashed";
 
-/// Writes the figure of the scripted run in `r` (m cables) to `path`.
-pub fn plot(r: &Table, m: usize, path: &Path) -> Result<()> {
+/// A payload coordinate drawn against its reference: position `p[k]` (F_W) or angle `rpy[k]`.
+#[derive(Clone, Copy, Debug)]
+pub enum Coordinate {
+    P(usize),
+    Rpy(usize),
+}
+
+impl Coordinate {
+    /// (title, axis label, variable stem, index).
+    fn describe(self) -> (String, String, &'static str, usize) {
+        let (stem, k, name, unit) = match self {
+            Coordinate::P(k) => ("p", k, ["x", "y", "z"], "m"),
+            Coordinate::Rpy(k) => ("rpy", k, ["roll", "pitch", "yaw"], "rad"),
+        };
+        let name = name.get(k.wrapping_sub(1)).copied().unwrap_or("?");
+        let frame = if stem == "p" { " in F_W" } else { "" };
+        (
+            format!("payload {name}{frame}"),
+            format!("{name} [{unit}]"),
+            stem,
+            k,
+        )
+    }
+}
+
+/// The coordinates of a translation (x, z, yaw) and of a rotation (roll, pitch, yaw).
+pub const TRANSLATION: [Coordinate; 3] = [Coordinate::P(1), Coordinate::P(3), Coordinate::Rpy(3)];
+pub const ROTATION: [Coordinate; 3] = [Coordinate::Rpy(1), Coordinate::Rpy(2), Coordinate::Rpy(3)];
+
+/// Writes the figure of the scripted run in `r` (m cables) to `path`: three `coordinates` against
+/// their references, and the tensions.
+pub fn plot(r: &Table, m: usize, coordinates: [Coordinate; 3], path: &Path) -> Result<()> {
     let t = r.col("time")?;
     let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
     let [top_left, top_right, bottom_left, bottom_right] = quadrants(&root)?;
@@ -68,14 +98,10 @@ pub fn plot(r: &Table, m: usize, path: &Path) -> Result<()> {
             ),
         ])
     };
-    let panels: [(&str, &str, Curves); 3] = [
-        ("payload x in F_W", "x [m]", pair("p", 1)?),
-        ("payload z in F_W", "z [m]", pair("p", 3)?),
-        ("payload yaw", "yaw [rad]", pair("rpy", 3)?),
-    ];
     let areas = [&top_left, &top_right, &bottom_left];
-    for (area, (title, y_desc, curves)) in areas.into_iter().zip(panels) {
-        panel(area, title, y_desc, t, &curves, &[], &[])?;
+    for (area, c) in areas.into_iter().zip(coordinates) {
+        let (title, y_desc, stem, k) = c.describe();
+        panel(area, &title, &y_desc, t, &pair(stem, k)?, &[], &[])?;
     }
     let tensions = tensions(r, m)?;
     let bounds = [T_MIN, T_MAX];
@@ -259,7 +285,7 @@ mod tests {
         let path = dir.path().join("run.csv");
         std::fs::write(&path, csv).unwrap();
         let svg = dir.path().join("run.svg");
-        plot(&Table::read(&path).unwrap(), 2, &svg).unwrap();
+        plot(&Table::read(&path).unwrap(), 2, TRANSLATION, &svg).unwrap();
         let text = std::fs::read_to_string(&svg).unwrap();
         // 3 panels x 2 curves, 2 tensions, 2 dashed bounds (one path per dash).
         assert!(text.matches("<polyline").count() >= 8, "{text}");
@@ -273,7 +299,13 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("run.csv");
         std::fs::write(&path, "time,plant.truth.payload.p[1]\n0,1\n").unwrap();
-        let e = plot(&Table::read(&path).unwrap(), 1, &dir.path().join("x.svg")).unwrap_err();
+        let e = plot(
+            &Table::read(&path).unwrap(),
+            1,
+            TRANSLATION,
+            &dir.path().join("x.svg"),
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("controller.ref.p[1]"), "{e}");
     }
 }
