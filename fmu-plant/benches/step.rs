@@ -91,7 +91,7 @@ fn bench_plant(m: usize, ccd_substeps: Option<usize>) -> (f64, f64) {
                 black_box(plant.cable(0));
             });
             assert_eq!(
-                plant.state.contacts, 0,
+                plant.state.contacts.total, 0,
                 "the benchmark formation touched something"
             );
             cost

@@ -1,5 +1,6 @@
 //! Everything the FMU outputs at a communication point, computed from the plant and the held noise.
 
+use crate::physics::ContactCounts;
 use acts_interface::M;
 use rapier3d_f64::prelude::Vector;
 use serde::{Deserialize, Serialize};
@@ -44,7 +45,8 @@ pub struct Outputs {
     pub quads_truth: [BodyState; M],
     pub cables: [CableOut; M],
     pub clearance: Clearance,
-    pub contacts: i32,
+    /// Contacts started so far, in total and by kind.
+    pub contacts: ContactCounts,
 }
 
 impl Default for Outputs {
@@ -56,7 +58,7 @@ impl Default for Outputs {
             quads_truth: [BodyState::default(); M],
             cables: [CableOut::default(); M],
             clearance: Clearance::new(M),
-            contacts: 0,
+            contacts: ContactCounts::default(),
         }
     }
 }
@@ -94,7 +96,7 @@ impl Outputs {
         let cables = &self.cables;
         self.clearance
             .update_with(plant, |i| cables.get(i).map(|c| (c.b, c.a)));
-        self.contacts = i32::try_from(plant.state.contacts).unwrap_or(i32::MAX);
+        self.contacts = plant.state.contacts;
         Ok(())
     }
 }

@@ -8,6 +8,7 @@ use fmi_export::{Variability, Variable};
 
 use crate::fmu::CablePlantFmu;
 use crate::params::Params;
+use crate::physics::ContactCounts;
 use crate::truth::BodyState;
 
 type V = Variable<CablePlantFmu>;
@@ -576,11 +577,38 @@ fn diagnostics(v: &mut Vec<V>) {
         "minimum distance system <-> obstacles (1000 without obstacles)".into(),
         |s| s.out.clearance.min,
     ));
-    v.push(
-        Variable::integer("contacts", |s: &CablePlantFmu| s.out.contacts)
-            .describe("contacts started so far (payload, quadrotors, obstacles)")
+    type Count = fn(&ContactCounts) -> u64;
+    let counts: [(&str, &str, Count); 4] = [
+        (
+            "contacts",
+            "contacts started so far (payload, quadrotors, obstacles)",
+            |c| c.total,
+        ),
+        (
+            "contacts_with_obstacles",
+            "contacts started so far between the payload or a quadrotor and an obstacle",
+            |c| c.obstacles,
+        ),
+        (
+            "contacts_between_quadrotors",
+            "contacts started so far between two quadrotors",
+            |c| c.quadrotors,
+        ),
+        (
+            "contacts_quadrotor_payload",
+            "contacts started so far between a quadrotor and the payload",
+            |c| c.payload_quadrotor,
+        ),
+    ];
+    for (name, description, count) in counts {
+        v.push(
+            Variable::integer(name, move |s: &CablePlantFmu| {
+                i32::try_from(count(&s.out.contacts)).unwrap_or(i32::MAX)
+            })
+            .describe(description)
             .output(&[]),
-    );
+        );
+    }
 }
 
 #[cfg(test)]

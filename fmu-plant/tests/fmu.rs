@@ -258,7 +258,7 @@ fn nominal_start_holds_under_the_reference_hover() {
         }
     }
     assert!((get(&vars, &f, "truth.payload.p[3]") - p0).abs() < 0.05);
-    assert_eq!(f.outputs().contacts, 0);
+    assert_eq!(f.outputs().contacts.total, 0);
 }
 
 /// `start.hover_attitude`: the quadrotors start tilted along their hover thrust, so the reference

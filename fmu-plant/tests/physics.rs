@@ -180,7 +180,7 @@ fn clearance_next_to_box_and_cylinder() {
     // Cable (x = y = 0, z from 1.05 to 2.05) to the cylinder: 0.5.
     assert!((c.cables[0] - 0.5).abs() < 1e-6, "cable {}", c.cables[0]);
     assert!((c.min - 0.3).abs() < 1e-6);
-    assert_eq!(plant.state.contacts, 0);
+    assert_eq!(plant.state.contacts.total, 0);
 
     let empty = Plant::new(PlantConfig::default()).unwrap();
     let mut c = Clearance::new(8);
@@ -201,14 +201,21 @@ fn contacts_are_counted() {
     }
     let mut c = Clearance::new(1);
     c.update(&plant);
-    assert_eq!(plant.state.contacts, 1, "payload on the slab");
+    let c0 = plant.state.contacts;
+    assert_eq!(
+        (c0.total, c0.obstacles),
+        (1, 1),
+        "payload on the slab: {c0:?}"
+    );
     assert!(c.payload < 1e-3, "payload clearance {}", c.payload);
     // Zero thrust: the quadrotor falls onto the payload (its cable slack), one more contact, and it
     // comes to rest on top of the box instead of passing through it.
     for _ in 0..1000 {
         plant.step(&u, H).unwrap();
     }
-    assert_eq!(plant.state.contacts, 2, "quadrotor on the payload");
+    let c1 = plant.state.contacts;
+    assert_eq!(c1.total, 2, "quadrotor on the payload: {c1:?}");
+    assert_eq!((c1.payload_quadrotor, c1.quadrotors), (1, 0), "{c1:?}");
     let top = plant.payload().unwrap().translation().z + plant.cfg.payload.half_extents[2];
     let z = plant.quad(0).unwrap().translation().z;
     let rest = top + plant.cfg.quad.half_height;

@@ -16,6 +16,7 @@ use crate::math::vec3;
 
 pub use build::initial_quad_pose;
 pub use cable::CableReading;
+pub use contacts::ContactCounts;
 
 /// Continuous collision detection off (rapier's default, 1, sweeps every fast dynamic body each
 /// step). Nothing here can tunnel: at 2 ms a quadrotor at 10 m/s moves 2 cm, less than its
@@ -79,7 +80,7 @@ pub struct WorldState {
     pub params: IntegrationParameters,
     pub handles: Handles,
     /// Contacts started so far (rapier collision-start events between any two parts/obstacles).
-    pub contacts: u64,
+    pub contacts: ContactCounts,
     /// Per cable, over the last communication step: mean and peak tension, N.
     pub tension_mean: Vec<f64>,
     pub tension_peak: Vec<f64>,
@@ -109,7 +110,7 @@ impl Plant {
                 sets,
                 params,
                 handles,
-                contacts: 0,
+                contacts: ContactCounts::default(),
                 tension_mean: vec![0.0; m],
                 tension_peak: vec![0.0; m],
             },
@@ -147,7 +148,7 @@ impl Plant {
         let dt = h / n as f64;
         self.state.params.dt = dt;
         let gravity = Vector::new(0.0, 0.0, -self.cfg.gravity);
-        let counter = contacts::Counter::default();
+        let counter = contacts::Counter::new(self.state.handles.payload);
         self.state.tension_mean.iter_mut().for_each(|t| *t = 0.0);
         self.state.tension_peak.iter_mut().for_each(|t| *t = 0.0);
         for _ in 0..n {
@@ -170,7 +171,7 @@ impl Plant {
             );
             self.accumulate_tensions(n);
         }
-        self.state.contacts += counter.started();
+        self.state.contacts.add(counter.counts());
         Ok(())
     }
 
