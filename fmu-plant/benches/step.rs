@@ -25,7 +25,8 @@ use fmu_plant::{CablePlantFmu, Inputs, Plant, PlantConfig};
 
 const H: f64 = 0.002;
 const STEPS: usize = 2000;
-const ROUNDS: usize = 7;
+/// Rounds per configuration, interleaved (see `interleaved`).
+const ROUNDS: usize = 15;
 
 /// This thread's CPU time in s (CLOCK_THREAD_CPUTIME_ID): unlike wall time, it does not count
 /// the time other processes hold the core.
@@ -39,14 +40,13 @@ fn cpu_time() -> f64 {
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
 }
 
-/// Wall and CPU seconds per step of `f` over `STEPS` steps.
-fn timed(mut f: impl FnMut()) -> (f64, f64) {
-    let (w0, c0) = (Instant::now(), cpu_time());
+/// CPU seconds per step of `f` over `STEPS` steps.
+fn timed(mut f: impl FnMut()) -> f64 {
+    let c0 = cpu_time();
     for _ in 0..STEPS {
         f();
     }
-    let n = STEPS as f64;
-    (w0.elapsed().as_secs_f64() / n, (cpu_time() - c0) / n)
+    (cpu_time() - c0) / STEPS as f64
 }
 
 fn median(mut xs: Vec<f64>) -> f64 {
@@ -54,10 +54,21 @@ fn median(mut xs: Vec<f64>) -> f64 {
     xs[xs.len() / 2]
 }
 
-/// Median wall and CPU seconds per step over the rounds.
-fn medians(rounds: Vec<(f64, f64)>) -> (f64, f64) {
-    let (wall, cpu): (Vec<f64>, Vec<f64>) = rounds.into_iter().unzip();
-    (median(wall), median(cpu))
+/// (minimum, median) CPU seconds per step of each of N configurations over `ROUNDS` rounds of
+/// `round(j)` for configuration j, the configurations interleaved round by round so that every one
+/// meets the same load. The minimum is the machine's cost of the step (other work on the machine
+/// only adds to it: a busy sibling hyperthread, a lower clock); the median is what a loaded run sees.
+fn interleaved<const N: usize>(mut round: impl FnMut(usize) -> f64) -> [(f64, f64); N] {
+    let mut cpu: [Vec<f64>; N] = std::array::from_fn(|_| Vec::with_capacity(ROUNDS));
+    for _ in 0..ROUNDS {
+        for (j, samples) in cpu.iter_mut().enumerate() {
+            samples.push(round(j));
+        }
+    }
+    cpu.map(|samples| {
+        let min = samples.iter().copied().fold(f64::INFINITY, f64::min);
+        (min, median(samples))
+    })
 }
 
 /// The formation hovering at its statics (quadrotors tilted along their thrust), as under a
@@ -70,67 +81,68 @@ fn hovering(mut cfg: PlantConfig) -> (Plant, Hover) {
     (plant, h)
 }
 
-/// `ccd_substeps`: `None` for the plant's setting, `Some(1)` for rapier's default (the baseline
-/// the plant's CCD-off setting is measured against, in the same run).
-fn bench_plant(m: usize, ccd_substeps: Option<usize>) -> (f64, f64) {
+/// One round of the plant world plus clearance at m quadrotors (default scenario), CPU seconds per
+/// step. `ccd_substeps`: `None` for the plant's setting, `Some(1)` for rapier's default (the
+/// baseline the plant's CCD-off setting is measured against, in the same run).
+fn plant_round(m: usize, ccd_substeps: Option<usize>) -> f64 {
     let scenario = Scenario::default_scenario().unwrap();
     let mut cfg = PlantConfig::nominal(m, &scenario.start);
     cfg.obstacles = scenario.obstacles;
-    let rounds = (0..ROUNDS)
-        .map(|_| {
-            let (mut plant, hover) = hovering(cfg.clone());
-            if let Some(n) = ccd_substeps {
-                plant.state.params.max_ccd_substeps = n;
-            }
-            let mut u = Inputs::zero(m);
-            let mut c = Clearance::new(m);
-            let cost = timed(|| {
-                hover.inputs(&plant, &mut u);
-                plant.step(&u, H).unwrap();
-                c.update(&plant);
-                black_box(plant.cable(0));
-            });
-            assert_eq!(
-                plant.state.contacts.total, 0,
-                "the benchmark formation touched something"
-            );
-            cost
-        })
-        .collect();
-    medians(rounds)
+    let (mut plant, hover) = hovering(cfg);
+    if let Some(n) = ccd_substeps {
+        plant.state.params.max_ccd_substeps = n;
+    }
+    let mut u = Inputs::zero(m);
+    let mut c = Clearance::new(m);
+    let cost = timed(|| {
+        hover.inputs(&plant, &mut u);
+        plant.step(&u, H).unwrap();
+        c.update(&plant);
+        black_box(plant.cable(0));
+    });
+    assert_eq!(
+        plant.state.contacts.total, 0,
+        "the benchmark formation touched something"
+    );
+    cost
 }
 
-/// The whole FMU step with `params`.
-fn bench_fmu(params: &Params) -> (f64, f64) {
-    let rounds = (0..ROUNDS)
-        .map(|_| {
-            let mut f = CablePlantFmu::standalone(params.clone()).unwrap();
-            let t = hover::static_tensions(&f.plant().cfg).unwrap();
-            let hover = Hover::new(f.plant(), &t);
-            let mut u = Inputs::zero(acts_interface::M);
-            timed(|| {
-                hover.inputs(f.plant(), &mut u);
-                // Field by field, as an importer's fmi2SetReal does: the derived clone_from
-                // would allocate three vectors per step.
-                let x = f.inputs_mut();
-                x.thrust.copy_from_slice(&u.thrust);
-                x.torque.copy_from_slice(&u.torque);
-                x.f_quad.copy_from_slice(&u.f_quad);
-                f.advance(H).unwrap();
-                black_box(f.outputs());
-            })
-        })
-        .collect();
-    medians(rounds)
+/// CPU seconds per step of the whole FMU step with `params`, over one round of `STEPS` steps.
+fn fmu_round(params: &Params) -> f64 {
+    let mut f = CablePlantFmu::standalone(params.clone()).unwrap();
+    let t = hover::static_tensions(&f.plant().cfg).unwrap();
+    let hover = Hover::new(f.plant(), &t);
+    let mut u = Inputs::zero(acts_interface::M);
+    timed(|| {
+        hover.inputs(f.plant(), &mut u);
+        // Field by field, as an importer's fmi2SetReal does: the derived clone_from
+        // would allocate three vectors per step.
+        let x = f.inputs_mut();
+        x.thrust.copy_from_slice(&u.thrust);
+        x.torque.copy_from_slice(&u.torque);
+        x.f_quad.copy_from_slice(&u.f_quad);
+        f.advance(H).unwrap();
+        black_box(f.outputs());
+    })
 }
 
-fn report(what: &str, (wall, cpu): (f64, f64)) {
+/// The baseline of the whole-FMU figures: rapier's solver as the plant first shipped it (2 substeps
+/// of 1 PGS sweep, 2.6e-3 tension error at hover against 4.2e-4 with the default 1 x 4).
+fn two_by_one() -> Params {
+    Params {
+        solver_iterations: 2,
+        pgs_iterations: 1,
+        ..Params::default()
+    }
+}
+
+fn report(what: &str, (min, median): (f64, f64)) {
     println!(
-        "{what:44} wall {:6.1} us, cpu {:6.1} us per step; real-time factor {:5.0}x wall, {:5.0}x cpu",
-        wall * 1e6,
-        cpu * 1e6,
-        H / wall,
-        H / cpu
+        "{what:44} cpu {:6.1} us per step (median {:6.1} us); real-time factor {:5.0}x ({:5.0}x)",
+        min * 1e6,
+        median * 1e6,
+        H / min,
+        H / median
     );
 }
 
@@ -299,6 +311,17 @@ fn bench_state() {
 }
 
 fn main() {
+    // One configuration of the whole FMU step alone, for instruction counts under callgrind
+    // (`valgrind --tool=callgrind --toggle-collect='*CablePlantFmu*advance*'`): `default` or
+    // `baseline` (2 solver substeps x 1 PGS sweep).
+    if let Some(only) = std::env::var_os("PLANT_BENCH_FMU_ONLY") {
+        let params = match only.to_str() {
+            Some("baseline") => two_by_one(),
+            _ => Params::default(),
+        };
+        println!("{} steps: {:.1} us", STEPS, fmu_round(&params) * 1e6);
+        return;
+    }
     if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
         explore_scenario();
         explore();
@@ -311,33 +334,25 @@ fn main() {
         defaults.substeps,
         defaults.solver_iterations
     );
-    for m in [8, 12] {
-        report(
-            &format!("plant + clearance (default scenario), m = {m}"),
-            bench_plant(m, None),
-        );
-    }
-    let baseline = bench_plant(8, Some(1));
-    report("  the same, m = 8, rapier's default CCD", baseline);
-    let fmu = bench_fmu(&Params::default());
+    let [m8, m8_ccd, m12] = interleaved(|j| match j {
+        0 => plant_round(8, None),
+        1 => plant_round(8, Some(1)),
+        _ => plant_round(12, None),
+    });
+    report("plant + clearance (default scenario), m = 8", m8);
+    report("  the same, rapier's default CCD", m8_ccd);
+    report("plant + clearance (default scenario), m = 12", m12);
+    let configs = [Params::default(), two_by_one()];
+    let [fmu, baseline] = interleaved(|j| fmu_round(&configs[j]));
+    let m = acts_interface::M;
     report(
-        &format!(
-            "CablePlantFmu::advance (default scenario), m = {}",
-            acts_interface::M
-        ),
+        &format!("CablePlantFmu::advance (default scenario), m = {m}"),
         fmu,
     );
-    // Baseline in the same run: rapier's solver as the plant first shipped it (2 substeps of
-    // 1 PGS sweep, 2.6e-3 tension error at hover against 4.2e-4 now).
-    let two_by_one = Params {
-        solver_iterations: 2,
-        pgs_iterations: 1,
-        ..Params::default()
-    };
-    let baseline = bench_fmu(&two_by_one);
     report("  the same, 2 solver substeps x 1 PGS sweep", baseline);
     println!(
-        "  cost ratio default / 2 x 1: {:.2} (cpu)",
+        "  cost ratio default / 2 x 1: {:.2} (minima), {:.2} (medians)",
+        fmu.0 / baseline.0,
         fmu.1 / baseline.1
     );
     bench_state();
