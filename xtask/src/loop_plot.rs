@@ -128,15 +128,7 @@ pub fn plot_disturbances(
     path: &Path,
 ) -> Result<()> {
     let t = r.col("time")?;
-    let j0 = t.iter().rposition(|x| *x <= t_hover).unwrap_or(0);
-    let p = |k: usize| r.col(&format!("plant.truth.payload.p[{k}]"));
-    let displacement = (1..=3)
-        .map(|k| {
-            let p = p(k)?;
-            let p0 = p.get(j0).copied().unwrap_or(0.0);
-            Ok(p.iter().map(|x| x - p0).collect::<Vec<f64>>())
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let displacement = displacement(r, t_hover)?;
     let colours = [BLUE, RED, GREEN];
     let axes = ["x", "y", "z"];
     let moved: Curves = displacement
@@ -144,25 +136,16 @@ pub fn plot_disturbances(
         .zip(axes.iter().zip(colours))
         .map(|(d, (a, c))| (format!("p_{a} - p_{a}(hover)"), d.as_slice(), c))
         .collect();
-    let col = |name: String| r.col(&name);
     let tilt: Curves = vec![
-        (
-            "roll".into(),
-            col("plant.truth.payload.rpy[1]".into())?,
-            BLUE,
-        ),
-        (
-            "pitch".into(),
-            col("plant.truth.payload.rpy[2]".into())?,
-            RED,
-        ),
+        ("roll".into(), r.col("plant.truth.payload.rpy[1]")?, BLUE),
+        ("pitch".into(), r.col("plant.truth.payload.rpy[2]")?, RED),
     ];
     let force: Curves = (1..=2)
         .zip(colours)
         .map(|(k, c)| {
             Ok((
                 format!("f_ext[{k}]"),
-                col(format!("plant.payload.f_ext[{k}]"))?,
+                r.col(&format!("plant.payload.f_ext[{k}]"))?,
                 c,
             ))
         })
@@ -188,6 +171,19 @@ pub fn plot_disturbances(
     )?;
     root.present()?;
     Ok(())
+}
+
+/// p - p(t_hover) per axis of F_W (m), the payload's displacement from its hover pose.
+fn displacement(r: &Table, t_hover: f64) -> Result<Vec<Vec<f64>>> {
+    let t = r.col("time")?;
+    let j0 = t.iter().rposition(|x| *x <= t_hover).unwrap_or(0);
+    (1..=3)
+        .map(|k| {
+            let p = r.col(&format!("plant.truth.payload.p[{k}]"))?;
+            let p0 = p.get(j0).copied().unwrap_or(0.0);
+            Ok(p.iter().map(|x| x - p0).collect())
+        })
+        .collect()
 }
 
 /// The y range of `curves` and `marks`, padded by 5 % (and at least 1 mm so that a flat line shows).
@@ -292,6 +288,31 @@ mod tests {
         assert!(text.contains("cable tensions"));
         assert!(text.contains("controller reference"));
         assert!(text.matches("<line").count() + text.matches("<path").count() > 10);
+    }
+
+    #[test]
+    fn the_disturbance_figure_shades_the_sequences() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut csv = String::from("time");
+        for w in ["p[1]", "p[2]", "p[3]", "rpy[1]", "rpy[2]"] {
+            csv += &format!(",plant.truth.payload.{w}");
+        }
+        csv += ",plant.payload.f_ext[1],plant.payload.f_ext[2],plant.cable[1].tension\n";
+        for k in 0..100 {
+            let t = k as f64 * 0.1;
+            let f = if (2.0..5.0).contains(&t) { 5.0 } else { 0.0 };
+            csv += &format!("{t},{},0,4,0,{},{f},0,2.6\n", 15.0 + 0.01 * f, 0.01 * f);
+        }
+        let path = dir.path().join("run.csv");
+        std::fs::write(&path, csv).unwrap();
+        let svg = dir.path().join("run.svg");
+        let table = Table::read(&path).unwrap();
+        plot_disturbances(&table, 1, &[(2.0, 5.0)], 1.0, &svg).unwrap();
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(text.contains("D1-D4 shaded"));
+        // One shaded rectangle per panel.
+        assert!(text.matches("fill=\"#E1E1E1\"").count() >= 4, "{text}");
+        assert!((displacement(&table, 1.0).unwrap()[0][30] - 0.05).abs() < 1e-12);
     }
 
     #[test]
