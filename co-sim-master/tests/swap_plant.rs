@@ -1,0 +1,240 @@
+//! The plant swapped for a third-party model: `tests/python/thirdparty/SpringCablePlant.py`, a
+//! pythonfmu plant written from `docs/interface.md` alone (payload box and 8 quadrotors joined by
+//! stiff spring-damper cables, pure Python), takes CablePlant.fmu's place in the generated
+//! `$ACTS_DIST/ClosedLoop/ClosedLoop.ssd` (only the `plant` component's `source` changes, in memory)
+//! against our SharedController.fmu, run by our master Gauss-Seidel at h = 2 ms.
+//!
+//! Script: hover 3 s, +x at 0.2 m/s for 3 s, hold 2 s. Checked from the plant's outputs: every
+//! connection of the SSD resolves (units and causalities included) without an algebraic loop, the
+//! payload holds its start while hovering, follows the commanded x, stays at its start y, z, level
+//! and at its yaw, the cable tensions stay in the paper's [0.1, 10] N after the first 0.2 s, and the
+//! controller's tension distribution is always optimal (`tension.status` = 0).
+//!
+//! The controller's input shaper delays the commanded ramp (the payload lags the raw command by about
+//! 8 cm at 0.2 m/s), so x is checked against the controller's reference `ref.p`, against the command
+//! delayed by the best-fitting lag (found, bounded), and at the end, 2 s after the ramp.
+//!
+//! Bounds, from the measured run (see the figures printed with --nocapture) with margin:
+//! hover 1 cm (measured 0.07 cm), x against the reference 2 cm (0.4 cm), against the delayed command
+//! 4 cm (1.8 cm: the shaper rounds the ramp's corners, it is not a pure delay), lag at most 0.6 s
+//! (0.4 s), final x 1 cm (0.05 cm), y and z 2 cm (0.07 cm), roll, pitch and yaw 0.02 rad (0.003 rad);
+//! tensions measured in [1.8, 3.4] N.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+mod common;
+
+use co_sim_master::input::InputTable;
+use co_sim_master::master::{Algorithm, End, Recording};
+use co_sim_master::{session, ssp, LoadOptions};
+use common::{column, read_csv};
+use std::path::PathBuf;
+
+/// Quadrotors the third-party plant is built for (its `M`); the dist system must match.
+const M: usize = 8;
+const STEP: f64 = 0.002;
+const STOP: f64 = 8.0;
+/// Hover until, then +x at `SPEED` until `RAMP_END`, then hold.
+const HOVER_END: f64 = 3.0;
+const RAMP_END: f64 = 6.0;
+const SPEED: f64 = 0.2;
+const TENSION_SETTLE: f64 = 0.2;
+const T_MIN: f64 = 0.1;
+const T_MAX: f64 = 10.0;
+
+const HOVER_BOUND: f64 = 0.01;
+const X_BOUND: f64 = 0.02;
+const LAG_FIT_BOUND: f64 = 0.04;
+const FINAL_BOUND: f64 = 0.01;
+const LAG_MAX: f64 = 0.6;
+const YZ_BOUND: f64 = 0.02;
+const ANGLE_BOUND: f64 = 0.02;
+
+fn dist() -> PathBuf {
+    std::env::var_os("ACTS_DIST")
+        .map(PathBuf::from)
+        .expect("ACTS_DIST is not set: run the tests with `cargo xtask test`")
+}
+
+/// The operator's script as an input table of the controller's `hmn.v`.
+fn script() -> InputTable {
+    let text = format!(
+        "time,controller.hmn.v[1]\n0,0\n{HOVER_END},0\n{HOVER_END},{SPEED}\n{RAMP_END},{SPEED}\n{RAMP_END},0\n{STOP},0\n"
+    );
+    InputTable::parse(&text, "swap_plant script").unwrap()
+}
+
+/// The commanded payload x at time t.
+fn x_commanded(x0: f64, t: f64) -> f64 {
+    x0 + SPEED * (t.clamp(HOVER_END, RAMP_END) - HOVER_END)
+}
+
+fn recorded() -> Vec<String> {
+    let mut v: Vec<String> = Vec::new();
+    for k in 1..=3 {
+        v.push(format!("plant.payload.p[{k}]"));
+    }
+    v.push("controller.ref.p[1]".into());
+    for k in 1..=4 {
+        v.push(format!("plant.payload.q[{k}]"));
+    }
+    for i in 1..=M {
+        v.push(format!("plant.cable[{i}].tension"));
+    }
+    v.push("controller.tension.status".into());
+    v
+}
+
+/// Max |x(t) - x_cmd(t - lag)| over the run, and the lag (a multiple of the step up to 1 s) that
+/// makes it smallest.
+fn best_lag(t: &[f64], x: &[f64], x0: f64) -> (f64, f64) {
+    (0..=500)
+        .map(|n| {
+            let lag = n as f64 * STEP;
+            let e = t
+                .iter()
+                .zip(x)
+                .map(|(t, x)| (x - x_commanded(x0, t - lag)).abs())
+                .fold(0.0, f64::max);
+            (e, lag)
+        })
+        .fold((f64::INFINITY, 0.0), |a, b| if b.0 < a.0 { b } else { a })
+}
+
+/// Roll, pitch, yaw (Z-Y-X) of a unit quaternion (w, x, y, z).
+fn rpy(q: [f64; 4]) -> [f64; 3] {
+    let [w, x, y, z] = q;
+    [
+        (2.0 * (w * x + y * z)).atan2(1.0 - 2.0 * (x * x + y * y)),
+        (2.0 * (w * y - z * x)).clamp(-1.0, 1.0).asin(),
+        (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z)),
+    ]
+}
+
+#[test]
+fn a_third_party_plant_written_from_the_interface_document_carries_the_payload() {
+    common::preload_python();
+    let (mut system, _unpacked) =
+        ssp::read_system(&dist().join("ClosedLoop").join("ClosedLoop.ssd")).unwrap();
+    let plant = system
+        .components
+        .iter_mut()
+        .find(|c| c.name == "plant")
+        .expect("a plant component");
+    assert!(
+        plant
+            .connectors
+            .iter()
+            .any(|c| c.name == format!("quad[{M}].thrust"))
+            && !plant
+                .connectors
+                .iter()
+                .any(|c| c.name == format!("quad[{}].thrust", M + 1)),
+        "the dist system is not built for m = {M}, the third-party plant's"
+    );
+    plant.source = common::thirdparty("SpringCablePlant");
+
+    let fmus = session::load_fmus(&system, &LoadOptions::default()).unwrap();
+    let wiring = session::check(&system, &fmus).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(wiring.wires.len(), system.connections.len());
+    assert!(
+        wiring.algebraic_loops.is_empty(),
+        "{:?}",
+        wiring.algebraic_loops
+    );
+    let mut settings = session::default_settings(&system, &fmus, None, Some(STOP));
+    assert_eq!(settings.step_size, STEP);
+    settings.algorithm = Algorithm::GaussSeidel;
+
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("swap-plant.csv");
+    let inputs = script();
+    let recording = Recording {
+        variables: Some(recorded()),
+        csv: Some(&csv),
+        inputs: Some(&inputs),
+    };
+    let summary =
+        session::execute(&system, &fmus, &wiring, settings, &recording, &mut |_| {}).unwrap();
+    assert_eq!(summary.end, End::Completed, "{:?}", summary.end);
+
+    let r = read_csv(&csv);
+    let t = column(&r, "time");
+    assert_eq!(t.len(), (STOP / STEP).round() as usize + 1);
+    let p: Vec<Vec<f64>> = (1..=3)
+        .map(|k| column(&r, &format!("plant.payload.p[{k}]")))
+        .collect();
+    let q: Vec<Vec<f64>> = (1..=4)
+        .map(|k| column(&r, &format!("plant.payload.q[{k}]")))
+        .collect();
+    let p0 = [p[0][0], p[1][0], p[2][0]];
+    assert_eq!(p0, [15.0, 0.0, 4.0], "default.json's start pose");
+    let x_ref = column(&r, "controller.ref.p[1]");
+    let (mut hover, mut e_cmd, mut e_ref, mut e_yz, mut angle) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    for j in 0..t.len() {
+        let d = [p[0][j] - p0[0], p[1][j] - p0[1], p[2][j] - p0[2]];
+        if t[j] <= HOVER_END {
+            hover = hover.max((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt());
+        }
+        e_cmd = e_cmd.max((p[0][j] - x_commanded(p0[0], t[j])).abs());
+        e_ref = e_ref.max((p[0][j] - x_ref[j]).abs());
+        e_yz = e_yz.max(d[1].abs()).max(d[2].abs());
+        let a = rpy([q[0][j], q[1][j], q[2][j], q[3][j]]);
+        angle = angle.max(a[0].abs()).max(a[1].abs()).max(a[2].abs());
+    }
+    let (e_lag, lag) = best_lag(&t, &p[0], p0[0]);
+    let last = t.len() - 1;
+    let e_final = p[0][last] - x_commanded(p0[0], STOP);
+    let (mut t_lo, mut t_hi) = (f64::INFINITY, 0.0f64);
+    for i in 1..=M {
+        let tension = column(&r, &format!("plant.cable[{i}].tension"));
+        for (time, x) in t.iter().zip(&tension) {
+            if *time >= TENSION_SETTLE {
+                t_lo = t_lo.min(*x);
+                t_hi = t_hi.max(*x);
+            }
+        }
+    }
+    let plant_busy = summary
+        .fmus
+        .iter()
+        .find(|f| f.name == "plant")
+        .map_or(f64::NAN, |f| f.busy_seconds);
+    println!(
+        "third-party plant: {} connections resolved, no algebraic loop; hover max |p - p0| {hover:.4} m; \
+         max |x - x_cmd| {e_cmd:.4} m, |x - ref.p[1]| {e_ref:.4} m, |x - x_cmd(t - {lag:.3} s)| {e_lag:.4} m, final {e_final:.4} m; max |y|, |z - z0| {e_yz:.4} m; \
+         max |roll|, |pitch|, |yaw| {angle:.4} rad; tensions after {TENSION_SETTLE} s in [{t_lo:.3}, {t_hi:.3}] N; \
+         wall {:.2} s ({:.2}x real time), plant busy {plant_busy:.2} s ({:.3} ms/step)",
+        wiring.wires.len(),
+        summary.wall_seconds,
+        summary.real_time_factor,
+        1e3 * plant_busy / summary.steps as f64
+    );
+    assert!(hover < HOVER_BOUND, "hover drifted {hover} m");
+    assert!(
+        e_ref < X_BOUND,
+        "x off the controller's reference by {e_ref} m"
+    );
+    assert!(
+        e_lag < LAG_FIT_BOUND && lag <= LAG_MAX,
+        "x off the command delayed by {lag} s by {e_lag} m"
+    );
+    assert!(e_final.abs() < FINAL_BOUND, "final x off by {e_final} m");
+    assert!(e_yz < YZ_BOUND, "y or z off the start by {e_yz} m");
+    assert!(angle < ANGLE_BOUND, "payload turned by {angle} rad");
+    assert!(
+        T_MIN <= t_lo && t_hi <= T_MAX,
+        "tensions in [{t_lo}, {t_hi}] N, outside [{T_MIN}, {T_MAX}]"
+    );
+    assert!(
+        column(&r, "controller.tension.status")
+            .iter()
+            .all(|s| *s == 0.0),
+        "the tension distribution was not always optimal"
+    );
+}
