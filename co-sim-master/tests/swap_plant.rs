@@ -8,7 +8,14 @@
 //! connection of the SSD resolves (units and causalities included) without an algebraic loop, the
 //! payload holds its start while hovering, follows the commanded x, stays at its start y, z, level
 //! and at its yaw, the cable tensions stay in the paper's [0.1, 10] N after the first 0.2 s, and the
-//! controller's tension distribution is always optimal (`tension.status` = 0).
+//! controller's tension distribution is always optimal (`tension.status` = 0). Twice: from
+//! default.json's start (yaw 0), and from the same position yawed by 1 rad (an inline JSON scenario
+//! given to both FMUs), where a payload rate reported in F_P instead of F_W differs from the truth.
+//!
+//! The closed loop tolerates some convention errors (rates in the wrong frame only rotate the
+//! damping a little near hover), so the plant's outputs are also checked against each other, as the
+//! document defines them: v = p_dot, the payload's omega (F_W) from q_dot = 1/2 (0, omega) q, each
+//! quadrotor's omega (F_Qi) from q_dot = 1/2 q (0, omega), over every step (aggregate relative error).
 //!
 //! The controller's input shaper delays the commanded ramp (the payload lags the raw command by about
 //! 8 cm at 0.2 m/s), so x is checked against the controller's reference `ref.p`, against the command
@@ -29,10 +36,11 @@
 mod common;
 
 use co_sim_master::input::InputTable;
-use co_sim_master::master::{Algorithm, End, Recording};
+use co_sim_master::master::{Algorithm, End, Recording, Summary};
+use co_sim_master::system::{Origin, StartValue};
 use co_sim_master::{session, ssp, LoadOptions};
 use common::{column, read_csv};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Quadrotors the third-party plant is built for (its `M`); the dist system must match.
 const M: usize = 8;
@@ -53,6 +61,9 @@ const FINAL_BOUND: f64 = 0.01;
 const LAG_MAX: f64 = 0.6;
 const YZ_BOUND: f64 = 0.02;
 const ANGLE_BOUND: f64 = 0.02;
+/// Aggregate relative mismatch of the finite-differenced poses and the reported velocities.
+const KINEMATICS_BOUND: f64 = 0.05;
+const YAWED_START: &str = r#"{"description": "default.json's start yawed", "start": {"position": [15.0, 0.0, 4.0], "yaw": 1.0}, "obstacles": []}"#;
 
 fn dist() -> PathBuf {
     std::env::var_os("ACTS_DIST")
@@ -75,13 +86,15 @@ fn x_commanded(x0: f64, t: f64) -> f64 {
 
 fn recorded() -> Vec<String> {
     let mut v: Vec<String> = Vec::new();
-    for k in 1..=3 {
-        v.push(format!("plant.payload.p[{k}]"));
+    for (name, n) in [("p", 3), ("q", 4), ("v", 3), ("omega", 3)] {
+        for k in 1..=n {
+            v.push(format!("plant.payload.{name}[{k}]"));
+            for i in 1..=M {
+                v.push(format!("plant.quad[{i}].{name}[{k}]"));
+            }
+        }
     }
     v.push("controller.ref.p[1]".into());
-    for k in 1..=4 {
-        v.push(format!("plant.payload.q[{k}]"));
-    }
     for i in 1..=M {
         v.push(format!("plant.cable[{i}].tension"));
     }
@@ -105,6 +118,96 @@ fn best_lag(t: &[f64], x: &[f64], x0: f64) -> (f64, f64) {
         .fold((f64::INFINITY, 0.0), |a, b| if b.0 < a.0 { b } else { a })
 }
 
+/// Quaternion product a b, (w, x, y, z).
+fn mul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    [
+        a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+        a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+        a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+        a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ]
+}
+
+fn conj(q: [f64; 4]) -> [f64; 4] {
+    [q[0], -q[1], -q[2], -q[3]]
+}
+
+/// The rotation vector of a small rotation dq, over h: 2 vec(dq) / h (rad/s).
+fn rate(dq: [f64; 4], h: f64) -> [f64; 3] {
+    let s = if dq[0] < 0.0 { -2.0 } else { 2.0 } / h;
+    [s * dq[1], s * dq[2], s * dq[3]]
+}
+
+/// Columns `prefix[1..=n]` of the result.
+fn vector(r: &common::Csv, prefix: &str, n: usize) -> Vec<Vec<f64>> {
+    (1..=n)
+        .map(|k| column(r, &format!("{prefix}[{k}]")))
+        .collect()
+}
+
+/// Sum over steps of |finite difference - mean of the two reported values|, and of |reported|.
+#[derive(Default)]
+struct Mismatch {
+    error: f64,
+    size: f64,
+}
+
+impl Mismatch {
+    fn add(&mut self, fd: [f64; 3], a: [f64; 3], b: [f64; 3]) {
+        let mid = [
+            0.5 * (a[0] + b[0]),
+            0.5 * (a[1] + b[1]),
+            0.5 * (a[2] + b[2]),
+        ];
+        let d = [fd[0] - mid[0], fd[1] - mid[1], fd[2] - mid[2]];
+        self.error += (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        self.size += (mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2]).sqrt();
+    }
+
+    fn relative(&self) -> f64 {
+        self.error / self.size
+    }
+}
+
+/// Checks v = p_dot and the omega of q_dot in the frames of docs/interface.md, for the payload
+/// (omega in F_W: q_dot = 1/2 (0, omega) q) and every quadrotor (F_Qi: q_dot = 1/2 q (0, omega)).
+/// Returns the relative mismatches (payload v, payload omega, quadrotor v, quadrotor omega).
+fn kinematics(r: &common::Csv) -> [f64; 4] {
+    let mut m: [Mismatch; 4] = Default::default();
+    let bodies = std::iter::once(("plant.payload".to_owned(), true))
+        .chain((1..=M).map(|i| (format!("plant.quad[{i}]"), false)));
+    for (body, world_rates) in bodies {
+        let p = vector(r, &format!("{body}.p"), 3);
+        let q = vector(r, &format!("{body}.q"), 4);
+        let v = vector(r, &format!("{body}.v"), 3);
+        let w = vector(r, &format!("{body}.omega"), 3);
+        let at3 = |x: &[Vec<f64>], j: usize| [x[0][j], x[1][j], x[2][j]];
+        let at4 = |x: &[Vec<f64>], j: usize| [x[0][j], x[1][j], x[2][j], x[3][j]];
+        let slot = if world_rates { 0 } else { 2 };
+        for j in 0..p[0].len() - 1 {
+            let (a, b) = (at3(&p, j), at3(&p, j + 1));
+            let fd = [
+                (b[0] - a[0]) / STEP,
+                (b[1] - a[1]) / STEP,
+                (b[2] - a[2]) / STEP,
+            ];
+            m[slot].add(fd, at3(&v, j), at3(&v, j + 1));
+            let (qa, qb) = (at4(&q, j), at4(&q, j + 1));
+            let dq = if world_rates {
+                mul(qb, conj(qa))
+            } else {
+                mul(conj(qa), qb)
+            };
+            m[slot + 1].add(rate(dq, STEP), at3(&w, j), at3(&w, j + 1));
+        }
+    }
+    m.map(|x| x.relative())
+}
+
+fn wrap(a: f64) -> f64 {
+    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
+}
+
 /// Roll, pitch, yaw (Z-Y-X) of a unit quaternion (w, x, y, z).
 fn rpy(q: [f64; 4]) -> [f64; 3] {
     let [w, x, y, z] = q;
@@ -115,8 +218,9 @@ fn rpy(q: [f64; 4]) -> [f64; 3] {
     ]
 }
 
-#[test]
-fn a_third_party_plant_written_from_the_interface_document_carries_the_payload() {
+/// dist's ClosedLoop.ssd with the third-party plant, run with the script (both FMUs given
+/// `scenario` if set): the result, the run's summary and the number of resolved connections.
+fn run_swapped(scenario: Option<&str>, csv: &Path) -> (common::Csv, Summary, usize) {
     common::preload_python();
     let (mut system, _unpacked) =
         ssp::read_system(&dist().join("ClosedLoop").join("ClosedLoop.ssd")).unwrap();
@@ -125,19 +229,22 @@ fn a_third_party_plant_written_from_the_interface_document_carries_the_payload()
         .iter_mut()
         .find(|c| c.name == "plant")
         .expect("a plant component");
+    let has = |name: String| plant.connectors.iter().any(|c| c.name == name);
     assert!(
-        plant
-            .connectors
-            .iter()
-            .any(|c| c.name == format!("quad[{M}].thrust"))
-            && !plant
-                .connectors
-                .iter()
-                .any(|c| c.name == format!("quad[{}].thrust", M + 1)),
+        has(format!("quad[{M}].thrust")) && !has(format!("quad[{}].thrust", M + 1)),
         "the dist system is not built for m = {M}, the third-party plant's"
     );
     plant.source = common::thirdparty("SpringCablePlant");
-
+    if let Some(scenario) = scenario {
+        for element in ["plant", "controller"] {
+            system.start_values.push(StartValue {
+                element: element.into(),
+                variable: "scenario".into(),
+                value: scenario.into(),
+                origin: Origin::default(),
+            });
+        }
+    }
     let fmus = session::load_fmus(&system, &LoadOptions::default()).unwrap();
     let wiring = session::check(&system, &fmus).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(wiring.wires.len(), system.connections.len());
@@ -149,30 +256,31 @@ fn a_third_party_plant_written_from_the_interface_document_carries_the_payload()
     let mut settings = session::default_settings(&system, &fmus, None, Some(STOP));
     assert_eq!(settings.step_size, STEP);
     settings.algorithm = Algorithm::GaussSeidel;
-
-    let dir = tempfile::tempdir().unwrap();
-    let csv = dir.path().join("swap-plant.csv");
     let inputs = script();
     let recording = Recording {
         variables: Some(recorded()),
-        csv: Some(&csv),
+        csv: Some(csv),
         inputs: Some(&inputs),
     };
     let summary =
         session::execute(&system, &fmus, &wiring, settings, &recording, &mut |_| {}).unwrap();
     assert_eq!(summary.end, End::Completed, "{:?}", summary.end);
+    (read_csv(csv), summary, wiring.wires.len())
+}
 
-    let r = read_csv(&csv);
+/// Runs and checks everything from the start (p0, yaw0) the scenario gives.
+fn swapped_plant_carries_the_payload(scenario: Option<&str>, p0: [f64; 3], yaw0: f64) {
+    let dir = tempfile::tempdir().unwrap();
+    let (r, summary, wires) = run_swapped(scenario, &dir.path().join("swap-plant.csv"));
     let t = column(&r, "time");
     assert_eq!(t.len(), (STOP / STEP).round() as usize + 1);
-    let p: Vec<Vec<f64>> = (1..=3)
-        .map(|k| column(&r, &format!("plant.payload.p[{k}]")))
-        .collect();
-    let q: Vec<Vec<f64>> = (1..=4)
-        .map(|k| column(&r, &format!("plant.payload.q[{k}]")))
-        .collect();
-    let p0 = [p[0][0], p[1][0], p[2][0]];
-    assert_eq!(p0, [15.0, 0.0, 4.0], "default.json's start pose");
+    let p = vector(&r, "plant.payload.p", 3);
+    let q = vector(&r, "plant.payload.q", 4);
+    assert_eq!(
+        [p[0][0], p[1][0], p[2][0]],
+        p0,
+        "the scenario's start position"
+    );
     let x_ref = column(&r, "controller.ref.p[1]");
     let (mut hover, mut e_cmd, mut e_ref, mut e_yz, mut angle) =
         (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
@@ -185,7 +293,10 @@ fn a_third_party_plant_written_from_the_interface_document_carries_the_payload()
         e_ref = e_ref.max((p[0][j] - x_ref[j]).abs());
         e_yz = e_yz.max(d[1].abs()).max(d[2].abs());
         let a = rpy([q[0][j], q[1][j], q[2][j], q[3][j]]);
-        angle = angle.max(a[0].abs()).max(a[1].abs()).max(a[2].abs());
+        angle = angle
+            .max(a[0].abs())
+            .max(a[1].abs())
+            .max(wrap(a[2] - yaw0).abs());
     }
     let (e_lag, lag) = best_lag(&t, &p[0], p0[0]);
     let last = t.len() - 1;
@@ -200,17 +311,19 @@ fn a_third_party_plant_written_from_the_interface_document_carries_the_payload()
             }
         }
     }
+    let kin = kinematics(&r);
     let plant_busy = summary
         .fmus
         .iter()
         .find(|f| f.name == "plant")
         .map_or(f64::NAN, |f| f.busy_seconds);
     println!(
-        "third-party plant: {} connections resolved, no algebraic loop; hover max |p - p0| {hover:.4} m; \
-         max |x - x_cmd| {e_cmd:.4} m, |x - ref.p[1]| {e_ref:.4} m, |x - x_cmd(t - {lag:.3} s)| {e_lag:.4} m, final {e_final:.4} m; max |y|, |z - z0| {e_yz:.4} m; \
-         max |roll|, |pitch|, |yaw| {angle:.4} rad; tensions after {TENSION_SETTLE} s in [{t_lo:.3}, {t_hi:.3}] N; \
+        "third-party plant, start yaw {yaw0} rad: {wires} connections resolved, no algebraic loop; \
+         hover max |p - p0| {hover:.4} m; max |x - x_cmd| {e_cmd:.4} m, |x - ref.p[1]| {e_ref:.4} m, \
+         |x - x_cmd(t - {lag:.3} s)| {e_lag:.4} m, final {e_final:.4} m; max |y - y0|, |z - z0| {e_yz:.4} m; \
+         max |roll|, |pitch|, |yaw - yaw0| {angle:.4} rad; tensions after {TENSION_SETTLE} s in \
+         [{t_lo:.3}, {t_hi:.3}] N; kinematic mismatch (payload v, omega, quadrotor v, omega) {kin:.4?}; \
          wall {:.2} s ({:.2}x real time), plant busy {plant_busy:.2} s ({:.3} ms/step)",
-        wiring.wires.len(),
         summary.wall_seconds,
         summary.real_time_factor,
         1e3 * plant_busy / summary.steps as f64
@@ -237,4 +350,18 @@ fn a_third_party_plant_written_from_the_interface_document_carries_the_payload()
             .all(|s| *s == 0.0),
         "the tension distribution was not always optimal"
     );
+    assert!(
+        kin.iter().all(|k| *k < KINEMATICS_BOUND),
+        "the plant's velocities do not match its poses in the document's frames: {kin:?}"
+    );
+}
+
+#[test]
+fn a_third_party_plant_written_from_the_interface_document_carries_the_payload() {
+    swapped_plant_carries_the_payload(None, [15.0, 0.0, 4.0], 0.0);
+}
+
+#[test]
+fn the_third_party_plant_carries_a_yawed_payload_along_world_x() {
+    swapped_plant_carries_the_payload(Some(YAWED_START), [15.0, 0.0, 4.0], 1.0);
 }
