@@ -356,12 +356,10 @@ fn swapped_plant_carries_the_payload(scenario: Option<&str>, p0: [f64; 3], yaw0:
     );
 }
 
+/// One test for both starts, run one after the other on one thread: two pythonfmu instances driven
+/// from two test threads at once crash the embedded interpreter (SIGSEGV, measured).
 #[test]
 fn a_third_party_plant_written_from_the_interface_document_carries_the_payload() {
     swapped_plant_carries_the_payload(None, [15.0, 0.0, 4.0], 0.0);
-}
-
-#[test]
-fn the_third_party_plant_carries_a_yawed_payload_along_world_x() {
     swapped_plant_carries_the_payload(Some(YAWED_START), [15.0, 0.0, 4.0], 1.0);
 }
