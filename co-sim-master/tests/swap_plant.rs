@@ -25,7 +25,13 @@
 //! hover 1 cm (measured 0.07 cm), x against the reference 2 cm (0.4 cm), against the delayed command
 //! 4 cm (1.8 cm: the shaper rounds the ramp's corners, it is not a pure delay), lag at most 0.6 s
 //! (0.4 s), final x 1 cm (0.05 cm), y and z 2 cm (0.07 cm), roll, pitch and yaw 0.02 rad (0.003 rad);
-//! tensions measured in [1.8, 3.4] N.
+//! tensions measured in [1.8, 3.4] N; kinematic mismatch 2 % (0.1 %).
+//!
+//! Faults tried once each in a copy of the plant (measured): quaternions written (x, y, z, w), or
+//! conjugated (world into body): the loop diverges and the plant fails in doStep (at 7.7 s, 1.3 s);
+//! thrust along world z instead of body z: the hover drifts 25 cm; quadrotor rates in F_W instead of
+//! F_Qi: the closed loop passes every check, the kinematic check fails (7.6 %); payload rates in F_P
+//! instead of F_W: identical at yaw 0, the yawed start's kinematic check fails (96 %).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -62,7 +68,7 @@ const LAG_MAX: f64 = 0.6;
 const YZ_BOUND: f64 = 0.02;
 const ANGLE_BOUND: f64 = 0.02;
 /// Aggregate relative mismatch of the finite-differenced poses and the reported velocities.
-const KINEMATICS_BOUND: f64 = 0.05;
+const KINEMATICS_BOUND: f64 = 0.02;
 const YAWED_START: &str = r#"{"description": "default.json's start yawed", "start": {"position": [15.0, 0.0, 4.0], "yaw": 1.0}, "obstacles": []}"#;
 
 fn dist() -> PathBuf {
