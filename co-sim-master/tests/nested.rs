@@ -12,7 +12,7 @@
 mod common;
 
 use common::ssd::{component, connection, experiment, HEAD};
-use common::{c_fmu, column, read_csv, run_cosim, CFmu};
+use common::{c_fmu, column, read_csv, run_ssd, CFmu};
 use std::path::{Path, PathBuf};
 
 /// `<ssd:Connectors>` with these (name, kind, type) entries.
@@ -56,35 +56,6 @@ fn linear(factor: f64, offset: f64) -> String {
 /// The 1-based line of the first line of `text` containing `needle`.
 fn line_of(text: &str, needle: &str) -> usize {
     text.lines().position(|l| l.contains(needle)).unwrap() + 1
-}
-
-/// Runs `cosim run` on `text` written to dir/system.ssd: (code, stderr, csv, summary).
-fn run(dir: &Path, text: &str, python: bool, extra: &[&str]) -> common::Outcome {
-    let ssd = dir.join("system.ssd");
-    std::fs::write(&ssd, text).unwrap();
-    let csv = dir.join("out.csv");
-    let _ = std::fs::remove_file(&csv);
-    let summary = dir.join("summary.json");
-    let _ = std::fs::remove_file(&summary);
-    let mut args: Vec<std::ffi::OsString> = vec![
-        "run".into(),
-        ssd.into(),
-        "-o".into(),
-        csv.clone().into(),
-        "--summary".into(),
-        summary.clone().into(),
-    ];
-    args.extend(extra.iter().map(Into::into));
-    let (code, stderr) = run_cosim(python, &args);
-    let json = std::fs::read_to_string(&summary)
-        .map(|s| serde_json::from_str(&s).unwrap())
-        .unwrap_or(serde_json::Value::Null);
-    let csv = if csv.exists() {
-        read_csv(&csv)
-    } else {
-        (Vec::new(), Vec::new())
-    };
-    (code, stderr, csv, json)
 }
 
 struct Fmus {
@@ -169,9 +140,10 @@ fn two_level_nesting_gives_the_flat_systems_values() {
     let f = fmus(dir.path());
     for algorithm in ["jacobi", "gauss-seidel"] {
         let args = ["--algorithm", algorithm];
-        let (code, stderr, flat, _) = run(dir.path(), &flat_chain(&f), false, &args);
+        let (code, stderr, flat, _) = run_ssd(dir.path(), &flat_chain(&f), false, &args);
         assert_eq!(code, 0, "{stderr}");
-        let (code, stderr, nested, _) = run(dir.path(), &nested_chain(&f, "", ""), false, &args);
+        let (code, stderr, nested, _) =
+            run_ssd(dir.path(), &nested_chain(&f, "", ""), false, &args);
         assert_eq!(code, 0, "{stderr}");
         let renamed: Vec<String> = flat
             .0
@@ -207,7 +179,8 @@ fn linear_transformations_compose_through_two_levels() {
     let dir = tempfile::tempdir().unwrap();
     let f = fmus(dir.path());
     let text = nested_chain(&f, &linear(2.0, 1.0), &linear(3.0, 0.5));
-    let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
+    let (code, stderr, csv, _) =
+        run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let (src, a, b) = (
         column(&csv, "src.y"),
@@ -255,7 +228,8 @@ fn linear_transformations_on_one_chain_compose_into_one_wire() {
         ),
         &experiment(0.3, 0.1),
     );
-    let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
+    let (code, stderr, csv, _) =
+        run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let (src, b) = (column(&csv, "src.y"), column(&csv, "Outer.Inner.b.y"));
     for k in 1..src.len() {
@@ -296,7 +270,7 @@ fn boolean_and_integer_mappings_are_applied() {
         ),
         &experiment(0.004, 0.001),
     );
-    let (code, stderr, csv, _) = run(dir.path(), &text, true, &["--algorithm", "gauss-seidel"]);
+    let (code, stderr, csv, _) = run_ssd(dir.path(), &text, true, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let (count, b_i, b_count, b_b) = (
         column(&csv, "A.count"),
@@ -398,7 +372,7 @@ fn enumeration_mapping_goes_by_item_names() {
             &experiment(0.3, 0.1),
         )
     };
-    let (code, stderr, csv, _) = run(
+    let (code, stderr, csv, _) = run_ssd(
         dir.path(),
         &text("<ssc:MapEntry source=\"off\" target=\"run\"/>"),
         false,
@@ -409,7 +383,7 @@ fn enumeration_mapping_goes_by_item_names() {
     assert_eq!(column(&csv, "d.e_out").len(), 4);
     let (t, y) = (column(&csv, "time"), column(&csv, "d.y"));
     assert!((y[3] - t[3]).abs() < 1e-12, "{y:?}");
-    let (code, stderr, _, _) = run(
+    let (code, stderr, _, _) = run_ssd(
         dir.path(),
         &text("<ssc:MapEntry source=\"off\" target=\"fast\"/>"),
         false,
@@ -461,7 +435,7 @@ fn dangling_system_connectors_and_bad_mappings_are_reported_with_file_and_line()
         ),
         &experiment(0.1, 0.1),
     );
-    let (code, stderr, _, _) = run(dir.path(), &text, false, &[]);
+    let (code, stderr, _, _) = run_ssd(dir.path(), &text, false, &[]);
     assert_eq!(code, 4, "{stderr}");
     let at = |needle: &str| {
         format!(
@@ -520,7 +494,7 @@ fn root_connectors_are_result_columns_and_take_set_and_input_values() {
         ),
         &experiment(0.3, 0.1),
     );
-    let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--set", "x=0.5"]);
+    let (code, stderr, csv, _) = run_ssd(dir.path(), &text, false, &["--set", "x=0.5"]);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(column(&csv, "Sub.p.y"), vec![0.5; 4]);
     assert_eq!(
@@ -534,7 +508,7 @@ fn root_connectors_are_result_columns_and_take_set_and_input_values() {
         "the linear transformation applies to --set"
     );
     // Undriven: an error naming the connector where it is connected.
-    let (code, stderr, _, _) = run(dir.path(), &text, false, &[]);
+    let (code, stderr, _, _) = run_ssd(dir.path(), &text, false, &[]);
     assert_eq!(code, 4, "{stderr}");
     let line = line_of(&text, "x in");
     assert!(
@@ -546,7 +520,7 @@ fn root_connectors_are_result_columns_and_take_set_and_input_values() {
     // An input column: only where the connections take the value unchanged.
     let input = dir.path().join("in.csv");
     std::fs::write(&input, "time,x\n0,1\n0.3,4\n").unwrap();
-    let (code, stderr, _, _) = run(
+    let (code, stderr, _, _) = run_ssd(
         dir.path(),
         &text,
         false,
@@ -555,7 +529,7 @@ fn root_connectors_are_result_columns_and_take_set_and_input_values() {
     assert_eq!(code, 4, "{stderr}");
     assert!(stderr.contains("input columns do not apply"), "{stderr}");
     let plain = text.replace(&linear(10.0, 0.0), "");
-    let (code, stderr, csv, _) = run(
+    let (code, stderr, csv, _) = run_ssd(
         dir.path(),
         &plain,
         false,
@@ -609,7 +583,7 @@ fn parameter_bindings_and_step_hints_reach_nested_components() {
         &system("sys", "", &[component("off", &f.clock, ""), outer], &[], ""),
         &experiment(1.0, 0.1),
     );
-    let (code, stderr, csv, json) = run(
+    let (code, stderr, csv, json) = run_ssd(
         dir.path(),
         &text,
         false,
@@ -636,7 +610,7 @@ fn parameter_bindings_and_step_hints_reach_nested_components() {
         "{names:?}: the hint of a nested component"
     );
     // --set with a dotted nested path found the component (a wrong one is reported).
-    let (code, stderr, _, _) = run(
+    let (code, stderr, _, _) = run_ssd(
         dir.path(),
         &text,
         false,

@@ -10,7 +10,7 @@
 mod common;
 
 use common::ssd::{component, connection, experiment, HEAD};
-use common::{c_fmu, column, read_csv, run_cosim, CFmu};
+use common::{c_fmu, column, read_csv, run_cosim, run_ssd, CFmu};
 use std::path::Path;
 
 fn ssd(components: &[String], connections: &[String], tail: &str) -> String {
@@ -23,33 +23,6 @@ fn ssd(components: &[String], connections: &[String], tail: &str) -> String {
 
 fn int_param(name: &str, value: i32) -> String {
     format!("<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version=\"1.0\" name=\"p\"><ssv:Parameters><ssv:Parameter name=\"{name}\"><ssv:Integer value=\"{value}\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>")
-}
-
-/// Runs `cosim run` on `text` written to dir/system.ssd: (code, stderr, csv, summary).
-fn run(dir: &Path, text: &str, python: bool, extra: &[&str]) -> common::Outcome {
-    let ssd = dir.join("system.ssd");
-    std::fs::write(&ssd, text).unwrap();
-    let csv = dir.join("out.csv");
-    let summary = dir.join("summary.json");
-    let mut args: Vec<std::ffi::OsString> = vec![
-        "run".into(),
-        ssd.into(),
-        "-o".into(),
-        csv.clone().into(),
-        "--summary".into(),
-        summary.clone().into(),
-    ];
-    args.extend(extra.iter().map(Into::into));
-    let (code, stderr) = run_cosim(python, &args);
-    let json = std::fs::read_to_string(&summary)
-        .map(|s| serde_json::from_str(&s).unwrap())
-        .unwrap_or(serde_json::Value::Null);
-    let csv = if csv.exists() {
-        read_csv(&csv)
-    } else {
-        (Vec::new(), Vec::new())
-    };
-    (code, stderr, csv, json)
 }
 
 #[test]
@@ -77,7 +50,7 @@ fn two_masses_split_across_two_fmus_match_the_analytic_solution() {
         ],
         &experiment(2.0, 1e-3),
     );
-    let (code, stderr, csv, json) = run(dir.path(), &text, true, &[]);
+    let (code, stderr, csv, json) = run_ssd(dir.path(), &text, true, &[]);
     assert_eq!(code, 0, "{stderr}");
     // m x1'' = k (x2 - x1), m x2'' = k (x1 - x2), x1(0) = 1 = -x2(0): x1 = cos(w t), w = sqrt(2 k / m).
     let w = (2.0f64 * 4.0 / 1.0).sqrt();
@@ -126,9 +99,9 @@ fn chain(dir: &Path) -> String {
 fn gauss_seidel_removes_the_jacobi_one_step_delay_per_link() {
     let dir = tempfile::tempdir().unwrap();
     let text = chain(dir.path());
-    let (code, stderr, jacobi, _) = run(dir.path(), &text, false, &["--algorithm", "jacobi"]);
+    let (code, stderr, jacobi, _) = run_ssd(dir.path(), &text, false, &["--algorithm", "jacobi"]);
     assert_eq!(code, 0, "{stderr}");
-    let (code, stderr, gs, _) = run(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
+    let (code, stderr, gs, _) = run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let h = 0.1;
     let t = column(&gs, "time");
@@ -170,7 +143,7 @@ fn initialization_fixed_point_makes_initial_outputs_consistent() {
         ],
         &experiment(0.1, 0.1),
     );
-    let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--set", "c0.u=5", "-v"]);
+    let (code, stderr, csv, _) = run_ssd(dir.path(), &text, false, &["--set", "c0.u=5", "-v"]);
     assert_eq!(code, 0, "{stderr}");
     for c in ["c0.y", "c1.y", "c2.y"] {
         assert_eq!(column(&csv, c)[0], 5.0, "{c} at t0");
@@ -193,7 +166,7 @@ fn system_level_parameter_bindings_with_prefix() {
         "    <ssd:Connections>",
         &format!("{bindings}    <ssd:Connections>"),
     );
-    let (code, stderr, csv, json) = run(dir.path(), &text, false, &[]);
+    let (code, stderr, csv, json) = run_ssd(dir.path(), &text, false, &[]);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(
         json["end"]["kind"], "terminated-by-model",
@@ -206,9 +179,9 @@ fn system_level_parameter_bindings_with_prefix() {
 fn parallel_stepping_gives_the_same_results() {
     let dir = tempfile::tempdir().unwrap();
     let text = chain(dir.path());
-    let (code, stderr, sequential, _) = run(dir.path(), &text, false, &[]);
+    let (code, stderr, sequential, _) = run_ssd(dir.path(), &text, false, &[]);
     assert_eq!(code, 0, "{stderr}");
-    let (code, stderr, parallel, json) = run(dir.path(), &text, false, &["--parallel"]);
+    let (code, stderr, parallel, json) = run_ssd(dir.path(), &text, false, &["--parallel"]);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(json["settings"]["parallel"], true);
     assert_eq!(sequential, parallel);
@@ -250,7 +223,8 @@ fn units_are_converted_and_linear_transformations_applied() {
         ],
         &experiment(0.5, 0.1),
     );
-    let (code, stderr, csv, _) = run(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
+    let (code, stderr, csv, _) =
+        run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let (src, meters, lin) = (
         column(&csv, "src.y"),
@@ -310,7 +284,7 @@ fn ssd_units_convert_where_the_fmus_define_none() {
         &parts.1,
         &format!("{}{units}", experiment(0.3, 0.1)),
     );
-    let (code, stderr, csv, _) = run(
+    let (code, stderr, csv, _) = run_ssd(
         dir.path(),
         &with_units,
         false,
@@ -320,7 +294,7 @@ fn ssd_units_convert_where_the_fmus_define_none() {
     let (src, dst) = (column(&csv, "src.y"), column(&csv, "dst.y"));
     assert!((dst[3] - 1000.0 * src[3]).abs() < 1e-9, "{src:?} {dst:?}");
     let without = ssd(&parts.0, &parts.1, &experiment(0.3, 0.1));
-    let (code, stderr, _, _) = run(dir.path(), &without, false, &[]);
+    let (code, stderr, _, _) = run_ssd(dir.path(), &without, false, &[]);
     assert_eq!(code, 4, "{stderr}");
     assert!(
         stderr.contains("unit mismatch: src.y is in \"km\" but dst.u is in \"m\""),
@@ -364,7 +338,7 @@ fn every_connection_problem_is_reported_at_once_with_file_and_line() {
         ],
         "",
     );
-    let (code, stderr, _, _) = run(dir.path(), &text, false, &[]);
+    let (code, stderr, _, _) = run_ssd(dir.path(), &text, false, &[]);
     assert_eq!(code, 4, "{stderr}");
     let file = dir.path().join("system.ssd");
     let at = |line: usize| format!("{}:{line}:", file.display());
@@ -424,7 +398,7 @@ fn step_multiples_and_the_integer_time_base() {
         &[],
         &experiment(100.0, 0.1),
     );
-    let (code, stderr, csv, json) = run(dir.path(), &text, false, &[]);
+    let (code, stderr, csv, json) = run_ssd(dir.path(), &text, false, &[]);
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(json["fmus"][0]["steps"], 1000);
     assert_eq!(

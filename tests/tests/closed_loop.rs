@@ -32,34 +32,20 @@ const T_MIN: f64 = 0.1;
 const T_MAX: f64 = 10.0;
 
 fn recorded() -> Vec<String> {
-    let mut v = Vec::new();
+    let mut v = common::diagnostics();
     for k in 1..=3 {
         v.push(format!("plant.truth.payload.p[{k}]"));
         v.push(format!("plant.truth.payload.rpy[{k}]"));
         v.push(format!("controller.ref.p[{k}]"));
         v.push(format!("controller.ref.rpy[{k}]"));
     }
-    for i in 0..M {
-        v.push(format!("plant.{}", sig::cable_tension(i)));
-        v.push(format!("plant.cable[{}].tension_peak", i + 1));
-    }
-    v.push("plant.contacts".into());
-    v.push("plant.clearance.min".into());
-    v.push("controller.tension.status".into());
     v
 }
 
 /// Runs the system with the operator's script into `csv`.
 fn run_script(csv: &Path) -> co_sim_master::master::Summary {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join("scenarios")
-        .join("translate-and-yaw.csv");
+    let script = common::script("translate-and-yaw.csv");
     common::run_closed_loop(&script, None, None, recorded(), csv)
-}
-
-fn wrap(a: f64) -> f64 {
-    (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI
 }
 
 #[test]
@@ -84,7 +70,7 @@ fn shared_controller_carries_the_payload_through_the_script() {
         }
         e_xy = e_xy.max((p(1)[j] - p_ref(1)[j]).hypot(p(2)[j] - p_ref(2)[j]));
         e_z = e_z.max((p(3)[j] - p_ref(3)[j]).abs());
-        e_yaw = e_yaw.max(wrap(yaw[j] - yaw_ref[j]).abs());
+        e_yaw = e_yaw.max(common::wrap(yaw[j] - yaw_ref[j]).abs());
         tilt = tilt.max(r.col("plant.truth.payload.rpy[1]")[j].abs());
         tilt = tilt.max(r.col("plant.truth.payload.rpy[2]")[j].abs());
     }
@@ -92,7 +78,7 @@ fn shared_controller_carries_the_payload_through_the_script() {
     let x_goal = p0[0] + TRANSLATION.2 * (TRANSLATION.1 - TRANSLATION.0);
     let yaw_goal = yaw[0] + YAW.2 * (YAW.1 - YAW.0);
     let e_final = [p(1)[last] - x_goal, p(2)[last] - p0[1], p(3)[last] - p0[2]];
-    let e_yaw_final = wrap(yaw[last] - yaw_goal);
+    let e_yaw_final = common::wrap(yaw[last] - yaw_goal);
     // Every step after the first (the row at t = 0 precedes any step: no tension measured yet).
     let (mut t_lo, mut t_hi) = (f64::INFINITY, 0.0f64);
     for i in 0..M {

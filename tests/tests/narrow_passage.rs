@@ -18,10 +18,7 @@
 
 mod common;
 
-use std::f64::consts::PI;
-use std::path::Path;
-
-use acts_interface::{signals as sig, M};
+use acts_interface::M;
 use common::Table;
 
 const STOP_TIME: f64 = 74.0;
@@ -32,35 +29,22 @@ const PASSAGE: (f64, f64) = (-4.0, 4.0);
 const ELEVATION_RAISE: f64 = 0.3;
 
 fn recorded() -> Vec<String> {
-    let mut v = Vec::new();
+    let mut v = common::diagnostics();
     for k in 1..=3 {
         v.push(format!("plant.truth.payload.p[{k}]"));
         v.push(format!("controller.ref.p[{k}]"));
     }
-    for i in 0..M {
-        let c = i + 1;
-        v.push(format!("plant.{}", sig::cable_tension(i)));
-        v.push(format!("plant.cable[{c}].tension_peak"));
+    for c in 1..=M {
         for what in ["eta_des", "eta_ref", "alpha_des", "alpha_ref"] {
             v.push(format!("controller.cable[{c}].{what}"));
         }
     }
-    v.push("plant.clearance.min".into());
-    v.push("plant.contacts".into());
-    v.push("controller.tension.status".into());
     v
-}
-
-fn wrap(a: f64) -> f64 {
-    (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
 #[test]
 fn the_formation_narrows_through_the_passage_and_reaches_the_goal() {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join("scenarios")
-        .join("narrow-passage.csv");
+    let script = common::script("narrow-passage.csv");
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("narrow-passage.csv");
     let summary = common::run_closed_loop(&script, Some(STOP_TIME), None, recorded(), &csv);
@@ -84,7 +68,7 @@ fn the_formation_narrows_through_the_passage_and_reaches_the_goal() {
             t_lo = t_lo.min(r.col(&format!("plant.cable[{c}].tension"))[j]);
             t_hi = t_hi.max(r.col(&format!("plant.cable[{c}].tension_peak"))[j]);
             if in_passage {
-                let d_alpha = wrap(col("alpha_ref") - col("alpha_des")).abs();
+                let d_alpha = common::wrap(col("alpha_ref") - col("alpha_des")).abs();
                 let d_eta = (col("eta_ref") - col("eta_des")).abs();
                 deformed = deformed.max(d_alpha.max(d_eta));
                 eta_in_passage = eta_in_passage.min(col("eta_des"));

@@ -18,10 +18,7 @@
 
 mod common;
 
-use std::f64::consts::PI;
-use std::path::Path;
-
-use acts_interface::{signals as sig, M};
+use acts_interface::M;
 use common::Table;
 
 const STOP_TIME: f64 = 24.0;
@@ -29,32 +26,18 @@ const STOP_TIME: f64 = 24.0;
 const YAW: f64 = 1.6;
 
 fn recorded() -> Vec<String> {
-    let mut v = Vec::new();
+    let mut v = common::diagnostics();
     for k in 1..=3 {
         v.push(format!("plant.truth.payload.p[{k}]"));
         v.push(format!("plant.truth.payload.rpy[{k}]"));
         v.push(format!("controller.ref.rpy[{k}]"));
     }
-    for i in 0..M {
-        v.push(format!("plant.{}", sig::cable_tension(i)));
-        v.push(format!("plant.cable[{}].tension_peak", i + 1));
-    }
-    v.push("plant.clearance.min".into());
-    v.push("plant.contacts".into());
-    v.push("controller.tension.status".into());
     v
-}
-
-fn wrap(a: f64) -> f64 {
-    (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
 #[test]
 fn the_payload_turns_and_tilts_among_the_columns() {
-    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("..")
-        .join("scenarios")
-        .join("rotation-among-columns.csv");
+    let script = common::script("rotation-among-columns.csv");
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("rotation.csv");
     let summary = common::run_closed_loop(
@@ -74,7 +57,7 @@ fn the_payload_turns_and_tilts_among_the_columns() {
     // Every step after the first (the row at t = 0 precedes any step: no tension measured yet).
     for j in 1..t.len() {
         for k in 1..=3 {
-            attitude = attitude.max(wrap(rpy(k)[j] - rpy_ref(k)[j]).abs());
+            attitude = attitude.max(common::wrap(rpy(k)[j] - rpy_ref(k)[j]).abs());
         }
         tilt = tilt.max(rpy(1)[j].abs().max(rpy(2)[j].abs()));
         let d = (1..=3).map(|k| (p(k)[j] - p(k)[0]).powi(2)).sum::<f64>();
@@ -86,7 +69,7 @@ fn the_payload_turns_and_tilts_among_the_columns() {
         }
     }
     let last = t.len() - 1;
-    let yaw_end = wrap(rpy(3)[last] - rpy(3)[0] - YAW);
+    let yaw_end = common::wrap(rpy(3)[last] - rpy(3)[0] - YAW);
     println!(
         "clearance >= {clearance:.3} m; attitude error <= {attitude:.4} rad; roll/pitch <= {tilt:.3} rad; \
          payload within {drift:.4} m of its start; final yaw error {yaw_end:.4} rad; \

@@ -234,3 +234,32 @@ pub fn run_cosim<S: AsRef<std::ffi::OsStr>>(python: bool, args: &[S]) -> (i32, S
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
 }
+
+/// Runs `cosim run` on `text` written to dir/system.ssd: (code, stderr, csv, summary).
+pub fn run_ssd(dir: &Path, text: &str, python: bool, extra: &[&str]) -> Outcome {
+    let ssd = dir.join("system.ssd");
+    std::fs::write(&ssd, text).unwrap();
+    let csv = dir.join("out.csv");
+    let _ = std::fs::remove_file(&csv);
+    let summary = dir.join("summary.json");
+    let _ = std::fs::remove_file(&summary);
+    let mut args: Vec<std::ffi::OsString> = vec![
+        "run".into(),
+        ssd.into(),
+        "-o".into(),
+        csv.clone().into(),
+        "--summary".into(),
+        summary.clone().into(),
+    ];
+    args.extend(extra.iter().map(Into::into));
+    let (code, stderr) = run_cosim(python, &args);
+    let json = std::fs::read_to_string(&summary)
+        .map(|s| serde_json::from_str(&s).unwrap())
+        .unwrap_or(serde_json::Value::Null);
+    let csv = if csv.exists() {
+        read_csv(&csv)
+    } else {
+        (Vec::new(), Vec::new())
+    };
+    (code, stderr, csv, json)
+}

@@ -109,3 +109,35 @@ pub fn run_closed_loop(
     assert_eq!(summary.end, End::Completed, "{:?}", summary.end);
     summary
 }
+
+/// An operator's script of `scenarios/`.
+pub fn script(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("scenarios")
+        .join(name)
+}
+
+/// An angle difference wrapped into [-pi, pi).
+pub fn wrap(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    (a + PI).rem_euclid(2.0 * PI) - PI
+}
+
+/// What every loop test records to check the cables and the parts: each cable's tension (mean over
+/// the step) and in-step peak, the closest approach to an obstacle, the contacts, the controller's
+/// tension-distribution status.
+pub fn diagnostics() -> Vec<String> {
+    let mut v = Vec::new();
+    for i in 0..acts_interface::M {
+        v.push(format!(
+            "plant.{}",
+            acts_interface::signals::cable_tension(i)
+        ));
+        v.push(format!("plant.cable[{}].tension_peak", i + 1));
+    }
+    v.push("plant.clearance.min".into());
+    v.push("plant.contacts".into());
+    v.push("controller.tension.status".into());
+    v
+}
