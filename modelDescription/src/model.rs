@@ -409,4 +409,30 @@ impl ModelDescription {
     pub fn variable_by_name(&self, name: &str) -> Option<&ScalarVariable> {
         self.model_variables.iter().find(|v| v.name == name)
     }
+
+    /// A Real variable's unit: its own `unit`, else its declared type's (FMI 2.0, 2.2.7); `None`
+    /// for other types and for Reals without one.
+    pub fn real_unit<'a>(&'a self, v: &'a ScalarVariable) -> Option<&'a str> {
+        let VariableKind::Real {
+            declared_type,
+            attributes,
+            ..
+        } = &v.kind
+        else {
+            return None;
+        };
+        if let Some(u) = &attributes.unit {
+            return Some(u);
+        }
+        let declared = declared_type.as_deref()?;
+        match &self
+            .type_definitions
+            .iter()
+            .find(|t| t.name == declared)?
+            .kind
+        {
+            TypeKind::Real(a) => a.unit.as_deref(),
+            _ => None,
+        }
+    }
 }

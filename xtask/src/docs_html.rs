@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use model_description::{Initial, ModelDescription, ScalarVariable, TypeKind, VariableKind};
+use model_description::{Initial, ModelDescription, VariableKind};
 
 /// The page for `md`; every text taken from the description is HTML-escaped.
 pub fn index_html(md: &ModelDescription) -> String {
@@ -97,7 +97,7 @@ fn variables(page: &mut String, md: &ModelDescription) {
             v.resolved_initial()
                 .map_or("", Initial::xml_name)
                 .to_string(),
-            unit(md, v).unwrap_or_default(),
+            md.real_unit(v).unwrap_or_default().to_owned(),
             start(&v.kind),
             v.description.clone().unwrap_or_default(),
         ];
@@ -108,29 +108,6 @@ fn variables(page: &mut String, md: &ModelDescription) {
         page.push_str("</tr>\n");
     }
     page.push_str("</table>\n");
-}
-
-/// The variable's unit, or its declared type's unit.
-fn unit(md: &ModelDescription, v: &ScalarVariable) -> Option<String> {
-    let VariableKind::Real {
-        declared_type,
-        attributes,
-        ..
-    } = &v.kind
-    else {
-        return None;
-    };
-    if let Some(u) = &attributes.unit {
-        return Some(u.clone());
-    }
-    let declared = declared_type.as_deref()?;
-    md.type_definitions
-        .iter()
-        .find(|t| t.name == declared)
-        .and_then(|t| match &t.kind {
-            TypeKind::Real(a) => a.unit.clone(),
-            _ => None,
-        })
 }
 
 fn start(kind: &VariableKind) -> String {
@@ -170,7 +147,7 @@ pub fn escape(text: &str) -> String {
 )]
 mod tests {
     use super::*;
-    use model_description::{Causality, CoSimulation, RealAttributes, Variability};
+    use model_description::{Causality, CoSimulation, RealAttributes, ScalarVariable, Variability};
 
     fn real(
         name: &str,

@@ -117,7 +117,7 @@ pub fn lookup(
         causality: v.causality(),
         variability: v.variability(),
         initial: v.resolved_initial(),
-        unit: units::real_unit(md, v),
+        unit: md.real_unit(v).map(str::to_owned),
     })
 }
 

@@ -1,32 +1,8 @@
-//! Which unit does a variable carry, and what factor and offset turn a value in one unit into
-//! another (FMI 2.0 Section 2.2.2 UnitDefinitions, or the SSD's Units)?
+//! What factor and offset turn a value in one unit into another (FMI 2.0 Section 2.2.2
+//! UnitDefinitions, or the SSD's Units)? A variable's own unit is `ModelDescription::real_unit`.
 
 use super::VarRef;
 use crate::fmu::Fmu;
-use model_description::{ModelDescription, ScalarVariable, VariableKind};
-
-/// The variable's unit, or its declared type's.
-pub(super) fn real_unit(md: &ModelDescription, v: &ScalarVariable) -> Option<String> {
-    let VariableKind::Real {
-        declared_type,
-        attributes,
-        ..
-    } = &v.kind
-    else {
-        return None;
-    };
-    if let Some(u) = &attributes.unit {
-        return Some(u.clone());
-    }
-    let t = md
-        .type_definitions
-        .iter()
-        .find(|t| Some(&t.name) == declared_type.as_ref())?;
-    match &t.kind {
-        model_description::TypeKind::Real(a) => a.unit.clone(),
-        _ => None,
-    }
-}
 
 /// `(factor, offset)` turning a value in `from`'s unit into `to`'s, via the SI base units of the two
 /// FMUs' UnitDefinitions (or the SSD's Units) (value_SI = factor * value + offset, FMI 2.0 Section 2.2.2).
