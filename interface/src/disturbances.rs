@@ -135,11 +135,6 @@ impl Schedule {
         self.stop_time
     }
 
-    /// The sequence active at t (start <= t < end), if any.
-    pub fn active(&self, t: f64) -> Option<&Sequence> {
-        self.sequences.iter().find(|s| s.start <= t && t < s.end)
-    }
-
     /// Force on `part` (0 the payload, 1..=m quadrotor part) at t (N, F_W).
     pub fn force(&self, part: usize, t: f64) -> [f64; 3] {
         match self
