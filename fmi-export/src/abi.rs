@@ -567,16 +567,22 @@ pub unsafe fn get_fmu_state<M: Model>(
         with_instance::<M>(c, F, state::FMU_STATE, |inst| {
             let slot = state_ptr
                 .as_mut()
-                .ok_or((Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
-            let bytes = inst.save_state().map_err(|m| (Fmi2Status::Error, m))?;
+                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
             if slot.is_null() {
+                let mut bytes = Vec::new();
+                inst.save_state(&mut bytes)
+                    .map_err(|m| (Fmi2Status::Error, m))?;
                 *slot = new_state(bytes);
             } else {
-                let st = saved(*slot).ok_or((
-                    Fmi2Status::Error,
-                    format!("{F}: *FMUstate is not a state of this FMU"),
-                ))?;
-                st.bytes = bytes;
+                // Saving over a state saved before reuses its buffer: no allocation per step.
+                let st = saved(*slot).ok_or_else(|| {
+                    (
+                        Fmi2Status::Error,
+                        format!("{F}: *FMUstate is not a state of this FMU"),
+                    )
+                })?;
+                inst.save_state(&mut st.bytes)
+                    .map_err(|m| (Fmi2Status::Error, m))?;
             }
             Ok(Fmi2Status::Ok)
         })
@@ -589,10 +595,12 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2
     const F: &str = "fmi2SetFMUstate";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |inst| {
-            let st = saved(s).ok_or((
-                Fmi2Status::Error,
-                format!("{F}: FMUstate is NULL or not a state of this FMU"),
-            ))?;
+            let st = saved(s).ok_or_else(|| {
+                (
+                    Fmi2Status::Error,
+                    format!("{F}: FMUstate is NULL or not a state of this FMU"),
+                )
+            })?;
             ok(inst.load_state(&st.bytes))
         })
     }
@@ -609,14 +617,16 @@ pub unsafe fn free_fmu_state<M: Model>(
         with_instance::<M>(c, F, state::FMU_STATE, |_| {
             let slot = state_ptr
                 .as_mut()
-                .ok_or((Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
+                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
             if slot.is_null() {
                 return Ok(Fmi2Status::Ok);
             }
-            let st = saved(*slot).ok_or((
-                Fmi2Status::Error,
-                format!("{F}: *FMUstate is not a state of this FMU"),
-            ))?;
+            let st = saved(*slot).ok_or_else(|| {
+                (
+                    Fmi2Status::Error,
+                    format!("{F}: *FMUstate is not a state of this FMU"),
+                )
+            })?;
             st.magic = 0;
             drop(Box::from_raw(slot.cast::<SavedState>()));
             *slot = std::ptr::null_mut();
@@ -635,13 +645,15 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     const F: &str = "fmi2SerializedFMUstateSize";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |_| {
-            let st = saved(s).ok_or((
-                Fmi2Status::Error,
-                format!("{F}: FMUstate is NULL or not a state of this FMU"),
-            ))?;
+            let st = saved(s).ok_or_else(|| {
+                (
+                    Fmi2Status::Error,
+                    format!("{F}: FMUstate is NULL or not a state of this FMU"),
+                )
+            })?;
             let out = size
                 .as_mut()
-                .ok_or((Fmi2Status::Error, format!("{F}: size is NULL")))?;
+                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: size is NULL")))?;
             *out = st.bytes.len();
             Ok(Fmi2Status::Ok)
         })
@@ -659,10 +671,12 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     const F: &str = "fmi2SerializeFMUstate";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |_| {
-            let st = saved(s).ok_or((
-                Fmi2Status::Error,
-                format!("{F}: FMUstate is NULL or not a state of this FMU"),
-            ))?;
+            let st = saved(s).ok_or_else(|| {
+                (
+                    Fmi2Status::Error,
+                    format!("{F}: FMUstate is NULL or not a state of this FMU"),
+                )
+            })?;
             if size < st.bytes.len() {
                 return Err((
                     Fmi2Status::Error,
@@ -700,18 +714,20 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             let bytes = slice(buffer.cast::<u8>(), size, F, "serializedState[]")
                 .map_err(|m| (Fmi2Status::Error, m))?;
             // Refuse garbage now rather than at fmi2SetFMUstate.
-            crate::fmu_state::read_header(bytes, &inst.guid)
+            inst.check_state(bytes)
                 .map_err(|m| (Fmi2Status::Error, format!("{F}: {m}")))?;
             let slot = state_ptr
                 .as_mut()
-                .ok_or((Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
+                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
             if slot.is_null() {
                 *slot = new_state(bytes.to_vec());
             } else {
-                let st = saved(*slot).ok_or((
-                    Fmi2Status::Error,
-                    format!("{F}: *FMUstate is not a state of this FMU"),
-                ))?;
+                let st = saved(*slot).ok_or_else(|| {
+                    (
+                        Fmi2Status::Error,
+                        format!("{F}: *FMUstate is not a state of this FMU"),
+                    )
+                })?;
                 st.bytes = bytes.to_vec();
             }
             Ok(Fmi2Status::Ok)

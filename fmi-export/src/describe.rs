@@ -46,6 +46,10 @@ pub(crate) fn describe<M: Model>(
         fmi_version: "2.0".into(),
         model_name: info.model_name.clone(),
         description: Some(info.description.clone()),
+        author: non_empty(&info.provenance.author),
+        version: non_empty(&info.provenance.version),
+        copyright: non_empty(&info.provenance.copyright),
+        license: non_empty(&info.provenance.license),
         generation_tool: Some(format!("fmi-export {}", env!("CARGO_PKG_VERSION"))),
         variable_naming_convention: Some(NamingConvention::Structured),
         co_simulation: Some(co_simulation::<M>(
@@ -72,6 +76,10 @@ pub(crate) fn describe<M: Model>(
     };
     md.guid = interface_guid(&md);
     Ok(md)
+}
+
+fn non_empty(s: &str) -> Option<String> {
+    (!s.is_empty()).then(|| s.to_string())
 }
 
 fn co_simulation<M: Model>(model_identifier: &str, variable_step: bool) -> CoSimulation {

@@ -1,15 +1,32 @@
-//! FMU states (fmi2GetFMUstate and friends): one byte format for in-memory states and serialized
-//! ones, so serialization is a copy.
+//! FMU states (fmi2GetFMUstate and friends): one byte format for every FMU of this project, for
+//! in-memory states and serialized ones alike, so serialization is a copy.
 //!
-//! Layout: `b"ACTSFMUS"`, format version (u8), GUID length (u32 LE) and bytes, mode (u8), start time,
-//! stop-time flag (u8) and value, time, terminated (u8), last successful time (f64 LE each), dirty (u8),
-//! then the model's own bytes.
+//! A model writes its state as serde values ([`StateWriter::put`], bincode 1.3: f64 as their 8
+//! IEEE-754 bytes, so a restore is exact to the bit) and reads them back ([`StateReader::get`]); this
+//! module frames them:
+//!
+//! | bytes | what |
+//! |---|---|
+//! | 8 | tag `b"ACTSFMUS"` |
+//! | 1 | format version of this frame ([`VERSION`]) |
+//! | 4 + n | build identity (u32 LE length, UTF-8): model name, version, state format, layout size |
+//! | 4 + n | the FMU's GUID |
+//! | 38 | the layer's clock and flags ([`Frame`]) |
+//! | ... | the model's serde values |
+//! | 8 | checksum of everything before it |
+//!
+//! A buffer that is truncated, corrupted, from another model, another interface (GUID) or another
+//! build is refused with a message saying which, before any field reaches the model.
 
-use crate::instance::Clock;
-use crate::state::Mode;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
+use crate::state::{Clock, Mode};
 
 const TAG: &[u8; 8] = b"ACTSFMUS";
-const VERSION: u8 = 1;
+/// Version of the frame above; bump it when the frame changes.
+pub const VERSION: u8 = 2;
+const CHECKSUM_LEN: usize = 8;
 
 /// An fmi2FMUstate handed to the importer: a box with a marker, so foreign pointers are refused.
 pub struct SavedState {
@@ -19,19 +36,116 @@ pub struct SavedState {
 
 pub(crate) const STATE_MAGIC: u64 = 0x5341_5645_4453_5431; // "SAVEDST1"
 
-pub(crate) fn write_header(out: &mut Vec<u8>, guid: &str, clock: &Clock, dirty: bool) {
+/// What the export layer itself keeps in a state besides the model's values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Frame {
+    pub clock: Clock,
+    /// Outputs are stale (inputs or parameters set since they were computed).
+    pub dirty: bool,
+    /// A fixed parameter changed since the model was last rebuilt.
+    pub rebuild_pending: bool,
+    /// A tunable parameter changed since the model last took it in.
+    pub retune_pending: bool,
+}
+
+/// Where a model writes its state: serde values, one after the other.
+pub struct StateWriter<'a> {
+    out: &'a mut Vec<u8>,
+}
+
+impl StateWriter<'_> {
+    /// Appends `value` (bincode). Allocation-free once the buffer has grown to a state's size.
+    pub fn put<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), String> {
+        bincode::serialize_into(&mut *self.out, value).map_err(|e| format!("saving the state: {e}"))
+    }
+}
+
+/// Where a model reads its state back, in the order it wrote it.
+pub struct StateReader<'a> {
+    rest: &'a [u8],
+}
+
+impl StateReader<'_> {
+    /// Reads the next value written by [`StateWriter::put`].
+    pub fn get<T: DeserializeOwned>(&mut self) -> Result<T, String> {
+        bincode::deserialize_from(&mut self.rest).map_err(|e| format!("restoring the state: {e}"))
+    }
+
+    /// A reader over `bytes` without a frame: for models that restore each other's parts
+    /// (composites) and for tests.
+    pub fn over(bytes: &[u8]) -> StateReader<'_> {
+        StateReader { rest: bytes }
+    }
+
+    /// `Err` unless every byte was read (a longer state belongs to another layout).
+    pub fn finish(self) -> Result<(), String> {
+        if self.rest.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "the FMU state has {} bytes the model did not read",
+                self.rest.len()
+            ))
+        }
+    }
+}
+
+/// FNV-1a, 64 bit, over little-endian 8-byte words (a state is mostly f64) with a rotation to mix
+/// high bits down, seeded with the length: not cryptographic, but a changed word or a cut always
+/// changes it (xor, multiplication by an odd number and rotation are bijections), at a word per
+/// step instead of a byte.
+pub fn checksum(bytes: &[u8]) -> u64 {
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    let mix = |h: u64, w: u64| (h ^ w).wrapping_mul(PRIME).rotate_left(29);
+    let chunks = bytes.chunks_exact(8);
+    let mut tail = [0u8; 8];
+    tail.iter_mut()
+        .zip(chunks.remainder())
+        .for_each(|(d, s)| *d = *s);
+    let seed = 0xcbf2_9ce4_8422_2325 ^ bytes.len() as u64;
+    let h = chunks.fold(seed, |h, c| {
+        mix(
+            h,
+            u64::from_le_bytes(<[u8; 8]>::try_from(c).unwrap_or_default()),
+        )
+    });
+    mix(h, u64::from_le_bytes(tail))
+}
+
+fn put_str(out: &mut Vec<u8>, s: &str) {
+    out.extend_from_slice(&u32::try_from(s.len()).unwrap_or(u32::MAX).to_le_bytes());
+    out.extend_from_slice(s.as_bytes());
+}
+
+/// Replaces `out` with a framed state: header, whatever `model` writes, checksum. Reuses `out`'s
+/// capacity, so saving into a state saved before allocates nothing.
+pub(crate) fn write(
+    out: &mut Vec<u8>,
+    identity: &str,
+    guid: &str,
+    frame: &Frame,
+    model: impl FnOnce(&mut StateWriter<'_>) -> Result<(), String>,
+) -> Result<(), String> {
+    out.clear();
     out.extend_from_slice(TAG);
     out.push(VERSION);
-    out.extend_from_slice(&u32::try_from(guid.len()).unwrap_or(0).to_le_bytes());
-    out.extend_from_slice(guid.as_bytes());
-    out.push(clock.mode.to_byte());
-    out.extend_from_slice(&clock.start_time.to_le_bytes());
-    out.push(u8::from(clock.stop_time.is_some()));
-    out.extend_from_slice(&clock.stop_time.unwrap_or(0.0).to_le_bytes());
-    out.extend_from_slice(&clock.time.to_le_bytes());
-    out.push(u8::from(clock.terminated));
-    out.extend_from_slice(&clock.last_successful_time.to_le_bytes());
-    out.push(u8::from(dirty));
+    put_str(out, identity);
+    put_str(out, guid);
+    let c = &frame.clock;
+    out.push(c.mode.to_byte());
+    out.extend_from_slice(&c.start_time.to_le_bytes());
+    out.push(u8::from(c.stop_time.is_some()));
+    out.extend_from_slice(&c.stop_time.unwrap_or(0.0).to_le_bytes());
+    out.extend_from_slice(&c.time.to_le_bytes());
+    out.push(u8::from(c.terminated));
+    out.extend_from_slice(&c.last_successful_time.to_le_bytes());
+    out.push(u8::from(frame.dirty));
+    out.push(u8::from(frame.rebuild_pending));
+    out.push(u8::from(frame.retune_pending));
+    model(&mut StateWriter { out: &mut *out })?;
+    let sum = checksum(out);
+    out.extend_from_slice(&sum.to_le_bytes());
+    Ok(())
 }
 
 struct Cursor<'a>(&'a [u8]);
@@ -46,64 +160,99 @@ impl<'a> Cursor<'a> {
         Ok(head)
     }
 
+    fn array<const N: usize>(&mut self) -> Result<[u8; N], String> {
+        self.take(N)?
+            .try_into()
+            .map_err(|_| "the FMU state is truncated".to_string())
+    }
+
     fn u8(&mut self) -> Result<u8, String> {
-        self.take(1)?
-            .first()
-            .copied()
-            .ok_or_else(|| "the FMU state is truncated".into())
+        Ok(u8::from_le_bytes(self.array()?))
+    }
+
+    fn flag(&mut self) -> Result<bool, String> {
+        Ok(self.u8()? != 0)
     }
 
     fn f64(&mut self) -> Result<f64, String> {
-        let b: [u8; 8] = self
-            .take(8)?
-            .try_into()
-            .map_err(|_| "bad f64".to_string())?;
-        Ok(f64::from_le_bytes(b))
+        Ok(f64::from_le_bytes(self.array()?))
     }
 
-    fn u32(&mut self) -> Result<u32, String> {
-        let b: [u8; 4] = self
-            .take(4)?
-            .try_into()
-            .map_err(|_| "bad u32".to_string())?;
-        Ok(u32::from_le_bytes(b))
+    fn str(&mut self) -> Result<&'a [u8], String> {
+        let n = usize::try_from(u32::from_le_bytes(self.array()?)).map_err(|e| e.to_string())?;
+        self.take(n)
     }
 }
 
-/// Checks tag, version and GUID; returns the clock, the dirty flag and the model's bytes.
-pub(crate) fn read_header<'a>(
+/// Checks a framed state against this instance's identity and GUID; returns the layer's frame and
+/// a reader over the model's values.
+pub(crate) fn read<'a>(
     bytes: &'a [u8],
+    identity: &str,
     guid: &str,
-) -> Result<(Clock, bool, &'a [u8]), String> {
-    let mut c = Cursor(bytes);
-    if c.take(TAG.len())? != TAG {
-        return Err("not an FMU state of this export layer".into());
+) -> Result<(Frame, StateReader<'a>), String> {
+    if !bytes.starts_with(TAG) {
+        return Err(format!(
+            "not an FMU state of this export layer ({} bytes without its tag)",
+            bytes.len()
+        ));
     }
+    let (body, sum) = bytes
+        .split_last_chunk::<CHECKSUM_LEN>()
+        .ok_or("the FMU state is truncated")?;
+    if checksum(body) != u64::from_le_bytes(*sum) {
+        return Err(format!(
+            "the FMU state of {} bytes is corrupt or truncated (checksum mismatch)",
+            bytes.len()
+        ));
+    }
+    let mut c = Cursor(body.get(TAG.len()..).unwrap_or_default());
     let version = c.u8()?;
     if version != VERSION {
         return Err(format!(
             "FMU state format {version} is not supported (expected {VERSION})"
         ));
     }
-    let n = usize::try_from(c.u32()?).map_err(|e| e.to_string())?;
-    if c.take(n)? != guid.as_bytes() {
+    let saved_identity = c.str()?;
+    if saved_identity != identity.as_bytes() {
+        return Err(format!(
+            "the FMU state comes from another build or model ('{}'; this is '{identity}')",
+            String::from_utf8_lossy(saved_identity)
+        ));
+    }
+    if c.str()? != guid.as_bytes() {
         return Err("the FMU state belongs to an FMU with another GUID".into());
     }
     let mode = Mode::from_byte(c.u8()?).ok_or("bad mode in the FMU state")?;
     let start_time = c.f64()?;
-    let has_stop = c.u8()? != 0;
+    let has_stop = c.flag()?;
     let stop = c.f64()?;
-    let time = c.f64()?;
-    let terminated = c.u8()? != 0;
-    let last_successful_time = c.f64()?;
-    let dirty = c.u8()? != 0;
     let clock = Clock {
         mode,
         start_time,
         stop_time: has_stop.then_some(stop),
-        time,
-        terminated,
-        last_successful_time,
+        time: c.f64()?,
+        terminated: c.flag()?,
+        last_successful_time: c.f64()?,
     };
-    Ok((clock, dirty, c.0))
+    let frame = Frame {
+        clock,
+        dirty: c.flag()?,
+        rebuild_pending: c.flag()?,
+        retune_pending: c.flag()?,
+    };
+    Ok((frame, StateReader { rest: c.0 }))
+}
+
+/// The build identity written into every state of model `M`: a state from another model, another
+/// version of it, another state format or another memory layout of the model is refused.
+pub(crate) fn identity<M: crate::Model>() -> String {
+    let info = M::info();
+    format!(
+        "{} {} state {} size {}",
+        info.model_name,
+        info.provenance.version,
+        M::STATE_FORMAT,
+        std::mem::size_of::<M>()
+    )
 }

@@ -9,8 +9,9 @@ use model_description::{Causality, Initial, Variability};
 
 use crate::describe;
 use crate::ffi::{Fmi2CallbackFunctions, Fmi2Status};
+use crate::fmu_state::{self, Frame};
 use crate::model::{Context, LogLevel, Model, StepOutcome};
-use crate::state::{Mode, Modes};
+use crate::state::{Clock, Mode, Modes};
 use crate::variable::{Access, Variable};
 
 /// Marks a live instance, so that a stale or foreign pointer is refused instead of used.
@@ -87,20 +88,6 @@ impl Logger {
     }
 }
 
-/// The part of an instance's state that lives in the export layer (saved with FMU states).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Clock {
-    pub mode: Mode,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    /// The current communication point: where the next doStep must start, in s.
-    pub time: f64,
-    /// Set when doStep returned fmi2Discard because the model ended (fmi2Terminated status).
-    pub terminated: bool,
-    /// fmi2LastSuccessfulTime, in s.
-    pub last_successful_time: f64,
-}
-
 pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     pub(crate) logger: Logger,
@@ -111,6 +98,12 @@ pub struct Instance<M: Model> {
     pub(crate) clock: Clock,
     /// Inputs or parameters changed since outputs were last computed.
     pub(crate) dirty: bool,
+    /// A fixed parameter was set since [`Model::rebuild`] last ran.
+    rebuild_pending: bool,
+    /// A tunable parameter was set since [`Model::retune`] last ran.
+    retune_pending: bool,
+    /// [`crate::fmu_state::identity`] of `M`, written into and checked in every FMU state.
+    identity: String,
     /// Strings handed out by the last fmi2GetString (valid until the next call).
     strings: Vec<CString>,
 }
@@ -147,7 +140,6 @@ impl<M: Model> Instance<M> {
             );
             return Err((logger, msg));
         }
-        let start = M::info().default_start_time;
         Ok(Instance {
             magic: MAGIC,
             logger,
@@ -155,15 +147,11 @@ impl<M: Model> Instance<M> {
             guid: md.guid,
             resources: args.resources,
             model,
-            clock: Clock {
-                mode: Mode::Instantiated,
-                start_time: start,
-                stop_time: None,
-                time: start,
-                terminated: false,
-                last_successful_time: start,
-            },
+            clock: Clock::at(M::info().default_start_time),
             dirty: true,
+            rebuild_pending: false,
+            retune_pending: false,
+            identity: crate::fmu_state::identity::<M>(),
             strings: Vec::new(),
         })
     }
@@ -228,17 +216,40 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn enter_initialization_mode(&mut self) -> Result<()> {
+        self.apply_parameters("fmi2EnterInitializationMode")?;
         self.clock.mode = Mode::InitializationMode;
         self.dirty = true;
         Ok(())
     }
 
     pub(crate) fn exit_initialization_mode(&mut self) -> Result<()> {
+        const F: &str = "fmi2ExitInitializationMode";
+        self.apply_parameters(F)?;
         let t0 = self.clock.start_time;
         self.with_model(|m, ctx| m.initialize(ctx, t0).and_then(|()| m.update_outputs(t0)))
-            .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
+            .map_err(|e| format!("{F}: {e}"))?;
         self.dirty = false;
         self.clock.mode = Mode::StepComplete;
+        Ok(())
+    }
+
+    /// Runs [`Model::rebuild`] and [`Model::retune`] once each if parameters of their kind were
+    /// set since they last ran: the one place that knows when a model must take in parameters.
+    fn apply_parameters(&mut self, function: &str) -> Result<()> {
+        if self.rebuild_pending {
+            let t = self.clock.time;
+            self.with_model(|m, ctx| m.rebuild(ctx, t))
+                .map_err(|e| format!("{function}: {e}"))?;
+            self.rebuild_pending = false;
+            self.dirty = true;
+        }
+        if self.retune_pending {
+            self.model
+                .retune()
+                .map_err(|e| format!("{function}: {e}"))?;
+            self.retune_pending = false;
+            self.dirty = true;
+        }
         Ok(())
     }
 
@@ -251,16 +262,10 @@ impl<M: Model> Instance<M> {
     pub(crate) fn reset(&mut self) -> Result<()> {
         let fresh = self.with_model(|_, ctx| M::new(ctx));
         self.model = fresh.map_err(|e| format!("fmi2Reset: {e}"))?;
-        let start = M::info().default_start_time;
-        self.clock = Clock {
-            mode: Mode::Instantiated,
-            start_time: start,
-            stop_time: None,
-            time: start,
-            terminated: false,
-            last_successful_time: start,
-        };
+        self.clock = Clock::at(M::info().default_start_time);
         self.dirty = true;
+        self.rebuild_pending = false;
+        self.retune_pending = false;
         Ok(())
     }
 
@@ -277,6 +282,9 @@ impl<M: Model> Instance<M> {
             self.clock.mode,
             Mode::InitializationMode | Mode::StepComplete
         );
+        if live {
+            self.apply_parameters(function)?;
+        }
         if self.dirty && live {
             let t = self.clock.time;
             self.model
@@ -396,6 +404,11 @@ impl<M: Model> Instance<M> {
         for (vr, x) in vrs.iter().zip(values) {
             if let Some(v) = usize::try_from(*vr).ok().and_then(|i| self.vars.get(i)) {
                 apply(&v.access, &mut self.model, x);
+                match (v.causality, v.variability) {
+                    (Causality::Parameter, Variability::Tunable) => self.retune_pending = true,
+                    (Causality::Parameter, _) => self.rebuild_pending = true,
+                    _ => {}
+                }
             }
         }
         self.dirty = true;
@@ -499,6 +512,7 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
+        self.apply_parameters("fmi2DoStep").map_err(err)?;
         // Adopt the importer's time: it owns the time base (t = t0 + k h), we never accumulate.
         let outcome = self.with_model(|m, ctx| m.do_step(ctx, t, h));
         self.dirty = false;
@@ -532,36 +546,52 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// The bytes of a saved FMU state: a header (format tag, GUID, clock) and the model's own bytes.
-    pub(crate) fn save_state(&self) -> Result<Vec<u8>> {
+    fn frame(&self) -> Frame {
+        Frame {
+            clock: self.clock,
+            dirty: self.dirty,
+            rebuild_pending: self.rebuild_pending,
+            retune_pending: self.retune_pending,
+        }
+    }
+
+    /// Writes a saved FMU state into `out` (its capacity reused): the layer's frame around the
+    /// model's serde values ([`crate::fmu_state`]).
+    pub(crate) fn save_state(&self, out: &mut Vec<u8>) -> Result<()> {
         if !M::CAN_SAVE_STATE {
             return Err(
                 "fmi2GetFMUstate: this FMU cannot save its state (canGetAndSetFMUstate=false)"
                     .into(),
             );
         }
-        let mut out = Vec::new();
-        crate::fmu_state::write_header(&mut out, &self.guid, &self.clock, self.dirty);
-        self.model
-            .save_state(&mut out)
-            .map_err(|e| format!("fmi2GetFMUstate: {e}"))?;
-        Ok(out)
+        let frame = self.frame();
+        fmu_state::write(out, &self.identity, &self.guid, &frame, |w| {
+            self.model.save_state(w)
+        })
+        .map_err(|e| format!("fmi2GetFMUstate: {e}"))
+    }
+
+    /// Checks a state's frame without restoring it (fmi2DeSerializeFMUstate refuses garbage early).
+    pub(crate) fn check_state(&self, bytes: &[u8]) -> Result<()> {
+        fmu_state::read(bytes, &self.identity, &self.guid).map(|_| ())
     }
 
     pub(crate) fn load_state(&mut self, bytes: &[u8]) -> Result<()> {
+        const F: &str = "fmi2SetFMUstate";
         if !M::CAN_SAVE_STATE {
-            return Err(
-                "fmi2SetFMUstate: this FMU cannot restore a state (canGetAndSetFMUstate=false)"
-                    .into(),
-            );
+            return Err(format!(
+                "{F}: this FMU cannot restore a state (canGetAndSetFMUstate=false)"
+            ));
         }
-        let (clock, dirty, body) = crate::fmu_state::read_header(bytes, &self.guid)
-            .map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
-        self.model
-            .load_state(body)
-            .map_err(|e| format!("fmi2SetFMUstate: {e}"))?;
-        self.clock = clock;
-        self.dirty = dirty;
+        let (frame, mut reader) =
+            fmu_state::read(bytes, &self.identity, &self.guid).map_err(|e| format!("{F}: {e}"))?;
+        self.with_model(|m, ctx| m.load_state(ctx, &mut reader))
+            .and_then(|()| reader.finish())
+            .map_err(|e| format!("{F}: {e}"))?;
+        self.clock = frame.clock;
+        self.dirty = frame.dirty;
+        self.rebuild_pending = frame.rebuild_pending;
+        self.retune_pending = frame.retune_pending;
         Ok(())
     }
 }

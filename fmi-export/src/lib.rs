@@ -15,14 +15,17 @@ pub mod describe;
 mod export;
 /// The FMI 2.0 C types, shared with the importer (`co-sim-master`).
 pub use fmi2_abi as ffi;
-mod fmu_state;
+pub mod fmu_state;
 mod instance;
 pub mod model;
 pub mod resources;
 pub mod state;
+pub mod table;
 pub mod units;
 pub mod variable;
 
-pub use model::{Context, LogLevel, Model, ModelInfo, StepOutcome};
+pub use fmu_state::{StateReader, StateWriter};
+pub use model::{Context, LogLevel, Model, ModelInfo, Provenance, StepOutcome};
 pub use model_description::{Causality, Initial, Variability};
+pub use table::Table;
 pub use variable::{Access, Variable};

@@ -7,6 +7,7 @@
 
 use std::path::Path;
 
+use crate::fmu_state::{StateReader, StateWriter};
 use crate::variable::Variable;
 
 /// Static facts about a component that go into modelDescription.xml.
@@ -23,6 +24,34 @@ pub struct ModelInfo {
     pub default_step_size: f64,
     /// Whether doStep accepts any h > 0 (`canHandleVariableCommunicationStepSize`).
     pub variable_step: bool,
+    /// Version, author, license and copyright: [`crate::provenance!`] in the model's crate.
+    pub provenance: Provenance,
+}
+
+/// Who made a model and under which terms: the header attributes `version`, `author`, `license`
+/// and `copyright` of modelDescription.xml. `generationDateAndTime` is not here: it is the time the
+/// archive was packaged (`cargo xtask dist`, from the commit time), so that two builds of one
+/// commit give the same bytes.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Provenance {
+    pub version: String,
+    pub author: String,
+    pub license: String,
+    pub copyright: String,
+}
+
+/// The [`Provenance`] of the calling crate, from its Cargo manifest (`version`, `authors`,
+/// `license`; the workspace's for every crate of this project).
+#[macro_export]
+macro_rules! provenance {
+    () => {
+        $crate::Provenance {
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            author: env!("CARGO_PKG_AUTHORS").replace(':', ", "),
+            license: env!("CARGO_PKG_LICENSE").to_string(),
+            copyright: format!("Copyright {}", env!("CARGO_PKG_AUTHORS").replace(':', ", ")),
+        }
+    };
 }
 
 /// What the export layer gives a component when it is built or stepped.
@@ -81,6 +110,18 @@ pub enum StepOutcome {
 ///
 /// All times are in s. Every method returns `Err(message)` on failure; the export layer turns it into
 /// fmi2Error and logs the message.
+///
+/// When what is called, by the export layer ([`crate::instance`]):
+///
+/// - [`Model::new`] at fmi2Instantiate and fmi2Reset: every variable at its start value;
+/// - [`Model::rebuild`] once after one or more *fixed* parameters were set, before anything reads the
+///   model again: at fmi2EnterInitializationMode, fmi2ExitInitializationMode or the first get
+///   after the change, whichever comes first;
+/// - [`Model::retune`] once after one or more *tunable* parameters were set, before the next output
+///   computation or step;
+/// - [`Model::initialize`] at fmi2ExitInitializationMode, then [`Model::update_outputs`];
+/// - [`Model::update_outputs`] before the first get after any set;
+/// - [`Model::do_step`] at fmi2DoStep.
 pub trait Model: Sized + Send + 'static {
     fn info() -> ModelInfo;
 
@@ -89,6 +130,17 @@ pub trait Model: Sized + Send + 'static {
 
     /// An instance with every variable at its start value.
     fn new(ctx: &Context) -> Result<Self, String>;
+
+    /// Rebuilds what the model derives from its fixed parameters (solvers, worlds, files named by
+    /// a parameter), after the importer changed any of them.
+    fn rebuild(&mut self, _ctx: &Context, _t: f64) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Takes in changed tunable parameters without rebuilding (gains copied into blocks).
+    fn retune(&mut self) -> Result<(), String> {
+        Ok(())
+    }
 
     /// fmi2ExitInitializationMode: parameters and initial inputs are final from here on.
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {
@@ -108,13 +160,19 @@ pub trait Model: Sized + Send + 'static {
     /// canSerializeFMUstate).
     const CAN_SAVE_STATE: bool = false;
 
-    /// Appends the whole state (parameters, inputs and internal state) to `out`.
-    fn save_state(&self, _out: &mut Vec<u8>) -> Result<(), String> {
+    /// Version of what [`Model::save_state`] writes: bump it when that changes, so that states of
+    /// the old layout are refused by name instead of misread.
+    const STATE_FORMAT: u32 = 1;
+
+    /// Writes the whole state (parameters, inputs and internal state) as serde values. The export
+    /// layer frames them (tag, format, build identity, GUID, its own clock, checksum).
+    fn save_state(&self, _out: &mut StateWriter<'_>) -> Result<(), String> {
         Err("this FMU cannot save its state".into())
     }
 
-    /// Restores a state written by [`Model::save_state`].
-    fn load_state(&mut self, _bytes: &[u8]) -> Result<(), String> {
+    /// Restores a state written by [`Model::save_state`], reading the values in the same order.
+    /// Nothing may change unless the whole state is acceptable.
+    fn load_state(&mut self, _ctx: &Context, _input: &mut StateReader<'_>) -> Result<(), String> {
         Err("this FMU cannot restore a state".into())
     }
 }

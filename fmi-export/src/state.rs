@@ -38,6 +38,35 @@ impl Mode {
     }
 }
 
+/// The part of an instance's state that lives in the export layer (saved with FMU states): where
+/// the state machine is and the instance's time base.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Clock {
+    pub mode: Mode,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// The current communication point: where the next doStep must start, in s.
+    pub time: f64,
+    /// Set when doStep returned fmi2Discard because the model ended (fmi2Terminated status).
+    pub terminated: bool,
+    /// fmi2LastSuccessfulTime, in s.
+    pub last_successful_time: f64,
+}
+
+impl Clock {
+    /// A fresh instance's clock: Instantiated, at `start` (s), no stop time.
+    pub(crate) fn at(start: f64) -> Clock {
+        Clock {
+            mode: Mode::Instantiated,
+            start_time: start,
+            stop_time: None,
+            time: start,
+            terminated: false,
+            last_successful_time: start,
+        }
+    }
+}
+
 /// A set of states, as a bit mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Modes(u8);

@@ -53,8 +53,13 @@ pub struct Variable<M> {
     pub access: Access<M>,
 }
 
+/// The unit a variable declares for `unit`: none for a dimensionless quantity ("1" or "").
+pub fn declared_unit(unit: &str) -> Option<String> {
+    (!(unit.is_empty() || unit == "1")).then(|| unit.to_string())
+}
+
 impl<M: 'static> Variable<M> {
-    fn new(name: impl Into<String>, access: Access<M>) -> Self {
+    pub(crate) fn new(name: impl Into<String>, access: Access<M>) -> Self {
         Variable {
             name: name.into(),
             description: None,
@@ -160,8 +165,10 @@ impl<M: 'static> Variable<M> {
         self
     }
 
-    pub fn unit(mut self, unit: impl Into<String>) -> Self {
-        self.unit = Some(unit.into());
+    /// Declares the unit of a Real variable. A dimensionless quantity ("1" or "") carries none:
+    /// the one rule for every FMU, so that no `unit="1"` needs a definition of its own.
+    pub fn unit(mut self, unit: &str) -> Self {
+        self.unit = declared_unit(unit);
         self
     }
 

@@ -13,9 +13,12 @@ use std::sync::Mutex;
 
 use fmi_export::abi;
 use fmi_export::ffi::*;
-use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variability, Variable};
+use fmi_export::table::{Table, NO_INPUTS};
+use fmi_export::{
+    place, Context, Model, ModelInfo, StateReader, StateWriter, StepOutcome, Variable,
+};
 
-#[derive(Clone)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 struct Integrator {
     k: f64,
     g: f64,
@@ -25,6 +28,9 @@ struct Integrator {
     steps: i32,
     flag: bool,
     label: String,
+    /// How often the layer called rebuild and retune (parameters taken in).
+    rebuilds: i32,
+    retunes: i32,
 }
 
 impl Model for Integrator {
@@ -37,32 +43,29 @@ impl Model for Integrator {
             default_stop_time: 1.0,
             default_step_size: 0.1,
             variable_step: true,
+            provenance: fmi_export::provenance!(),
         }
     }
 
     fn variables() -> Vec<Variable<Self>> {
-        vec![
-            Variable::real("k", |m: &Self| m.k)
-                .set_real(|m, v| m.k = v)
-                .parameter(Variability::Fixed)
-                .unit("1/s")
-                .bounds(Some(0.0), Some(100.0)),
-            Variable::real("g", |m: &Self| m.g)
-                .set_real(|m, v| m.g = v)
-                .parameter(Variability::Tunable),
-            Variable::real("u", |m: &Self| m.u)
-                .set_real(|m, v| m.u = v)
-                .input(),
-            Variable::real("y", |m: &Self| m.x).output(&[]),
-            Variable::real("z", |m: &Self| m.z).output(&["u"]),
-            Variable::integer("steps", |m: &Self| m.steps).output(&[]),
-            Variable::boolean("flag", |m: &Self| m.flag)
-                .set_boolean(|m, v| m.flag = v)
-                .input(),
-            Variable::string("label", |m: &Self| m.label.clone())
-                .set_string(|m, v| m.label = v)
-                .parameter(Variability::Fixed),
-        ]
+        let mut t = Table::<Self>::new();
+        t.fixed("k", "1/s", "gain of the integrator", place!(m.k))
+            .min(0.0)
+            .max(100.0);
+        t.tunable("g", "1", "feedthrough gain", place!(m.g));
+        t.input("u", "1", "input", place!(m.u));
+        t.output("y", "1", "state", NO_INPUTS, |m: &Self| m.x);
+        t.output("z", "1", "g u", &["u"], |m: &Self| m.z);
+        t.output("steps", "", "steps taken", NO_INPUTS, |m: &Self| m.steps);
+        t.input("flag", "", "ends the run at t >= 0.5", place!(m.flag));
+        t.fixed("label", "", "a string parameter", place!(m.label));
+        t.output("rebuilds", "", "calls of rebuild", NO_INPUTS, |m: &Self| {
+            m.rebuilds
+        });
+        t.output("retunes", "", "calls of retune", NO_INPUTS, |m: &Self| {
+            m.retunes
+        });
+        t.into_vec()
     }
 
     fn new(_ctx: &Context) -> Result<Self, String> {
@@ -75,7 +78,19 @@ impl Model for Integrator {
             steps: 0,
             flag: false,
             label: "a".into(),
+            rebuilds: 0,
+            retunes: 0,
         })
+    }
+
+    fn rebuild(&mut self, _ctx: &Context, _t: f64) -> Result<(), String> {
+        self.rebuilds += 1;
+        Ok(())
+    }
+
+    fn retune(&mut self) -> Result<(), String> {
+        self.retunes += 1;
+        Ok(())
     }
 
     fn update_outputs(&mut self, _t: f64) -> Result<(), String> {
@@ -104,21 +119,12 @@ impl Model for Integrator {
 
     const CAN_SAVE_STATE: bool = true;
 
-    fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        for v in [self.k, self.g, self.u, self.x, self.z] {
-            out.extend_from_slice(&v.to_le_bytes());
-        }
-        out.extend_from_slice(&self.steps.to_le_bytes());
-        Ok(())
+    fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
+        out.put(self)
     }
 
-    fn load_state(&mut self, b: &[u8]) -> Result<(), String> {
-        if b.len() != 44 {
-            return Err(format!("state has {} bytes, expected 44", b.len()));
-        }
-        let f = |i: usize| f64::from_le_bytes(b[i * 8..i * 8 + 8].try_into().unwrap());
-        (self.k, self.g, self.u, self.x, self.z) = (f(0), f(1), f(2), f(3), f(4));
-        self.steps = i32::from_le_bytes(b[40..44].try_into().unwrap());
+    fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
+        *self = input.get()?;
         Ok(())
     }
 }
@@ -234,6 +240,17 @@ const Z: u32 = 4;
 const STEPS: u32 = 5;
 const FLAG: u32 = 6;
 const LABEL: u32 = 7;
+const REBUILDS: u32 = 8;
+const RETUNES: u32 = 9;
+
+unsafe fn get_integer(c: Fmi2Component, vr: u32) -> i32 {
+    let mut v = -1;
+    assert_eq!(
+        unsafe { abi::get_integer::<M>(c, &vr, 1, &mut v) },
+        Fmi2Status::Ok
+    );
+    v
+}
 
 unsafe fn get_real(c: Fmi2Component, vr: u32) -> f64 {
     let mut v = f64::NAN;
@@ -550,7 +567,16 @@ fn description_matches_the_abi() {
     let _serial = serial();
     let md = fmi_export::describe::model_description::<M>().unwrap();
     let names: Vec<_> = md.model_variables.iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(names, ["k", "g", "u", "y", "z", "steps", "flag", "label"]);
+    assert_eq!(
+        names,
+        ["k", "g", "u", "y", "z", "steps", "flag", "label", "rebuilds", "retunes"]
+    );
+    // Metadata from the workspace's Cargo manifest.
+    assert_eq!(md.version.as_deref(), Some(env!("CARGO_PKG_VERSION")));
+    assert_eq!(md.license.as_deref(), Some("MIT OR Apache-2.0"));
+    assert!(md.author.is_some() && md.copyright.is_some());
+    // A dimensionless Real declares no unit; "1/s" is declared.
+    assert_eq!(md.unit_definitions.len(), 1);
     assert_eq!(md.model_variables[0].value_reference, K);
     // z depends on u (index 3), y on nothing.
     let deps: Vec<_> = md
@@ -561,13 +587,130 @@ fn description_matches_the_abi() {
         .collect();
     assert_eq!(
         deps,
-        [(4, Some(vec![])), (5, Some(vec![3])), (6, Some(vec![]))]
+        [
+            (4, Some(vec![])),
+            (5, Some(vec![3])),
+            (6, Some(vec![])),
+            (9, Some(vec![])),
+            (10, Some(vec![]))
+        ]
     );
     // The GUID is a function of the interface: stable across calls.
     assert_eq!(
         md.guid,
         fmi_export::describe::model_description::<M>().unwrap().guid
     );
+}
+
+#[test]
+fn parameters_are_taken_in_once_when_needed() {
+    let _serial = serial();
+    let c = instantiate("rebuild");
+    unsafe {
+        let label = CString::new("b").unwrap();
+        let labels = [label.as_ptr()];
+        // Three fixed-parameter sets before initialization: one rebuild, at the first read.
+        assert_eq!(abi::set_real::<M>(c, &K, 1, &2.0), Fmi2Status::Ok);
+        assert_eq!(abi::set_real::<M>(c, &K, 1, &3.0), Fmi2Status::Ok);
+        assert_eq!(
+            abi::set_string::<M>(c, &LABEL, 1, labels.as_ptr()),
+            Fmi2Status::Ok
+        );
+        assert_eq!(abi::enter_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(get_integer(c, REBUILDS), 1);
+        assert_eq!(get_integer(c, REBUILDS), 1);
+        // Inputs alone rebuild nothing; a fixed parameter in Initialization Mode once more.
+        assert_eq!(abi::set_real::<M>(c, &U, 1, &1.0), Fmi2Status::Ok);
+        assert_eq!(get_integer(c, REBUILDS), 1);
+        assert_eq!(abi::set_real::<M>(c, &K, 1, &4.0), Fmi2Status::Ok);
+        assert_eq!(abi::exit_initialization_mode::<M>(c), Fmi2Status::Ok);
+        assert_eq!(get_integer(c, REBUILDS), 2);
+        assert_eq!(get_integer(c, RETUNES), 0);
+        // A tunable parameter between steps: retuned once, before the step, never rebuilt.
+        assert_eq!(abi::set_real::<M>(c, &G, 1, &5.0), Fmi2Status::Ok);
+        assert_eq!(abi::set_real::<M>(c, &G, 1, &6.0), Fmi2Status::Ok);
+        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
+        assert_eq!(get_integer(c, RETUNES), 1);
+        assert_eq!(get_integer(c, REBUILDS), 2);
+        assert!((get_real(c, Z) - 6.0).abs() < 1e-12);
+        abi::free_instance::<M>(c);
+    }
+}
+
+/// A saved, serialized state of a fresh instance after one step.
+unsafe fn serialized_state(c: Fmi2Component) -> Vec<c_char> {
+    unsafe {
+        let mut s: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(abi::get_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        let mut size = 0;
+        assert_eq!(
+            abi::serialized_fmu_state_size::<M>(c, s, &mut size),
+            Fmi2Status::Ok
+        );
+        let mut buf = vec![0 as c_char; size];
+        assert_eq!(
+            abi::serialize_fmu_state::<M>(c, s, buf.as_mut_ptr(), size),
+            Fmi2Status::Ok
+        );
+        assert_eq!(abi::free_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        buf
+    }
+}
+
+#[test]
+fn damaged_or_foreign_states_are_refused_by_name() {
+    let _serial = serial();
+    let c = instantiate("damaged");
+    unsafe {
+        init(c);
+        assert_eq!(abi::set_real::<M>(c, &U, 1, &1.0), Fmi2Status::Ok);
+        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
+        let good = serialized_state(c);
+        let refused = |bytes: &[c_char], needle: &str| {
+            let mut s: Fmi2FmuState = std::ptr::null_mut();
+            let (st, log) =
+                logged(|| abi::deserialize_fmu_state::<M>(c, bytes.as_ptr(), bytes.len(), &mut s));
+            assert_error(st, &log, "fmi2DeSerializeFMUstate", needle);
+            assert!(s.is_null());
+        };
+        refused(&good[..good.len() - 1], "checksum");
+        refused(&good[..20], "checksum");
+        refused(&good[..4], "not an FMU state");
+        let mut flipped = good.clone();
+        let mid = flipped.len() / 2;
+        flipped[mid] ^= 0x10;
+        refused(&flipped, "corrupt");
+        let mut longer = good.clone();
+        longer.insert(good.len() - 8, 0);
+        refused(&longer, "checksum");
+        // Another build of the model (the identity names model, version, state format, layout):
+        // re-frame the same payload with another identity and a valid checksum.
+        let bytes: Vec<u8> = good.iter().map(|b| *b as u8).collect();
+        let other = bytes
+            .windows(11)
+            .position(|w| w == b"Integrator ")
+            .map(|at| {
+                let mut v = bytes.clone();
+                v[at] = b'J';
+                let n = v.len() - 8;
+                let sum = fmi_export::fmu_state::checksum(&v[..n]);
+                v[n..].copy_from_slice(&sum.to_le_bytes());
+                v
+            })
+            .unwrap();
+        let other: Vec<c_char> = other.iter().map(|b| *b as c_char).collect();
+        refused(&other, "another build");
+        // The state still restores after all that.
+        let mut s: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(
+            abi::deserialize_fmu_state::<M>(c, good.as_ptr(), good.len(), &mut s),
+            Fmi2Status::Ok
+        );
+        assert_eq!(abi::set_fmu_state::<M>(c, s), Fmi2Status::Ok);
+        assert!((get_real(c, Y) - 0.1).abs() < 1e-12);
+        assert_eq!(abi::free_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        abi::free_instance::<M>(c);
+    }
 }
 
 /// Counts heap allocations made on threads that opted in, so parallel tests don't interfere.
@@ -602,9 +745,13 @@ fn a_step_of_set_do_step_get_does_not_allocate() {
     unsafe {
         init(c);
         let (mut y, mut flag) = (0.0, 0);
+        // Saving over a state saved before reuses its buffer: rollback costs no allocation.
+        let mut s: Fmi2FmuState = std::ptr::null_mut();
+        abi::get_fmu_state::<M>(c, &mut s);
         COUNTING.with(|on| on.set(true));
         for k in 0..1000 {
             let t = f64::from(k) * 1e-3;
+            assert_eq!(abi::get_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
             abi::set_real::<M>(c, &U, 1, &1.0);
             abi::set_boolean::<M>(c, &FLAG, 1, &0);
             abi::do_step::<M>(c, t, 1e-3, 1);
@@ -614,6 +761,7 @@ fn a_step_of_set_do_step_get_does_not_allocate() {
         COUNTING.with(|on| on.set(false));
         assert_eq!(ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed), 0);
         assert!((y - 1.0).abs() < 1e-9, "y = {y}");
+        abi::free_fmu_state::<M>(c, &mut s);
         abi::free_instance::<M>(c);
     }
 }

@@ -5,6 +5,8 @@
 //! - `test [--fast]`: the one command that runs every test on a fresh machine (Python venv with pinned
 //!   fmpy/libcosimpy/pythonfmu, dist, third-party FMUs, `cargo test --workspace`, pytest).
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
+//! - `describe <library>`: print the modelDescription.xml a built FMU library serves (to diff an
+//!   FMU's interface before and after a change without packaging everything).
 
 mod archive;
 mod closed_loop;
@@ -26,7 +28,7 @@ use std::process::ExitCode;
 /// Every task fails with a message for the user; the error type only has to print.
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
-const USAGE: &str = "usage: cargo xtask <dist | test [--fast] | demo>";
+const USAGE: &str = "usage: cargo xtask <dist | test [--fast] | demo | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -36,6 +38,8 @@ fn main() -> ExitCode {
         ["test"] => test_all::test_all(false),
         ["test", "--fast"] => test_all::test_all(true),
         ["demo"] => demo::demo(),
+        ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
+            .map(|xml| print!("{xml}")),
         ["-h" | "--help" | "help"] => {
             println!("{USAGE}");
             Ok(())
