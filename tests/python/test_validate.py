@@ -2,6 +2,8 @@
 Library's strict parser) loads and simulates it, both for 10 s at the FMU's own DefaultExperiment step."""
 
 import math
+import pathlib
+import re
 
 import fmpy
 import fmpy.validation
@@ -22,6 +24,20 @@ def fmu(request):
 def test_fmpy_validate_reports_no_problem(fmu):
     problems = fmpy.validation.validate_fmu(fmu)
     assert problems == [], "\n".join(problems)
+
+
+def test_fmpy_reads_who_made_it_and_when(fmu):
+    """What `fmpy info` prints in its header: version, author, license, copyright from the workspace's
+    Cargo manifest, the packaging time from the commit (xs:dateTime, UTC)."""
+    md = fmpy.read_model_description(fmu)
+    cargo = (pathlib.Path(__file__).parents[2] / "Cargo.toml").read_text()
+    version = next(
+        line.split('"')[1] for line in cargo.splitlines() if line.startswith("version = ")
+    )
+    assert md.version == version
+    assert md.license == "MIT OR Apache-2.0"
+    assert md.author and md.copyright and md.author in md.copyright
+    assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", md.generationDateAndTime or "")
 
 
 def test_fmpy_simulates_10_s(fmu):

@@ -12,7 +12,7 @@ use model_description::ModelDescription;
 use crate::archive::Entries;
 use crate::process::{cargo, run};
 use crate::workspace::{FmuCrate, Workspace};
-use crate::{closed_loop, describe, docs_html, files, Result};
+use crate::{closed_loop, describe, docs_html, files, packaged_at, Result};
 
 /// One packaged FMU: where it goes, its description and the archive's bytes.
 pub struct Archive {
@@ -68,8 +68,9 @@ pub fn build(ws: &Workspace) -> Result<()> {
 pub fn package_all(ws: &Workspace) -> (Vec<Archive>, Vec<String>) {
     let mut archives: Vec<Archive> = Vec::new();
     let mut failures = Vec::new();
+    let date = packaged_at::epoch_seconds(&ws.root).map(packaged_at::xs_date_time);
     for fmu in &ws.fmus {
-        let (md, bytes) = match package(fmu, &ws.release_library(fmu)) {
+        let (md, bytes) = match package(fmu, &ws.release_library(fmu), date.clone()) {
             Ok(packaged) => packaged,
             Err(e) => {
                 failures.push(format!("{}: {e}", fmu.package));
@@ -89,10 +90,20 @@ pub fn package_all(ws: &Workspace) -> (Vec<Archive>, Vec<String>) {
     (archives, failures)
 }
 
-/// The checked description and the archive bytes of one built FMU library.
-pub fn package(fmu: &FmuCrate, library: &Path) -> Result<(ModelDescription, Vec<u8>)> {
-    let xml = describe::model_description_xml(library)?;
-    let md = checked_description(&xml)?;
+/// The checked description and the archive bytes of one built FMU library, stamped with the
+/// packaging time `generated` (an xs:dateTime; see [`packaged_at`]).
+pub fn package(
+    fmu: &FmuCrate,
+    library: &Path,
+    generated: Option<String>,
+) -> Result<(ModelDescription, Vec<u8>)> {
+    let served = checked_description(&describe::model_description_xml(library)?)?;
+    // The library cannot know when it is packaged; the GUID does not hash this attribute.
+    let md = ModelDescription {
+        generation_date_and_time: generated,
+        ..served
+    };
+    let xml = model_description::to_string(&md);
     let identifier = &md
         .co_simulation
         .as_ref()

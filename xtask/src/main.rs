@@ -17,6 +17,7 @@ mod docs_html;
 mod files;
 mod loop_plot;
 mod loop_summary;
+mod packaged_at;
 mod process;
 mod python;
 mod roundtrip;
