@@ -111,7 +111,7 @@ macro_rules! __place_path {
         $crate::__place_path!(@ref [$($acc)* . $field] $($rest)*)
     };
     (@ref [$($acc:tt)*] [$idx:expr] $($rest:tt)*) => {
-        $crate::__place_path!(@ref [($($acc)*).get($idx)?] $($rest)*)
+        $crate::__place_path!(@ref [(*($($acc)*).get($idx)?)] $($rest)*)
     };
     (@ref [$($acc:tt)*]) => {
         Some(&$($acc)*)
@@ -120,7 +120,7 @@ macro_rules! __place_path {
         $crate::__place_path!(@mut [$($acc)* . $field] $($rest)*)
     };
     (@mut [$($acc:tt)*] [$idx:expr] $($rest:tt)*) => {
-        $crate::__place_path!(@mut [($($acc)*).get_mut($idx)?] $($rest)*)
+        $crate::__place_path!(@mut [(*($($acc)*).get_mut($idx)?)] $($rest)*)
     };
     (@mut [$($acc:tt)*]) => {
         Some(&mut $($acc)*)
