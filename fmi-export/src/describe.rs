@@ -6,12 +6,12 @@ use std::collections::BTreeMap;
 use model_description::{
     guid::interface_guid, Causality, CoSimulation, CommonCapabilities, DefaultExperiment, Initial,
     IntegerAttributes, LogCategory, ModelDescription, ModelStructure, NamingConvention,
-    RealAttributes, ScalarVariable, Unit, Unknown, VariableKind,
+    RealAttributes, ScalarVariable, ToolAnnotation, Unit, Unknown, VariableKind,
 };
 
 use crate::model::{Context, Model};
 use crate::units;
-use crate::variable::{Access, Variable};
+use crate::variable::{Access, Variable, SHARED_PARAMETER_CONTENT, SHARED_PARAMETER_TOOL};
 
 /// The log categories every FMU of this project offers (fmi2SetDebugLogging).
 pub const LOG_CATEGORIES: [(&str, &str); 5] = [
@@ -125,7 +125,14 @@ fn scalar_variable<M>(instance: &M, v: &Variable<M>, vr: usize) -> Result<Scalar
             declared_type: None,
             start: None,
         },
-        annotations: Vec::new(),
+        annotations: if v.shared_with_peers {
+            vec![ToolAnnotation {
+                name: SHARED_PARAMETER_TOOL.into(),
+                content: SHARED_PARAMETER_CONTENT.into(),
+            }]
+        } else {
+            Vec::new()
+        },
     };
     let with_start = needs_start(&sv);
     sv.kind = match &v.access {

@@ -278,6 +278,13 @@ impl<M> Variable<M> {
         self
     }
 
+    /// Marks a parameter that every connected peer with a parameter of the same name must be given
+    /// the same value of ([`crate::variable::SHARED_PARAMETER_TOOL`]).
+    pub fn shared_with_peers(&mut self) -> &mut Self {
+        self.shared_with_peers = true;
+        self
+    }
+
     /// The unit shown to people (e.g. "deg" for a variable in "rad").
     pub fn shown_in(&mut self, display_unit: &str) -> &mut Self {
         self.display_unit = Some(display_unit.to_string());

@@ -50,8 +50,18 @@ pub struct Variable<M> {
     /// For outputs: the names of the inputs it depends on directly (feedthrough) within one
     /// communication point. `None` = depends on all inputs; `Some(vec![])` = on none.
     pub depends_on: Option<Vec<String>>,
+    /// A parameter every connected peer that has one of the same name must be given the same
+    /// value (the obstacle world of the closed loop): declared in modelDescription.xml as the tool
+    /// annotation [`SHARED_PARAMETER_TOOL`] so that a master can check it.
+    pub shared_with_peers: bool,
     pub access: Access<M>,
 }
+
+/// The tool annotation (`<Tool name="acts-cosim"><SharedParameter/></Tool>` in a ScalarVariable's
+/// `<Annotations>`) that marks a parameter connected peers must agree on.
+pub const SHARED_PARAMETER_TOOL: &str = "acts-cosim";
+/// Its content.
+pub const SHARED_PARAMETER_CONTENT: &str = "<SharedParameter/>";
 
 /// The unit a variable declares for `unit`: none for a dimensionless quantity ("1" or "").
 pub fn declared_unit(unit: &str) -> Option<String> {
@@ -71,6 +81,7 @@ impl<M: 'static> Variable<M> {
             min: None,
             max: None,
             depends_on: None,
+            shared_with_peers: false,
             access,
         }
     }
