@@ -1,6 +1,8 @@
-//! Closed loop without rapier: SharedControllerFmu, driven through its FMI variable accessors,
-//! flies an ideal model of the system, Eq. 16 (payload) and Eq. 23-24 (quadrotors) coupled by taut
-//! inextensible cables (Assumption 2), whose tensions are the constraint forces.
+//! Closed loop without rapier: SharedControllerFmu, driven through its FMI variable accessors and
+//! its `Model` methods in the order the export layer calls them (`rebuild` once fixed parameters
+//! changed, `initialize`, `update_outputs` before a get, `do_step`), flies an ideal model of the
+//! system, Eq. 16 (payload) and Eq. 23-24 (quadrotors) coupled by taut inextensible cables
+//! (Assumption 2), whose tensions are the constraint forces.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -283,6 +285,7 @@ fn run_in(
     let substeps = 4;
     // Free space: the default scenario's walls would be around the start pose.
     h.set_string("scenario", scenario);
+    h.fmu.rebuild(&ctx, 0.0).unwrap();
     h.measure(&plant);
     h.fmu.initialize(&ctx, 0.0).unwrap();
     let mut out = Vec::new();
@@ -465,8 +468,8 @@ fn shipped_scenarios_resolve_with_the_interface_rule() {
     assert!(resolve("", None).unwrap().obstacles.is_empty());
 }
 
-/// The `scenario` parameter goes through the shared rule: a missing file fails initialisation with
-/// its path, and the default is the interface's default scenario.
+/// The `scenario` parameter goes through the shared rule: a missing file fails the rebuild (so
+/// fmi2EnterInitializationMode) with its path, and the default is the interface's default scenario.
 #[test]
 fn scenario_parameter_uses_the_shared_rule() {
     let ctx = Context::new("scenario", None, &log);
@@ -476,8 +479,43 @@ fn scenario_parameter_uses_the_shared_rule() {
     assert_eq!(default, acts_interface::scenario::DEFAULT_SCENARIO);
     h.set_string("scenario", "/nonexistent/scenario.json");
     h.measure(&plant);
-    let e = h.fmu.initialize(&ctx, 0.0).unwrap_err();
+    let e = h.fmu.rebuild(&ctx, 0.0).unwrap_err();
     assert!(e.contains("/nonexistent/scenario.json"), "{e}");
+}
+
+/// The scenario file is read when the `scenario` parameter changes, not when another fixed
+/// parameter does, nor at initialization or at a read in Initialization Mode.
+#[test]
+fn the_scenario_file_is_read_only_when_the_parameter_changes() {
+    let ctx = Context::new("scenario", None, &log);
+    let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
+    let path = std::env::temp_dir().join(format!("wall-{}.json", std::process::id()));
+    let wall = r#"{"obstacles": [{"type": "box", "centre": [3.5, 0.0, 2.0], "half_extents": [0.2, 3.0, 3.0]}]}"#;
+    std::fs::write(&path, wall).unwrap();
+    let mut h = Harness::new();
+    h.set_string("scenario", path.to_str().unwrap());
+    h.fmu.rebuild(&ctx, 0.0).unwrap();
+    std::fs::remove_file(&path).unwrap();
+    // Gone from here on: another fixed parameter, or the same scenario set again, reads nothing.
+    let v = h.index["shaper.V"];
+    h.set_at(v, 0.4);
+    h.fmu.rebuild(&ctx, 0.0).unwrap();
+    h.set_string("scenario", path.to_str().unwrap());
+    h.fmu.rebuild(&ctx, 0.0).unwrap();
+    h.measure(&plant);
+    h.fmu.update_outputs(0.0).unwrap();
+    h.fmu.initialize(&ctx, 0.0).unwrap();
+    h.fmu.do_step(&ctx, 0.0, 0.002).unwrap();
+    let clearance = h.get("obs.min_clearance");
+    assert!(
+        clearance < 4.0,
+        "the wall 3.3 m ahead is not seen: {clearance} m"
+    );
+    // A fresh instance does read it, and finds it gone.
+    let mut fresh = Harness::new();
+    fresh.set_string("scenario", path.to_str().unwrap());
+    let e = fresh.fmu.rebuild(&ctx, 0.0).unwrap_err();
+    assert!(e.contains(path.to_str().unwrap()), "{e}");
 }
 
 #[test]
@@ -488,6 +526,7 @@ fn declared_output_dependencies_are_complete() {
     let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
     let mut h = Harness::new();
     h.set_string("scenario", "");
+    h.fmu.rebuild(&ctx, 0.0).unwrap();
     h.measure(&plant);
     h.fmu.initialize(&ctx, 0.0).unwrap();
     h.fmu.do_step(&ctx, 0.0, 0.002).unwrap();

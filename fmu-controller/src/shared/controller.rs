@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use nalgebra::{DMatrix, Matrix3, Vector3, Vector6};
 
 use super::params::SharedParams;
-use super::references::{GeneratorState, ReferenceGenerator};
+use super::references::{GeneratorState, GeneratorStateRef, ReferenceGenerator};
 use acts_interface::Obstacle;
 
 use crate::control::{
@@ -20,7 +20,7 @@ use crate::control::{
 };
 use crate::inputs::HumanCommand;
 use crate::model::kinematics::{cable_from_anchor, wrench_matrix_into};
-use crate::tension::{TensionDistribution, TensionState};
+use crate::tension::{Solver, TensionDistribution, TensionState};
 
 /// The measured state (plant outputs), one entry per quadrotor.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -81,6 +81,17 @@ pub struct Outputs {
 
 /// What a [`SharedController`] carries between steps, for FMU states: its parameters (the blocks
 /// are built from them), the references, the tension distribution's memory and the outputs.
+/// Borrowed where the blocks allow it, since saving runs every step; [`ControllerState`] is the
+/// owned twin it is read back as (same fields, same order, so the same bincode).
+#[derive(Serialize)]
+pub struct ControllerStateRef<'a> {
+    params: &'a SharedParams,
+    references: GeneratorStateRef<'a>,
+    tension: TensionState,
+    out: &'a Outputs,
+}
+
+/// A [`ControllerStateRef`] read back, for [`SharedController::set_state`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerState {
     pub params: SharedParams,
@@ -89,13 +100,18 @@ pub struct ControllerState {
     out: Outputs,
 }
 
-/// The shared controller: parameters, reference generator, solvers and preallocated work space.
+/// The shared controller: parameters, obstacles, reference generator, solvers and preallocated
+/// work space.
 pub struct SharedController {
     pub params: SharedParams,
+    /// The obstacles the references avoid (Eq. 27-28), F_W.
+    obstacles: Vec<Obstacle>,
     pub references: ReferenceGenerator,
     task: TaskSpaceController,
     joint: JointSpaceController,
     tension: TensionDistribution,
+    /// The tension distribution's memory as built (no valid tensions, no warm start).
+    tension_at_rest: TensionState,
     /// b_i in F_W, the wrench matrix (6 x m) and the bound vectors: work space.
     b_world: Vec<Vector3<f64>>,
     w: DMatrix<f64>,
@@ -104,8 +120,35 @@ pub struct SharedController {
     pub out: Outputs,
 }
 
+impl Outputs {
+    /// Before the first evaluation: no commands, no wrench, zero tensions, cables vertical.
+    fn at_rest(m: usize) -> Self {
+        Outputs {
+            commands: vec![UavCommand::default(); m],
+            haptic: Vector6::zeros(),
+            wrench: Vector6::zeros(),
+            tensions: vec![0.0; m],
+            status: 0,
+            iterations: 0,
+            n: vec![Vector3::z(); m],
+        }
+    }
+}
+
+/// `Err` unless `measured` has one quadrotor per cable.
+fn check_quads(m: usize, measured: &Measured) -> Result<(), String> {
+    if measured.quads.len() == m {
+        Ok(())
+    } else {
+        Err(format!(
+            "{m} cables but {} measured quadrotors",
+            measured.quads.len()
+        ))
+    }
+}
+
 impl SharedController {
-    /// A controller at rest at the measured payload pose at time t_0.
+    /// A controller at rest at the measured payload pose at time t_0 (s), among `obstacles`.
     pub fn new(
         params: SharedParams,
         obstacles: &[Obstacle],
@@ -114,12 +157,7 @@ impl SharedController {
     ) -> Result<Self, String> {
         params.validate()?;
         let m = params.m();
-        if measured.quads.len() != m {
-            return Err(format!(
-                "{m} cables but {} measured quadrotors",
-                measured.quads.len()
-            ));
-        }
+        check_quads(m, measured)?;
         let references = ReferenceGenerator::new(
             &params,
             obstacles,
@@ -140,37 +178,59 @@ impl SharedController {
             gains: params.joint.clone(),
             g: s.g,
         };
-        let out = Outputs {
-            commands: vec![UavCommand::default(); m],
-            haptic: Vector6::zeros(),
-            wrench: Vector6::zeros(),
-            tensions: vec![0.0; m],
-            status: 0,
-            iterations: 0,
-            n: vec![Vector3::z(); m],
-        };
         let (t_min, t_max) = (vec![s.t_min; m], vec![s.t_max; m]);
         Ok(SharedController {
-            params,
+            obstacles: obstacles.to_vec(),
             references,
             task,
             joint,
+            tension_at_rest: tension.state(),
             tension,
             b_world: vec![Vector3::zeros(); m],
             w: DMatrix::zeros(6, m),
             t_min,
             t_max,
-            out,
+            out: Outputs::at_rest(m),
+            params,
         })
     }
 
-    /// The state carried between steps (allocates: for saving an FMU state).
-    pub fn state(&self) -> ControllerState {
-        ControllerState {
-            params: self.params.clone(),
+    /// Makes this controller, bit for bit, the one [`SharedController::new`] builds from its
+    /// parameters and obstacles at the measured pose at time t_0 (s), without rebuilding its
+    /// solvers: the references start afresh there (a new chain: its blocks are cheap to build and
+    /// the DIB builds its LP at its first use) and the tension distribution forgets its memory.
+    /// Clarabel's memory is its equilibration of the first problem, which only a new solver
+    /// forgets, so the Clarabel tension solvers are built anew.
+    pub fn restart(&mut self, t_0: f64, measured: &Measured) -> Result<(), String> {
+        let m = self.params.m();
+        check_quads(m, measured)?;
+        let p = &measured.payload;
+        let references = ReferenceGenerator::new(&self.params, &self.obstacles, t_0, p.p, p.r)?;
+        match self.params.solver {
+            Solver::ActiveSet => self.tension.set_state(self.tension_at_rest.clone())?,
+            solver => {
+                self.tension = TensionDistribution::new(m, solver)
+                    .map_err(|e| format!("tension distribution: {e:?}"))?;
+            }
+        }
+        self.references = references;
+        self.out = Outputs::at_rest(m);
+        Ok(())
+    }
+
+    /// The obstacles the controller was built among.
+    pub fn obstacles(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+
+    /// The state carried between steps, for saving an FMU state (the reference chain and the
+    /// tension distribution hand theirs out by value; the rest is borrowed).
+    pub fn state(&self) -> ControllerStateRef<'_> {
+        ControllerStateRef {
+            params: &self.params,
             references: self.references.state(),
             tension: self.tension.state(),
-            out: self.out.clone(),
+            out: &self.out,
         }
     }
 
@@ -192,8 +252,17 @@ impl SharedController {
         Ok(())
     }
 
-    /// Copies tunable gains into the blocks (cheap; call after changing `params`).
-    pub fn refresh_gains(&mut self) {
+    /// Takes over the tunable gains of `params` (task Eq. 35, joint Eq. 43-44, haptic Eq. 47):
+    /// cheap, no block is rebuilt.
+    pub fn retune(&mut self, params: &SharedParams) {
+        self.params.task = params.task.clone();
+        self.params.joint = params.joint.clone();
+        self.params.haptic = params.haptic.clone();
+        self.refresh_gains();
+    }
+
+    /// Copies the tunable gains of `self.params` into the blocks that hold their own copy.
+    fn refresh_gains(&mut self) {
         self.task.gains = self.params.task.clone();
         self.joint.gains = self.params.joint.clone();
     }

@@ -53,7 +53,21 @@ pub struct Diagnostics {
 }
 
 /// What a [`ReferenceGenerator`] carries between steps, for FMU states: the chain, the grid
-/// (t_0, samples done), the last sample and the outputs at the current time.
+/// (t_0, samples done), the last sample and the outputs at the current time. Borrowed but for the
+/// chain's state, which the chain hands out by value; [`GeneratorState`] is the owned twin it is
+/// read back as (same fields, same order: a slice and a Vec, a `&T` and a `T` give the same bincode).
+#[derive(Serialize)]
+pub struct GeneratorStateRef<'a> {
+    chain: ChainState,
+    t_0: f64,
+    done: u64,
+    last: &'a Option<ChainSample>,
+    payload: &'a PayloadReference,
+    cables: &'a [CableReference],
+    diagnostics: &'a Diagnostics,
+}
+
+/// A [`GeneratorStateRef`] read back, for [`ReferenceGenerator::set_state`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GeneratorState {
     chain: ChainState,
@@ -141,16 +155,16 @@ impl ReferenceGenerator {
         Ok(g)
     }
 
-    /// The state carried between steps (allocates: for saving an FMU state).
-    pub fn state(&self) -> GeneratorState {
-        GeneratorState {
+    /// The state carried between steps, for saving an FMU state.
+    pub fn state(&self) -> GeneratorStateRef<'_> {
+        GeneratorStateRef {
             chain: self.chain.state(),
             t_0: self.t_0,
             done: self.done,
-            last: self.last,
-            payload: self.payload.clone(),
-            cables: self.cables.clone(),
-            diagnostics: self.diagnostics.clone(),
+            last: &self.last,
+            payload: &self.payload,
+            cables: &self.cables,
+            diagnostics: &self.diagnostics,
         }
     }
 
