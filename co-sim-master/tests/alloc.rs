@@ -9,30 +9,10 @@
 )]
 mod common;
 
+use acts_test_support::alloc::Counting;
 use co_sim_master::master::{Algorithm, Recording, Run, Settings};
 use co_sim_master::session;
 use co_sim_master::ssp;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: forwards to the system allocator, only counting.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
 
 #[global_allocator]
 static COUNTING: Counting = Counting;
@@ -85,10 +65,11 @@ fn stepping_allocates_nothing() {
                 ..Recording::default()
             };
             let mut run = Run::build(&system, &fmus, &wiring, settings, &recording).unwrap();
-            let before = ALLOCATIONS.load(Ordering::Relaxed);
-            let summary = run.execute(&wiring.starts, &mut |_| {});
-            assert!(summary.end.is_success());
-            ALLOCATIONS.load(Ordering::Relaxed) - before
+            // Globally: parallel Jacobi steps the FMUs on rayon's threads.
+            Counting::count_global(|| {
+                let summary = run.execute(&wiring.starts, &mut |_| {});
+                assert!(summary.end.is_success());
+            })
         };
         count(10); // warm-up: rayon starts its pool on first use
         let (short, long) = (count(100), count(2100));

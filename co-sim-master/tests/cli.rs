@@ -8,7 +8,9 @@
 )]
 mod common;
 
-use common::{c_fmu, column, read_csv, run_cosim, CFmu};
+use acts_test_support::table::Table;
+use acts_test_support::thirdparty;
+use common::{c_fmu, run_cosim, CFmu};
 use std::ffi::OsStr;
 
 #[test]
@@ -40,7 +42,7 @@ fn info_and_validate() {
     let (code, stderr) = run_cosim(false, &[OsStr::new("validate"), fmu.as_os_str()]);
     assert_eq!(code, 0, "our test FMU is valid: {stderr}");
     // pythonfmu's descriptions lack InitialUnknowns: a problem, so validate and --strict fail.
-    let py = common::thirdparty("SpringMass");
+    let py = thirdparty::fmu("SpringMass");
     let (code, stderr) = run_cosim(false, &[OsStr::new("validate"), py.as_os_str()]);
     assert_eq!(code, 3, "{stderr}");
     let (code, stderr) = run_cosim(
@@ -82,9 +84,9 @@ fn input_file_output_interval_and_variables() {
         ],
     );
     assert_eq!(code, 0, "{stderr}");
-    let r = read_csv(&csv);
-    assert_eq!(r.0, vec!["time", "y"]);
-    let (t, y) = (column(&r, "time"), column(&r, "y"));
+    let r = Table::read_text_as_nan(&csv);
+    assert_eq!(r.names(), vec!["time", "y"]);
+    let (t, y) = (r.col("time"), r.col("y"));
     assert_eq!(t.len(), 21, "a row every 5 steps: {t:?}");
     // The input is applied at t_k for the step to t_k+1 (as fmpy does); y = u.
     for k in 1..t.len() {
@@ -101,7 +103,7 @@ fn input_file_output_interval_and_variables() {
 fn integer_boolean_string_columns() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("t.csv");
-    let fmu = common::thirdparty("Types");
+    let fmu = thirdparty::fmu("Types");
     let (code, stderr) = run_cosim(
         true,
         &[

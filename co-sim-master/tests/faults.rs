@@ -8,7 +8,9 @@
 )]
 mod common;
 
-use common::{c_fmu, column, read_csv, run_cosim, CFmu};
+use acts_test_support::table::Table;
+use acts_test_support::thirdparty;
+use common::{c_fmu, run_cosim, CFmu};
 use std::path::Path;
 
 fn run(fmu: &Path, dir: &Path, extra: &[&str]) -> common::Outcome {
@@ -31,7 +33,7 @@ fn run(fmu: &Path, dir: &Path, extra: &[&str]) -> common::Outcome {
     let json = std::fs::read_to_string(&summary)
         .map(|s| serde_json::from_str(&s).unwrap())
         .unwrap_or(serde_json::Value::Null);
-    (code, stderr, read_csv(&csv), json)
+    (code, stderr, Table::read_text_as_nan(&csv), json)
 }
 
 #[test]
@@ -56,14 +58,14 @@ fn discard_with_state_support_rolls_back_and_completes() {
     // [0.5, 0.6] is refused, then its first half [0.5, 0.55] (0.05 > 0.03); [0.5, 0.525] and
     // [0.525, 0.55] (0.025) pass, and so does [0.55, 0.6], which no longer crosses t_event.
     assert_eq!(json["retries"], 2, "{json}");
-    let t = column(&csv, "time");
+    let t = csv.col("time");
     assert_eq!(t.len(), 11, "rows only at the base grid");
-    let y = column(&csv, "y");
+    let y = csv.col("y");
     assert!(
         (y[10] - 1.0).abs() < 1e-12,
         "the FMU reached the stop time: {y:?}"
     );
-    let rejected = column(&csv, "rejected");
+    let rejected = csv.col("rejected");
     assert!(
         rejected[10] >= 2.0,
         "the FMU saw discarded attempts: {rejected:?}"
@@ -100,7 +102,7 @@ fn discard_without_state_support_stops_cleanly_with_rows_on_disk() {
     );
     assert_eq!(json["end"]["kind"], "discarded");
     assert_eq!(json["end"]["time"], 0.5);
-    let t = column(&csv, "time");
+    let t = csv.col("time");
     assert_eq!(
         t.last().copied(),
         Some(0.5),
@@ -131,7 +133,7 @@ fn retries_are_bounded() {
     assert_eq!(code, 5, "{stderr}");
     assert!(stderr.contains("2 step halvings"), "{stderr}");
     assert_eq!(json["end"]["kind"], "discarded");
-    assert_eq!(column(&csv, "time").last().copied(), Some(0.5));
+    assert_eq!(csv.col("time").last().copied(), Some(0.5));
 }
 
 #[test]
@@ -145,9 +147,9 @@ fn discard_with_terminated_is_a_normal_end_at_the_last_successful_time() {
     );
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(json["end"]["kind"], "terminated-by-model");
-    let t = column(&csv, "time");
+    let t = csv.col("time");
     assert_eq!(t.last().copied(), Some(0.45), "{t:?}");
-    assert_eq!(column(&csv, "y").last().copied(), Some(0.45));
+    assert_eq!(csv.col("y").last().copied(), Some(0.45));
     assert_eq!(json["retries"], 0, "a terminating discard is never retried");
 }
 
@@ -173,7 +175,7 @@ fn error_stops_and_reports_the_fmu_with_its_log() {
     assert_eq!(json["end"]["kind"], "failed");
     assert_eq!(json["end"]["log"][0]["category"], "logStatusError");
     assert_eq!(
-        column(&csv, "time").len(),
+        csv.col("time").len(),
         4,
         "rows 0, 0.1, 0.2, 0.3 are on disk"
     );
@@ -185,7 +187,7 @@ fn pythonfmu_discard_is_its_terminate_request() {
     // ends normally at the last successful time, as fmpy does.
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("d.csv");
-    let fmu = common::thirdparty("Discard");
+    let fmu = thirdparty::fmu("Discard");
     let (code, stderr) = common::run_cosim(
         true,
         &[
@@ -201,7 +203,7 @@ fn pythonfmu_discard_is_its_terminate_request() {
     );
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.contains("ended the simulation"), "{stderr}");
-    let t = column(&read_csv(&csv), "time");
+    let t = Table::read_text_as_nan(&csv).col("time").to_vec();
     assert!((t.last().unwrap() - 0.4).abs() < 1e-12, "{t:?}");
 }
 
@@ -209,7 +211,7 @@ fn pythonfmu_discard_is_its_terminate_request() {
 fn pythonfmu_exception_is_reported_with_the_fmu_log() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("f.csv");
-    let fmu = common::thirdparty("Fails");
+    let fmu = thirdparty::fmu("Fails");
     let (code, stderr) = common::run_cosim(
         true,
         &[
@@ -230,5 +232,5 @@ fn pythonfmu_exception_is_reported_with_the_fmu_log() {
         stderr.contains("the model broke on purpose at t_fail"),
         "{stderr}"
     );
-    assert_eq!(column(&read_csv(&csv), "time").len(), 4);
+    assert_eq!(Table::read_text_as_nan(&csv).col("time").len(), 4);
 }

@@ -9,21 +9,20 @@
 )]
 mod common;
 
-use common::{column, read_csv};
-use std::process::Command;
+use acts_test_support::table::Table;
+use acts_test_support::thirdparty;
 
 const TOLERANCE: f64 = 1e-9;
 
 #[test]
 fn run_single_agrees_with_fmpy_simulate() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = common::thirdparty("SpringMass");
+    let fmu = thirdparty::fmu("SpringMass");
     let ours = dir.path().join("cosim.csv");
     let theirs = dir.path().join("fmpy.csv");
-    let out = Command::new(common::python())
-        .args(["-m", "fmpy", "simulate"])
-        .arg(&fmu)
-        .args([
+    thirdparty::fmpy_simulate(
+        &fmu,
+        &[
             "--stop-time",
             "2",
             "--output-interval",
@@ -35,15 +34,8 @@ fn run_single_agrees_with_fmpy_simulate() {
             "0.5",
             "k",
             "3",
-            "--output-file",
-        ])
-        .arg(&theirs)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "fmpy: {}",
-        String::from_utf8_lossy(&out.stderr)
+        ],
+        &theirs,
     );
     let (code, stderr) = common::run_cosim(
         true,
@@ -65,18 +57,16 @@ fn run_single_agrees_with_fmpy_simulate() {
         ],
     );
     assert_eq!(code, 0, "{stderr}");
-    let (a, b) = (read_csv(&ours), read_csv(&theirs));
-    assert_eq!(a.0, b.0, "same columns in the same order");
-    assert_eq!(a.1.len(), b.1.len(), "same number of rows");
-    for name in &a.0 {
-        let (x, y) = (column(&a, name), column(&b, name));
-        let worst = x
-            .iter()
-            .zip(&y)
-            .map(|(p, q)| (p - q).abs())
-            .fold(0.0, f64::max);
+    let (a, b) = (
+        Table::read_text_as_nan(&ours),
+        Table::read_text_as_nan(&theirs),
+    );
+    assert_eq!(a.names(), b.names(), "same columns in the same order");
+    assert_eq!(a.len(), b.len(), "same number of rows");
+    for name in a.names() {
+        let worst = a.max_difference(&b, name);
         assert!(worst <= TOLERANCE, "{name}: max difference {worst}");
     }
     // And the run did something: x oscillates around x_other.
-    assert!(column(&a, "x").iter().any(|x| *x < 0.5));
+    assert!(a.col("x").iter().any(|x| *x < 0.5));
 }

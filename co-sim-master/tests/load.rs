@@ -9,6 +9,7 @@ mod common;
 
 use co_sim_master::{Fmu, LoadOptions};
 
+use acts_test_support::thirdparty;
 use co_sim_master::archive::{self, Limits};
 use co_sim_master::fmi2::{Instance, Library};
 use common::{c_fmu, c_fmu_description, write_zip, CFmu};
@@ -248,12 +249,12 @@ fn fmu_state_get_set_free() {
 }
 
 /// Both pythonfmu FMUs are instantiated before either is driven and freed together at the end (see
-/// `common::preload_python` for why).
+/// `acts_test_support::thirdparty` for why).
 #[test]
 fn pythonfmu_fmus_run_in_a_rust_process() {
-    common::preload_python();
-    let spring = Fmu::load(&common::thirdparty("SpringMass"), &LoadOptions::default()).unwrap();
-    let types = Fmu::load(&common::thirdparty("Types"), &LoadOptions::default()).unwrap();
+    thirdparty::preload_python();
+    let spring = Fmu::load(&thirdparty::fmu("SpringMass"), &LoadOptions::default()).unwrap();
+    let types = Fmu::load(&thirdparty::fmu("Types"), &LoadOptions::default()).unwrap();
     let mut mass = spring.instantiate("m1", true).unwrap();
     let mut t = types.instantiate("types", false).unwrap();
     spring_mass_oscillates(&spring, &mut mass);

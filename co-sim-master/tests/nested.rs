@@ -11,8 +11,11 @@
 )]
 mod common;
 
-use common::ssd::{component, connection, experiment, HEAD};
-use common::{c_fmu, column, read_csv, run_ssd, CFmu};
+use acts_test_support::alloc::Counting;
+use acts_test_support::ssd::{component, connection, experiment, HEAD};
+use acts_test_support::table::Table;
+use acts_test_support::thirdparty;
+use common::{c_fmu, run_ssd, CFmu};
 use std::path::{Path, PathBuf};
 
 /// `<ssd:Connectors>` with these (name, kind, type) entries.
@@ -146,7 +149,7 @@ fn two_level_nesting_gives_the_flat_systems_values() {
             run_ssd(dir.path(), &nested_chain(&f, "", ""), false, &args);
         assert_eq!(code, 0, "{stderr}");
         let renamed: Vec<String> = flat
-            .0
+            .names()
             .iter()
             .map(|h| {
                 if h.starts_with("a.") {
@@ -158,15 +161,16 @@ fn two_level_nesting_gives_the_flat_systems_values() {
                 }
             })
             .collect();
-        assert_eq!(nested.0, renamed, "only the path prefix differs");
+        assert_eq!(nested.names(), renamed, "only the path prefix differs");
         assert_eq!(
-            nested.1, flat.1,
+            nested.rows(),
+            flat.rows(),
             "{algorithm}: the same values, bit for bit"
         );
-        assert_eq!(nested.1.len(), 6);
+        assert_eq!(nested.len(), 6);
         if algorithm == "gauss-seidel" {
             assert_eq!(
-                column(&nested, "c.y")[5],
+                nested.col("c.y")[5],
                 0.5,
                 "no delay through the system connectors"
             );
@@ -183,9 +187,9 @@ fn linear_transformations_compose_through_two_levels() {
         run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let (src, a, b) = (
-        column(&csv, "src.y"),
-        column(&csv, "Outer.a.y"),
-        column(&csv, "Outer.Inner.b.y"),
+        csv.col("src.y"),
+        csv.col("Outer.a.y"),
+        csv.col("Outer.Inner.b.y"),
     );
     for k in 1..src.len() {
         assert!((a[k] - (2.0 * src[k] + 1.0)).abs() < 1e-12, "a at {k}");
@@ -231,7 +235,7 @@ fn linear_transformations_on_one_chain_compose_into_one_wire() {
     let (code, stderr, csv, _) =
         run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
-    let (src, b) = (column(&csv, "src.y"), column(&csv, "Outer.Inner.b.y"));
+    let (src, b) = (csv.col("src.y"), csv.col("Outer.Inner.b.y"));
     for k in 1..src.len() {
         assert!(
             (b[k] - (3.0 * (2.0 * src[k] + 1.0) + 0.5)).abs() < 1e-12,
@@ -245,7 +249,7 @@ fn linear_transformations_on_one_chain_compose_into_one_wire() {
 fn boolean_and_integer_mappings_are_applied() {
     // Types: count += 1 per step, i_out = 2 i_in + count, b_out = !b_in.
     let dir = tempfile::tempdir().unwrap();
-    let types = common::thirdparty("Types");
+    let types = thirdparty::fmu("Types");
     let int_map = "<ssc:IntegerMappingTransformation><ssc:MapEntry source=\"1\" target=\"10\"/><ssc:MapEntry source=\"3\" target=\"30\"/></ssc:IntegerMappingTransformation>";
     let bool_map = "<ssc:BooleanMappingTransformation><ssc:MapEntry source=\"true\" target=\"false\"/></ssc:BooleanMappingTransformation>";
     let sub = system(
@@ -273,16 +277,12 @@ fn boolean_and_integer_mappings_are_applied() {
     let (code, stderr, csv, _) = run_ssd(dir.path(), &text, true, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let (count, b_i, b_count, b_b) = (
-        column(&csv, "A.count"),
-        column(&csv, "Sub.B.i_out"),
-        column(&csv, "Sub.B.count"),
-        column(&csv, "Sub.B.b_out"),
+        csv.col("A.count"),
+        csv.col("Sub.B.i_out"),
+        csv.col("Sub.B.count"),
+        csv.col("Sub.B.b_out"),
     );
-    let (c_i, c_count, c_b) = (
-        column(&csv, "C.i_out"),
-        column(&csv, "C.count"),
-        column(&csv, "C.b_out"),
-    );
+    let (c_i, c_count, c_b) = (csv.col("C.i_out"), csv.col("C.count"), csv.col("C.b_out"));
     let map = |x: f64| match x as i32 {
         1 => 10.0,
         3 => 30.0,
@@ -380,8 +380,8 @@ fn enumeration_mapping_goes_by_item_names() {
     );
     assert_eq!(code, 0, "{stderr}");
     // Mapped to "run" (3): the target leaves mode 0 and its y follows time instead of u = 0.
-    assert_eq!(column(&csv, "d.e_out").len(), 4);
-    let (t, y) = (column(&csv, "time"), column(&csv, "d.y"));
+    assert_eq!(csv.col("d.e_out").len(), 4);
+    let (t, y) = (csv.col("time"), csv.col("d.y"));
     assert!((y[3] - t[3]).abs() < 1e-12, "{y:?}");
     let (code, stderr, _, _) = run_ssd(
         dir.path(),
@@ -496,14 +496,14 @@ fn root_connectors_are_result_columns_and_take_set_and_input_values() {
     );
     let (code, stderr, csv, _) = run_ssd(dir.path(), &text, false, &["--set", "x=0.5"]);
     assert_eq!(code, 0, "{stderr}");
-    assert_eq!(column(&csv, "Sub.p.y"), vec![0.5; 4]);
+    assert_eq!(csv.col("Sub.p.y"), vec![0.5; 4]);
     assert_eq!(
-        column(&csv, "out"),
-        column(&csv, "Sub.p.y"),
+        csv.col("out"),
+        csv.col("Sub.p.y"),
         "the root output is a column"
     );
     assert_eq!(
-        column(&csv, "q.y"),
+        csv.col("q.y"),
         vec![5.0; 4],
         "the linear transformation applies to --set"
     );
@@ -541,8 +541,8 @@ fn root_connectors_are_result_columns_and_take_set_and_input_values() {
         ],
     );
     assert_eq!(code, 0, "{stderr}");
-    assert_eq!(csv.0, ["time", "out", "q.y"]);
-    let (t, out) = (column(&csv, "time"), column(&csv, "out"));
+    assert_eq!(csv.names(), ["time", "out", "q.y"]);
+    let (t, out) = (csv.col("time"), csv.col("out"));
     for k in 1..t.len() {
         // Jacobi: the pass-through FMU shows at t_k the input it got at t_(k-1), x = 1 + 10 t.
         assert!(
@@ -590,11 +590,11 @@ fn parameter_bindings_and_step_hints_reach_nested_components() {
         &["--set", "Outer.Inner.m.t_event=0.5"],
     );
     assert_eq!(code, 0, "{stderr}");
-    let t = column(&csv, "time");
-    assert_eq!(column(&csv, "off.y").last(), Some(&0.0), "mode 0: y = u");
-    assert_eq!(column(&csv, "Outer.k.y"), t, "mode 1 from Outer's binding");
+    let t = csv.col("time");
+    assert_eq!(csv.col("off.y").last(), Some(&0.0), "mode 0: y = u");
+    assert_eq!(csv.col("Outer.k.y"), t, "mode 1 from Outer's binding");
     assert_eq!(
-        column(&csv, "Outer.Inner.m.y"),
+        csv.col("Outer.Inner.m.y"),
         t,
         "mode 1 from Outer's binding, one level down"
     );
@@ -655,32 +655,6 @@ fn read_ssd_flattens_names_and_sources() {
 
 // Allocations counted per thread, so that the other tests of this file running at the same time do
 // not disturb the count of the one that measures.
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
-}
-
-fn count_one() {
-    // try_with: the thread-local may already be gone while a thread shuts down.
-    let _ = ALLOCATIONS.try_with(|a| a.set(a.get() + 1));
-}
-
-// SAFETY: forwards to the system allocator, only counting.
-unsafe impl std::alloc::GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        count_one();
-        unsafe { std::alloc::System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
-        unsafe { std::alloc::System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new_size: usize) -> *mut u8 {
-        count_one();
-        unsafe { std::alloc::System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
 static COUNTING: Counting = Counting;
 
@@ -732,10 +706,10 @@ fn mapped_connections_through_nested_systems_allocate_nothing_per_step() {
                 ..Recording::default()
             };
             let mut run = Run::build(&system, &fmus, &wiring, settings, &recording).unwrap();
-            let before = ALLOCATIONS.with(std::cell::Cell::get);
-            let summary = run.execute(&wiring.starts, &mut |_| {});
-            assert!(summary.end.is_success());
-            ALLOCATIONS.with(std::cell::Cell::get) - before
+            Counting::count_on_this_thread(|| {
+                let summary = run.execute(&wiring.starts, &mut |_| {});
+                assert!(summary.end.is_success());
+            })
         };
         let (short, long) = (count(100), count(2100));
         assert_eq!(
@@ -743,8 +717,8 @@ fn mapped_connections_through_nested_systems_allocate_nothing_per_step() {
             "{algorithm:?}: allocations per 2000 extra steps"
         );
     }
-    let rows = read_csv(&csv);
-    let (t, y) = (column(&rows, "time"), column(&rows, "Sub.d.y"));
+    let rows = Table::read_text_as_nan(&csv);
+    let (t, y) = (rows.col("time"), rows.col("Sub.d.y"));
     assert!(
         (y[5] - t[5]).abs() < 1e-12,
         "the map applied in the measured run"

@@ -9,8 +9,10 @@
 )]
 mod common;
 
-use common::ssd::{component, connection, experiment, HEAD};
-use common::{c_fmu, column, read_csv, run_cosim, run_ssd, CFmu};
+use acts_test_support::ssd::{component, connection, experiment, HEAD};
+use acts_test_support::table::Table;
+use acts_test_support::thirdparty;
+use common::{c_fmu, run_cosim, run_ssd, CFmu};
 use std::path::Path;
 
 fn ssd(components: &[String], connections: &[String], tail: &str) -> String {
@@ -28,7 +30,7 @@ fn int_param(name: &str, value: i32) -> String {
 #[test]
 fn two_masses_split_across_two_fmus_match_the_analytic_solution() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = common::thirdparty("SpringMass");
+    let fmu = thirdparty::fmu("SpringMass");
     std::fs::write(
         dir.path().join("right.ssv"),
         r#"<?xml version="1.0"?>
@@ -54,12 +56,12 @@ fn two_masses_split_across_two_fmus_match_the_analytic_solution() {
     assert_eq!(code, 0, "{stderr}");
     // m x1'' = k (x2 - x1), m x2'' = k (x1 - x2), x1(0) = 1 = -x2(0): x1 = cos(w t), w = sqrt(2 k / m).
     let w = (2.0f64 * 4.0 / 1.0).sqrt();
-    let t = column(&csv, "time");
-    let (x1, x2) = (column(&csv, "left.x"), column(&csv, "right.x"));
+    let t = csv.col("time");
+    let (x1, x2) = (csv.col("left.x"), csv.col("right.x"));
     assert_eq!(t.len(), 2001);
     let err = t
         .iter()
-        .zip(x1.iter().zip(&x2))
+        .zip(x1.iter().zip(x2))
         .map(|(t, (a, b))| (a - (w * t).cos()).abs().max((b + (w * t).cos()).abs()))
         .fold(0.0, f64::max);
     // The Jacobi coupling holds the other mass's position over each 1 ms step: error O(h).
@@ -104,9 +106,9 @@ fn gauss_seidel_removes_the_jacobi_one_step_delay_per_link() {
     let (code, stderr, gs, _) = run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
     let h = 0.1;
-    let t = column(&gs, "time");
-    let (ja, jb) = (column(&jacobi, "a.y"), column(&jacobi, "b.y"));
-    let (ga, gb) = (column(&gs, "a.y"), column(&gs, "b.y"));
+    let t = gs.col("time");
+    let (ja, jb) = (jacobi.col("a.y"), jacobi.col("b.y"));
+    let (ga, gb) = (gs.col("a.y"), gs.col("b.y"));
     for k in 2..t.len() {
         assert!(
             (ga[k] - t[k]).abs() < 1e-12 && (gb[k] - t[k]).abs() < 1e-12,
@@ -146,7 +148,7 @@ fn initialization_fixed_point_makes_initial_outputs_consistent() {
     let (code, stderr, csv, _) = run_ssd(dir.path(), &text, false, &["--set", "c0.u=5", "-v"]);
     assert_eq!(code, 0, "{stderr}");
     for c in ["c0.y", "c1.y", "c2.y"] {
-        assert_eq!(column(&csv, c)[0], 5.0, "{c} at t0");
+        assert_eq!(csv.col(c)[0], 5.0, "{c} at t0");
     }
     assert!(
         stderr.contains("fixed point reached after 3 pass(es)"),
@@ -172,7 +174,7 @@ fn system_level_parameter_bindings_with_prefix() {
         json["end"]["kind"], "terminated-by-model",
         "mode 3 and t_event came from the bindings"
     );
-    assert_eq!(column(&csv, "a.y").last().copied(), Some(0.25));
+    assert_eq!(csv.col("a.y").last().copied(), Some(0.25));
 }
 
 #[test]
@@ -226,11 +228,7 @@ fn units_are_converted_and_linear_transformations_applied() {
     let (code, stderr, csv, _) =
         run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
     assert_eq!(code, 0, "{stderr}");
-    let (src, meters, lin) = (
-        column(&csv, "src.y"),
-        column(&csv, "meters.y"),
-        column(&csv, "lin.y"),
-    );
+    let (src, meters, lin) = (csv.col("src.y"), csv.col("meters.y"), csv.col("lin.y"));
     for k in 1..src.len() {
         assert!((meters[k] - 1000.0 * src[k]).abs() < 1e-9, "km -> m at {k}");
         assert!(
@@ -291,7 +289,7 @@ fn ssd_units_convert_where_the_fmus_define_none() {
         &["--algorithm", "gauss-seidel"],
     );
     assert_eq!(code, 0, "{stderr}");
-    let (src, dst) = (column(&csv, "src.y"), column(&csv, "dst.y"));
+    let (src, dst) = (csv.col("src.y"), csv.col("dst.y"));
     assert!((dst[3] - 1000.0 * src[3]).abs() < 1e-9, "{src:?} {dst:?}");
     let without = ssd(&parts.0, &parts.1, &experiment(0.3, 0.1));
     let (code, stderr, _, _) = run_ssd(dir.path(), &without, false, &[]);
@@ -405,7 +403,7 @@ fn step_multiples_and_the_integer_time_base() {
         json["fmus"][1]["steps"], 500,
         "the slow FMU steps every second base step"
     );
-    let t = column(&csv, "time");
+    let t = csv.col("time");
     for (k, tk) in t.iter().enumerate() {
         assert_eq!(
             *tk,
@@ -413,7 +411,7 @@ fn step_multiples_and_the_integer_time_base() {
             "t_k = t0 + k h exactly, no accumulated drift (k = {k})"
         );
     }
-    let slow = column(&csv, "slow.y");
+    let slow = csv.col("slow.y");
     assert_eq!(
         slow[3], 0.2,
         "held between its steps: at t_3 the slow FMU is at t_2"
@@ -454,7 +452,7 @@ fn zipped_ssp_runs_with_sources_inside_the_package() {
     );
     assert_eq!(code, 0, "{stderr}");
     assert_eq!(
-        column(&read_csv(&csv), "c.y").last().copied(),
+        Table::read_text_as_nan(&csv).col("c.y").last().copied(),
         Some(0.3),
         "the last step ends exactly at the stop time"
     );

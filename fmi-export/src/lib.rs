@@ -13,6 +13,7 @@
 pub mod abi;
 pub mod describe;
 mod export;
+pub mod harness;
 /// The FMI 2.0 C types, shared with the importer (`co-sim-master`).
 pub use fmi2_abi as ffi;
 pub mod fmu_state;

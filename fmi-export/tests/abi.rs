@@ -11,6 +11,7 @@
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::sync::Mutex;
 
+use acts_test_support::alloc::Counting;
 use fmi_export::abi;
 use fmi_export::ffi::*;
 use fmi_export::table::{Table, NO_INPUTS};
@@ -713,28 +714,8 @@ fn damaged_or_foreign_states_are_refused_by_name() {
     }
 }
 
-/// Counts heap allocations made on threads that opted in, so parallel tests don't interfere.
-struct Counting;
-
-static ALLOCATIONS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-
-thread_local! {
-    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-unsafe impl std::alloc::GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        }
-        unsafe { std::alloc::System.alloc(layout) }
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
-        unsafe { std::alloc::System.dealloc(ptr, layout) }
-    }
-}
-
+// Allocations counted on the measuring thread only, so that the tests running beside it do not
+// disturb the count.
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
@@ -748,20 +729,176 @@ fn a_step_of_set_do_step_get_does_not_allocate() {
         // Saving over a state saved before reuses its buffer: rollback costs no allocation.
         let mut s: Fmi2FmuState = std::ptr::null_mut();
         abi::get_fmu_state::<M>(c, &mut s);
-        COUNTING.with(|on| on.set(true));
-        for k in 0..1000 {
-            let t = f64::from(k) * 1e-3;
-            assert_eq!(abi::get_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
-            abi::set_real::<M>(c, &U, 1, &1.0);
-            abi::set_boolean::<M>(c, &FLAG, 1, &0);
-            abi::do_step::<M>(c, t, 1e-3, 1);
-            abi::get_real::<M>(c, &Y, 1, &mut y);
-            abi::get_boolean::<M>(c, &FLAG, 1, &mut flag);
-        }
-        COUNTING.with(|on| on.set(false));
-        assert_eq!(ALLOCATIONS.load(std::sync::atomic::Ordering::Relaxed), 0);
+        let allocations = Counting::count_on_this_thread(|| {
+            for k in 0..1000 {
+                let t = f64::from(k) * 1e-3;
+                assert_eq!(abi::get_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+                abi::set_real::<M>(c, &U, 1, &1.0);
+                abi::set_boolean::<M>(c, &FLAG, 1, &0);
+                abi::do_step::<M>(c, t, 1e-3, 1);
+                abi::get_real::<M>(c, &Y, 1, &mut y);
+                abi::get_boolean::<M>(c, &FLAG, 1, &mut flag);
+            }
+        });
+        assert_eq!(allocations, 0);
         assert!((y - 1.0).abs() < 1e-9, "y = {y}");
         abi::free_fmu_state::<M>(c, &mut s);
         abi::free_instance::<M>(c);
+    }
+}
+
+// ---- fmi_export::harness: the same layer, driven safely by variable name ----
+
+mod harness {
+    use super::{Counting, M};
+    use fmi_export::harness::{Harness, Step};
+
+    fn initialized(name: &str) -> Harness<M> {
+        let mut h = Harness::<M>::instantiate(name, None).unwrap();
+        h.initialize(0.0, Some(1.0)).unwrap();
+        h
+    }
+
+    #[test]
+    fn drives_the_legal_sequence_through_the_layer() {
+        let mut h = Harness::<M>::instantiate("legal", None).unwrap();
+        h.set_real("k", 3.0).unwrap();
+        h.setup_experiment(0.0, Some(1.0)).unwrap();
+        h.enter_initialization_mode().unwrap();
+        h.set_real("u", 2.0).unwrap();
+        // Outputs are computed on get inside Initialization Mode, as through the C functions.
+        assert_eq!(h.real("z").unwrap(), 4.0);
+        h.exit_initialization_mode().unwrap();
+        for k in 0..5 {
+            assert_eq!(h.do_step(f64::from(k) * 0.1, 0.1).unwrap(), Step::Completed);
+        }
+        assert!((h.real("y").unwrap() - 3.0).abs() < 1e-12);
+        h.set_real("g", 5.0).unwrap();
+        assert_eq!(h.real("z").unwrap(), 10.0);
+        assert_eq!(h.integer("steps").unwrap(), 5);
+        h.set_boolean("flag", true).unwrap();
+        assert!(h.boolean("flag").unwrap());
+        assert_eq!(h.string("label").unwrap(), "a");
+        // The model ends itself: Discard, fmi2Terminated, the time it ended at.
+        match h.do_step(0.5, 0.1).unwrap() {
+            Step::Discarded(why) => assert!(why.contains("ended"), "{why}"),
+            other => panic!("{other:?}"),
+        }
+        assert!(h.terminated().unwrap());
+        assert_eq!(h.last_successful_time().unwrap(), 0.5);
+        h.terminate().unwrap();
+        h.reset().unwrap();
+        h.initialize(0.0, None).unwrap();
+        assert_eq!(h.real("y").unwrap(), 0.0);
+    }
+
+    #[test]
+    fn errors_carry_what_the_layer_logged() {
+        let mut h = Harness::<M>::instantiate("errors", None).unwrap();
+        let error = |r: Result<(), String>, needle: &str| {
+            let e = r.unwrap_err();
+            assert!(e.contains(needle), "'{e}' lacks '{needle}'");
+        };
+        error(h.do_step(0.0, 0.1).map(drop), "Illegal call sequence");
+        error(h.set_real("y", 1.0), "cannot be set");
+        error(h.set_real("k", 1000.0), "outside");
+        error(h.set_real("u", f64::NAN), "not finite");
+        error(h.set_real("nobody", 1.0), "no variable nobody");
+        error(h.set_integer("u", 1), "u is a Real");
+        error(h.set_string("label", "a\0b"), "NUL");
+        h.initialize(0.0, Some(1.0)).unwrap();
+        error(h.set_real("k", 2.0), "fixed parameter");
+        error(h.do_step(0.3, 0.1).map(drop), "does not match");
+        error(h.do_step(0.0, 2.0).map(drop), "stop time");
+        assert_eq!(h.do_step(0.0, 0.1).unwrap(), Step::Completed);
+        for (u, needle) in [(2e6, "input too large"), (-2e6, "panic")] {
+            let mut h = initialized("faulty");
+            h.set_real("u", u).unwrap();
+            error(h.do_step(0.0, 0.1).map(drop), needle);
+            error(h.do_step(0.0, 0.1).map(drop), "Illegal call sequence");
+        }
+        let refused = Harness::<M>::instantiate("", None).map(drop).unwrap_err();
+        assert!(refused.contains("instance name"), "{refused}");
+        assert!(h.log().iter().all(|m| !m.text.is_empty()));
+        assert!(!h.take_log().is_empty() && h.log().is_empty());
+    }
+
+    #[test]
+    fn parameters_are_taken_in_as_the_layer_decides() {
+        let mut h = Harness::<M>::instantiate("rebuild", None).unwrap();
+        h.set_real("k", 2.0).unwrap();
+        h.set_real("k", 3.0).unwrap();
+        h.set_string("label", "b").unwrap();
+        h.enter_initialization_mode().unwrap();
+        assert_eq!(h.integer("rebuilds").unwrap(), 1);
+        assert_eq!(h.string("label").unwrap(), "b");
+        h.set_real("u", 1.0).unwrap();
+        assert_eq!(h.integer("rebuilds").unwrap(), 1);
+        h.set_real("k", 4.0).unwrap();
+        h.exit_initialization_mode().unwrap();
+        assert_eq!(h.integer("rebuilds").unwrap(), 2);
+        h.set_real("g", 5.0).unwrap();
+        h.set_real("g", 6.0).unwrap();
+        h.do_step(0.0, 0.1).unwrap();
+        assert_eq!(h.integer("retunes").unwrap(), 1);
+        assert_eq!(h.integer("rebuilds").unwrap(), 2);
+        assert!((h.real("z").unwrap() - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn states_round_trip_and_foreign_ones_are_refused() {
+        let mut h = initialized("state");
+        h.set_real("u", 1.0).unwrap();
+        h.do_step(0.0, 0.1).unwrap();
+        let s = h.get_state().unwrap();
+        for k in 1..4 {
+            h.do_step(f64::from(k) * 0.1, 0.1).unwrap();
+        }
+        let y_after = h.real("y").unwrap();
+        h.set_state(&s).unwrap();
+        assert!((h.real("y").unwrap() - 0.1).abs() < 1e-12);
+        for k in 1..4 {
+            h.do_step(f64::from(k) * 0.1, 0.1).unwrap();
+        }
+        assert_eq!(h.real("y").unwrap(), y_after);
+        let bytes = h.serialize_state(&s).unwrap();
+        let s2 = h.deserialize_state(&bytes).unwrap();
+        h.set_state(&s2).unwrap();
+        assert!((h.real("y").unwrap() - 0.1).abs() < 1e-12);
+        let e = h.deserialize_state(&bytes[..bytes.len() - 1]).unwrap_err();
+        assert!(e.contains("checksum"), "{e}");
+        // A state of another instance, or a freed one, is refused before the layer sees it.
+        let mut other = initialized("other");
+        let foreign = other.get_state().unwrap();
+        assert!(h
+            .set_state(&foreign)
+            .unwrap_err()
+            .contains("not a live FMU state"));
+        h.free_state(s2).unwrap();
+        let mut s = s;
+        h.get_state_into(&mut s).unwrap();
+        h.free_state(s).unwrap();
+        // `foreign` is freed with `other`.
+    }
+
+    #[test]
+    fn a_step_through_the_harness_does_not_allocate() {
+        let mut h = initialized("alloc");
+        let (u, y) = (
+            h.value_references(&["u"]).unwrap(),
+            h.value_references(&["y"]).unwrap(),
+        );
+        let mut s = h.get_state().unwrap();
+        let mut out = [0.0];
+        let allocations = Counting::count_on_this_thread(|| {
+            for k in 0..1000 {
+                h.get_state_into(&mut s).unwrap();
+                h.set_reals(&u, &[1.0]).unwrap();
+                h.do_step(f64::from(k) * 1e-3, 1e-3).unwrap();
+                h.get_reals(&y, &mut out).unwrap();
+            }
+        });
+        assert_eq!(allocations, 0);
+        assert!((out[0] - 1.0).abs() < 1e-9, "y = {}", out[0]);
     }
 }

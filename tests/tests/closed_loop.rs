@@ -17,12 +17,10 @@
     clippy::panic
 )]
 
-mod common;
-
 use std::path::Path;
 
 use acts_interface::{signals as sig, M};
-use common::Table;
+use acts_test_support::table::Table;
 
 /// The script's phases (s) and commands.
 const HOVER_END: f64 = 3.0;
@@ -32,7 +30,7 @@ const T_MIN: f64 = 0.1;
 const T_MAX: f64 = 10.0;
 
 fn recorded() -> Vec<String> {
-    let mut v = common::diagnostics();
+    let mut v = acts_tests::diagnostics();
     for k in 1..=3 {
         v.push(format!("plant.truth.payload.p[{k}]"));
         v.push(format!("plant.truth.payload.rpy[{k}]"));
@@ -44,8 +42,8 @@ fn recorded() -> Vec<String> {
 
 /// Runs the system with the operator's script into `csv`.
 fn run_script(csv: &Path) -> co_sim_master::master::Summary {
-    let script = common::script("translate-and-yaw.csv");
-    common::run_closed_loop(&script, None, None, recorded(), csv)
+    let script = acts_tests::script("translate-and-yaw.csv");
+    acts_tests::run_closed_loop(&script, None, None, recorded(), csv)
 }
 
 #[test]
@@ -70,7 +68,7 @@ fn shared_controller_carries_the_payload_through_the_script() {
         }
         e_xy = e_xy.max((p(1)[j] - p_ref(1)[j]).hypot(p(2)[j] - p_ref(2)[j]));
         e_z = e_z.max((p(3)[j] - p_ref(3)[j]).abs());
-        e_yaw = e_yaw.max(common::wrap(yaw[j] - yaw_ref[j]).abs());
+        e_yaw = e_yaw.max(acts_tests::wrap(yaw[j] - yaw_ref[j]).abs());
         tilt = tilt.max(r.col("plant.truth.payload.rpy[1]")[j].abs());
         tilt = tilt.max(r.col("plant.truth.payload.rpy[2]")[j].abs());
     }
@@ -78,7 +76,7 @@ fn shared_controller_carries_the_payload_through_the_script() {
     let x_goal = p0[0] + TRANSLATION.2 * (TRANSLATION.1 - TRANSLATION.0);
     let yaw_goal = yaw[0] + YAW.2 * (YAW.1 - YAW.0);
     let e_final = [p(1)[last] - x_goal, p(2)[last] - p0[1], p(3)[last] - p0[2]];
-    let e_yaw_final = common::wrap(yaw[last] - yaw_goal);
+    let e_yaw_final = acts_tests::wrap(yaw[last] - yaw_goal);
     // Every step after the first (the row at t = 0 precedes any step: no tension measured yet).
     let (mut t_lo, mut t_hi) = (f64::INFINITY, 0.0f64);
     for i in 0..M {
@@ -112,10 +110,7 @@ fn shared_controller_carries_the_payload_through_the_script() {
         T_MIN <= t_lo && t_hi <= T_MAX,
         "tensions in [{t_lo}, {t_hi}] N, outside [{T_MIN}, {T_MAX}]"
     );
-    assert!(
-        r.col("controller.tension.status").iter().all(|s| *s == 0.0),
-        "the tension distribution was not always optimal"
-    );
+    acts_tests::assert_tension_distribution_always_optimal(&r);
     assert_eq!(r.col("plant.contacts")[last], 0.0, "contacts");
     let clearance = r
         .col("plant.clearance.min")

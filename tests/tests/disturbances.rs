@@ -20,11 +20,9 @@
     clippy::panic
 )]
 
-mod common;
-
 use acts_interface::disturbances::{self, Schedule};
 use acts_interface::{signals as sig, M};
-use common::Table;
+use acts_test_support::table::Table;
 
 /// Bounds of the checks. Deviations: from the hover pose just before D1.
 const MAX_DEVIATION: f64 = 0.5; // m
@@ -112,7 +110,7 @@ fn window(r: &Table, p0: [f64; 3], t0: f64, t1: f64) -> Window {
 #[test]
 fn the_loop_rides_out_the_papers_disturbances_and_returns() {
     let schedule = Schedule::paper(M, disturbances::SEED);
-    let script = common::closed_loop_file("disturbances-d1-d4.csv");
+    let script = acts_test_support::dist::closed_loop_file("disturbances-d1-d4.csv");
     assert_eq!(
         std::fs::read_to_string(&script).unwrap(),
         schedule.input_csv("plant"),
@@ -121,10 +119,10 @@ fn the_loop_rides_out_the_papers_disturbances_and_returns() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("disturbances.csv");
     let summary =
-        common::run_closed_loop(&script, Some(schedule.stop_time()), None, recorded(), &csv);
+        acts_tests::run_closed_loop(&script, Some(schedule.stop_time()), None, recorded(), &csv);
     let r = Table::read(&csv);
     let t = r.col("time");
-    let steps = (schedule.stop_time() / common::STEP).round() as usize;
+    let steps = (schedule.stop_time() / acts_tests::STEP).round() as usize;
     assert_eq!(t.len(), steps + 1);
     // The disturbance reached the plant: the recorded input follows the schedule.
     let f = r.col(&format!("plant.{}", sig::payload_disturbance(0)));

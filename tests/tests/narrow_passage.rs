@@ -16,10 +16,8 @@
     clippy::panic
 )]
 
-mod common;
-
 use acts_interface::M;
-use common::Table;
+use acts_test_support::table::Table;
 
 const STOP_TIME: f64 = 74.0;
 const GOAL: [f64; 3] = [-15.0, 5.0, 1.0];
@@ -29,7 +27,7 @@ const PASSAGE: (f64, f64) = (-4.0, 4.0);
 const ELEVATION_RAISE: f64 = 0.3;
 
 fn recorded() -> Vec<String> {
-    let mut v = common::diagnostics();
+    let mut v = acts_tests::diagnostics();
     for k in 1..=3 {
         v.push(format!("plant.truth.payload.p[{k}]"));
         v.push(format!("controller.ref.p[{k}]"));
@@ -44,10 +42,10 @@ fn recorded() -> Vec<String> {
 
 #[test]
 fn the_formation_narrows_through_the_passage_and_reaches_the_goal() {
-    let script = common::script("narrow-passage.csv");
+    let script = acts_tests::script("narrow-passage.csv");
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("narrow-passage.csv");
-    let summary = common::run_closed_loop(&script, Some(STOP_TIME), None, recorded(), &csv);
+    let summary = acts_tests::run_closed_loop(&script, Some(STOP_TIME), None, recorded(), &csv);
     let r = Table::read(&csv);
     let t = r.col("time");
     let p = |k: usize| r.col(&format!("plant.truth.payload.p[{k}]"));
@@ -68,7 +66,7 @@ fn the_formation_narrows_through_the_passage_and_reaches_the_goal() {
             t_lo = t_lo.min(r.col(&format!("plant.cable[{c}].tension"))[j]);
             t_hi = t_hi.max(r.col(&format!("plant.cable[{c}].tension_peak"))[j]);
             if in_passage {
-                let d_alpha = common::wrap(col("alpha_ref") - col("alpha_des")).abs();
+                let d_alpha = acts_tests::wrap(col("alpha_ref") - col("alpha_des")).abs();
                 let d_eta = (col("eta_ref") - col("eta_des")).abs();
                 deformed = deformed.max(d_alpha.max(d_eta));
                 eta_in_passage = eta_in_passage.min(col("eta_des"));
@@ -109,10 +107,7 @@ fn the_formation_narrows_through_the_passage_and_reaches_the_goal() {
         (0.1..=10.0).contains(&t_lo) && t_hi <= 10.0,
         "tensions in [{t_lo}, {t_hi}] N"
     );
-    assert!(
-        r.col("controller.tension.status").iter().all(|s| *s == 0.0),
-        "the tension distribution was not always optimal"
-    );
+    acts_tests::assert_tension_distribution_always_optimal(&r);
     assert!(tracking < 0.06, "tracking error {tracking} m");
     assert!(goal < 0.25, "ended {goal} m from the goal {GOAL:?}");
 }

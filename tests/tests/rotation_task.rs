@@ -16,17 +16,15 @@
     clippy::panic
 )]
 
-mod common;
-
 use acts_interface::M;
-use common::Table;
+use acts_test_support::table::Table;
 
 const STOP_TIME: f64 = 24.0;
 /// The script's yaw: 0.2 rad/s for 8 s.
 const YAW: f64 = 1.6;
 
 fn recorded() -> Vec<String> {
-    let mut v = common::diagnostics();
+    let mut v = acts_tests::diagnostics();
     for k in 1..=3 {
         v.push(format!("plant.truth.payload.p[{k}]"));
         v.push(format!("plant.truth.payload.rpy[{k}]"));
@@ -37,10 +35,10 @@ fn recorded() -> Vec<String> {
 
 #[test]
 fn the_payload_turns_and_tilts_among_the_columns() {
-    let script = common::script("rotation-among-columns.csv");
+    let script = acts_tests::script("rotation-among-columns.csv");
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("rotation.csv");
-    let summary = common::run_closed_loop(
+    let summary = acts_tests::run_closed_loop(
         &script,
         Some(STOP_TIME),
         Some("columns.json"),
@@ -57,7 +55,7 @@ fn the_payload_turns_and_tilts_among_the_columns() {
     // Every step after the first (the row at t = 0 precedes any step: no tension measured yet).
     for j in 1..t.len() {
         for k in 1..=3 {
-            attitude = attitude.max(common::wrap(rpy(k)[j] - rpy_ref(k)[j]).abs());
+            attitude = attitude.max(acts_tests::wrap(rpy(k)[j] - rpy_ref(k)[j]).abs());
         }
         tilt = tilt.max(rpy(1)[j].abs().max(rpy(2)[j].abs()));
         let d = (1..=3).map(|k| (p(k)[j] - p(k)[0]).powi(2)).sum::<f64>();
@@ -69,7 +67,7 @@ fn the_payload_turns_and_tilts_among_the_columns() {
         }
     }
     let last = t.len() - 1;
-    let yaw_end = common::wrap(rpy(3)[last] - rpy(3)[0] - YAW);
+    let yaw_end = acts_tests::wrap(rpy(3)[last] - rpy(3)[0] - YAW);
     println!(
         "clearance >= {clearance:.3} m; attitude error <= {attitude:.4} rad; roll/pitch <= {tilt:.3} rad; \
          payload within {drift:.4} m of its start; final yaw error {yaw_end:.4} rad; \
@@ -89,8 +87,5 @@ fn the_payload_turns_and_tilts_among_the_columns() {
         (0.1..=10.0).contains(&t_lo) && t_hi <= 10.0,
         "tensions in [{t_lo}, {t_hi}] N"
     );
-    assert!(
-        r.col("controller.tension.status").iter().all(|s| *s == 0.0),
-        "the tension distribution was not always optimal"
-    );
+    acts_tests::assert_tension_distribution_always_optimal(&r);
 }

@@ -3,10 +3,10 @@
 //! Phases: the Python venv; `dist`, then the same libraries packaged again to check that the archives
 //! are reproducible; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
 //! `target/thirdparty-fmus/`) and their descriptions rewritten by our reader and writer
-//! (`target/thirdparty-fmus/roundtrip/`); `cargo test --workspace`; the plant against the real
-//! controller in process (`fmu-plant --features closed-loop`); pytest on `tests/python`. The test
-//! phases get `ACTS_DIST`, `ACTS_PYTHON` and `ACTS_THIRDPARTY_FMUS`, and each runs even when an
-//! earlier one fails, so one run reports every failure.
+//! (`target/thirdparty-fmus/roundtrip/`); `cargo test --workspace` (the system tests of `tests/`
+//! among them, the in-process loop of both FMUs too); pytest on `tests/python`. The test phases get
+//! `ACTS_DIST`, `ACTS_PYTHON` and `ACTS_THIRDPARTY_FMUS`, and each runs even when an earlier one
+//! fails, so one run reports every failure.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -45,21 +45,6 @@ pub fn test_all(fast: bool) -> Result<()> {
         .current_dir(&ws.root)
         .args(["test", "--workspace", "--release", "--no-fail-fast"]);
     let cargo_outcome = run(env.apply(&mut cargo_test));
-    // The plant against the real controller in one process, outside any FMI layer: a feature of
-    // fmu-plant, so that the plant's own tests never wait on the controller crate.
-    phase("cargo test -p fmu-plant --features closed-loop --test closed_loop --release");
-    let mut in_process = cargo();
-    in_process.current_dir(&ws.root).args([
-        "test",
-        "--release",
-        "-p",
-        "fmu-plant",
-        "--features",
-        "closed-loop",
-        "--test",
-        "closed_loop",
-    ]);
-    let in_process_outcome = run(env.apply(&mut in_process));
 
     phase("pytest tests/python");
     let mut pytest = venv.command();
@@ -78,7 +63,6 @@ pub fn test_all(fast: bool) -> Result<()> {
     let outcomes = [
         ("dist", dist_outcome),
         ("cargo test", cargo_outcome),
-        ("in-process closed loop", in_process_outcome),
         ("pytest", pytest_outcome),
     ];
     let failed = report(outcomes);

@@ -1,10 +1,6 @@
-//! Shared test harness: where the test FMUs are, and what a pythonfmu FMU needs in a Rust process.
-//!
-//! pythonfmu binaries do not link libpython (a Python host provides it). In a Rust process the master
-//! must make libpython's symbols global first: `cosim --preload <libpython>` or
-//! [`co_sim_master::fmi2::preload_global`]. The library is found from the Python named by `ACTS_PYTHON`
-//! (its version, `LIBDIR`, then the dynamic loader's cache). The embedded interpreter uses that
-//! library's own prefix for the standard library; pythonfmu itself is shipped inside each FMU.
+//! What co-sim-master's own tests share: the minimal C test FMU (csrc/test_fmu.c, built by build.rs)
+//! packaged under any name, and the `cosim` binary of this build run on an SSD. What other crates'
+//! tests need too (third-party FMUs, tables, SSD builders, the allocator) is in `acts-test-support`.
 #![allow(
     dead_code,
     clippy::unwrap_used,
@@ -13,80 +9,17 @@
     clippy::panic
 )]
 
-pub mod ssd;
-
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::OnceLock;
 
-fn env_dir(var: &str) -> PathBuf {
-    match std::env::var_os(var) {
-        Some(v) => PathBuf::from(v),
-        None => {
-            panic!("environment variable {var} is not set: run the tests with `cargo xtask test`")
-        }
-    }
-}
-
-/// A pythonfmu test FMU built from tests/python/thirdparty/<name>.py.
-pub fn thirdparty(name: &str) -> PathBuf {
-    let p = env_dir("ACTS_THIRDPARTY_FMUS").join(format!("{name}.fmu"));
-    assert!(
-        p.is_file(),
-        "{} missing: run the tests with `cargo xtask test`",
-        p.display()
-    );
-    p
-}
-
-/// The Python interpreter of the test venv.
-pub fn python() -> PathBuf {
-    env_dir("ACTS_PYTHON")
-}
-
-/// libpython matching `ACTS_PYTHON`'s version.
-pub fn libpython() -> &'static Path {
-    static LIB: OnceLock<PathBuf> = OnceLock::new();
-    LIB.get_or_init(|| {
-        let out = Command::new(python())
-            .args(["-c", "import sys, sysconfig; print(f'{sys.version_info[0]}.{sys.version_info[1]}'); print(sysconfig.get_config_var('LIBDIR') or '')"])
-            .output()
-            .expect("run ACTS_PYTHON");
-        let text = String::from_utf8(out.stdout).unwrap();
-        let mut lines = text.lines();
-        let version = lines.next().expect("python version").trim().to_owned();
-        let libdir = lines.next().unwrap_or("").trim().to_owned();
-        let name = format!("libpython{version}.so.1.0");
-        let candidate = Path::new(&libdir).join(&name);
-        if candidate.is_file() {
-            return candidate;
-        }
-        let cache = Command::new("ldconfig").arg("-p").output().expect("ldconfig -p");
-        let cache = String::from_utf8_lossy(&cache.stdout).into_owned();
-        for line in cache.lines() {
-            if line.trim_start().starts_with(&name) {
-                if let Some(path) = line.split("=>").nth(1) {
-                    return PathBuf::from(path.trim());
-                }
-            }
-        }
-        panic!("no {name} found (LIBDIR {libdir:?} or ldconfig); install the shared libpython for {version}")
-    })
-}
-
-/// Makes libpython global in this test process (once).
-pub fn preload_python() {
-    static DONE: OnceLock<()> = OnceLock::new();
-    DONE.get_or_init(|| {
-        co_sim_master::fmi2::preload_global(libpython()).expect("preload libpython")
-    });
-}
+use acts_test_support::table::Table;
+use acts_test_support::thirdparty;
 
 /// The `cosim` binary built for this test run; `python`: preload libpython for pythonfmu FMUs.
 pub fn cosim(python: bool) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_cosim"));
     if python {
-        c.arg("--preload").arg(libpython());
+        c.arg("--preload").arg(thirdparty::libpython());
     }
     c
 }
@@ -190,41 +123,9 @@ pub fn write_zip(path: &Path, entries: &[(&str, &[u8])]) {
     zip.finish().unwrap();
 }
 
-/// A result CSV: header and rows of numbers (booleans 0/1, strings NaN).
-pub type Csv = (Vec<String>, Vec<Vec<f64>>);
-
-/// A finished run: exit code, stderr, result CSV, JSON summary (Null if none was written).
-pub type Outcome = (i32, String, Csv, serde_json::Value);
-
-/// Reads a result CSV.
-pub fn read_csv(path: &Path) -> Csv {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(|h| h.trim_matches('"').to_owned())
-        .collect();
-    let rows = lines
-        .map(|l| {
-            l.split(',')
-                .map(|c| c.parse().unwrap_or(f64::NAN))
-                .collect()
-        })
-        .collect();
-    (header, rows)
-}
-
-/// Column `name` of a CSV read by [`read_csv`].
-pub fn column(csv: &Csv, name: &str) -> Vec<f64> {
-    let j = csv
-        .0
-        .iter()
-        .position(|h| h == name)
-        .unwrap_or_else(|| panic!("no column {name} in {:?}", csv.0));
-    csv.1.iter().map(|r| r[j]).collect()
-}
+/// A finished run: exit code, stderr, result table (empty if none was written; text cells NaN),
+/// JSON summary (Null if none was written).
+pub type Outcome = (i32, String, Table, serde_json::Value);
 
 /// Runs `cosim` with these arguments: (exit code, stderr).
 pub fn run_cosim<S: AsRef<std::ffi::OsStr>>(python: bool, args: &[S]) -> (i32, String) {
@@ -257,9 +158,9 @@ pub fn run_ssd(dir: &Path, text: &str, python: bool, extra: &[&str]) -> Outcome 
         .map(|s| serde_json::from_str(&s).unwrap())
         .unwrap_or(serde_json::Value::Null);
     let csv = if csv.exists() {
-        read_csv(&csv)
+        Table::read_text_as_nan(&csv)
     } else {
-        (Vec::new(), Vec::new())
+        Table::default()
     };
     (code, stderr, csv, json)
 }

@@ -1,4 +1,4 @@
-//! SSD text builders for the system tests: the document head with the SSP and OSP namespaces, a
+//! SSD text builders for system tests: the document head with the SSP and OSP namespaces, a
 //! DefaultExperiment with libcosim's base step, components and connections.
 
 use std::path::Path;
