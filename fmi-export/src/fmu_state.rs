@@ -77,7 +77,20 @@ impl StateReader<'_> {
         StateReader { rest: bytes }
     }
 
-    /// `Err` unless every byte was read (a longer state belongs to another layout).
+    /// `Err` unless every byte was read (a longer state belongs to another layout). A model calls
+    /// it after reading its last value and before changing anything; the layer calls it again after.
+    pub fn at_end(&self) -> Result<(), String> {
+        if self.rest.is_empty() {
+            Ok(())
+        } else {
+            Err(format!(
+                "the FMU state has {} bytes the model did not read",
+                self.rest.len()
+            ))
+        }
+    }
+
+    /// As [`StateReader::at_end`], consuming the reader.
     pub fn finish(self) -> Result<(), String> {
         if self.rest.is_empty() {
             Ok(())
