@@ -1,7 +1,8 @@
 //! `TensionDistribution.fmu` driven through fmi_export::Model: its interface (direct feedthrough
 //! from every input), the hover tensions of the nominal formation against the library call, new
 //! tensions at once after a changed input, infeasible and rank-deficient inputs keeping the last
-//! valid tensions, refused parameters, save/restore, and no allocation per step.
+//! valid tensions, refused parameters, and no allocation per step; save/restore through the export
+//! layer's FMI functions, as an importer does it.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -11,12 +12,17 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
+use std::ffi::{c_char, CString};
 
 use acts_interface::geometry::{
     attachment_point, cable_direction, nominal_azimuth, ELEVATION_NOMINAL, GRAVITY, PAYLOAD_MASS,
     TENSION_MAX, TENSION_MIN,
 };
 use acts_interface::M;
+use fmi_export::abi;
+use fmi_export::ffi::{
+    Fmi2CallbackFunctions, Fmi2Component, Fmi2FmuState, Fmi2Status, FMI2_CO_SIMULATION,
+};
 use fmi_export::{Access, Causality, Context, LogLevel, Model, StepOutcome, Variable};
 use fmu_controller::tension::{Solver, TensionDistribution, TensionDistributionFmu, DEFAULT_ALPHA};
 use nalgebra::{DMatrix, Vector3};
@@ -54,14 +60,16 @@ fn allocations() -> usize {
 
 fn ignore(_: LogLevel, _: &str) {}
 
-/// Drives the model as the export layer does: sets mark the outputs stale, and the first get
-/// after a set refreshes them with `update_outputs` (from initialization on).
+/// Drives the model as the export layer does: sets mark the outputs stale, a set of a (fixed)
+/// parameter makes the model rebuild once before it is read or initialized, and the first get after
+/// a set refreshes the outputs with `update_outputs` (from initialization on).
 struct Driver {
     vars: Vec<Variable<TensionDistributionFmu>>,
     model: TensionDistributionFmu,
     t: f64,
     initialized: bool,
     dirty: bool,
+    rebuild_pending: bool,
 }
 
 impl Driver {
@@ -73,6 +81,7 @@ impl Driver {
             t: 0.0,
             initialized: false,
             dirty: false,
+            rebuild_pending: false,
         }
     }
     fn var(&self, name: &str) -> &Variable<TensionDistributionFmu> {
@@ -81,7 +90,18 @@ impl Driver {
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("no variable {name}"))
     }
+    fn rebuild(&mut self) -> Result<(), String> {
+        if self.rebuild_pending {
+            let ctx = Context::new("test", None, &ignore);
+            self.model.rebuild(&ctx, self.t)?;
+            self.rebuild_pending = false;
+        }
+        Ok(())
+    }
     fn refresh(&mut self) {
+        if self.initialized {
+            self.rebuild().unwrap();
+        }
         if self.dirty && self.initialized {
             self.model.update_outputs(self.t).unwrap();
             self.dirty = false;
@@ -107,6 +127,7 @@ impl Driver {
             Access::Real { set: Some(set), .. } => set(&mut self.model, x),
             _ => panic!("{name} is not a settable Real"),
         }
+        self.rebuild_pending |= var.causality == Causality::Parameter;
         self.dirty = true;
     }
     fn set_int(&mut self, name: &str, x: i32) {
@@ -115,9 +136,11 @@ impl Driver {
             Access::Integer { set: Some(set), .. } => set(&mut self.model, x),
             _ => panic!("{name} is not a settable Integer"),
         }
+        self.rebuild_pending |= var.causality == Causality::Parameter;
         self.dirty = true;
     }
     fn initialize(&mut self) -> Result<(), String> {
+        self.rebuild()?;
         let ctx = Context::new("test", None, &ignore);
         self.model.initialize(&ctx, 0.0)?;
         self.initialized = true;
@@ -360,43 +383,225 @@ fn bad_parameters_are_refused_at_initialization() {
     assert!(d.initialize().unwrap_err().contains("t_min"));
 }
 
+// ---- the FMU through the export layer's FMI functions, as an importer drives it ----
+
+type F = TensionDistributionFmu;
+
+/// One instance behind the FMI functions, its variables by name.
+struct Fmu {
+    c: Fmi2Component,
+    vars: Vec<Variable<F>>,
+}
+
+impl Fmu {
+    fn new() -> Self {
+        let guid = fmi_export::describe::model_description::<F>().unwrap().guid;
+        let guid = CString::new(guid).unwrap();
+        let callbacks = Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        let c = unsafe {
+            abi::instantiate::<F>(
+                c"test".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                0,
+                0,
+                std::ptr::null(),
+            )
+        };
+        assert!(!c.is_null());
+        Fmu {
+            c,
+            vars: F::variables(),
+        }
+    }
+    fn vr(&self, name: &str) -> u32 {
+        let i = self.vars.iter().position(|v| v.name == name);
+        i.unwrap_or_else(|| panic!("no variable {name}")) as u32
+    }
+    fn set(&self, name: &str, x: f64) {
+        let vr = self.vr(name);
+        assert_eq!(
+            unsafe { abi::set_real::<F>(self.c, &vr, 1, &x) },
+            Fmi2Status::Ok
+        );
+    }
+    fn set_int(&self, name: &str, x: i32) {
+        let vr = self.vr(name);
+        assert_eq!(
+            unsafe { abi::set_integer::<F>(self.c, &vr, 1, &x) },
+            Fmi2Status::Ok
+        );
+    }
+    fn get(&self, name: &str) -> f64 {
+        let (vr, mut x) = (self.vr(name), f64::NAN);
+        assert_eq!(
+            unsafe { abi::get_real::<F>(self.c, &vr, 1, &mut x) },
+            Fmi2Status::Ok
+        );
+        x
+    }
+    fn get_int(&self, name: &str) -> i32 {
+        let (vr, mut x) = (self.vr(name), -1);
+        assert_eq!(
+            unsafe { abi::get_integer::<F>(self.c, &vr, 1, &mut x) },
+            Fmi2Status::Ok
+        );
+        x
+    }
+    fn tensions(&self) -> Vec<f64> {
+        (1..=M).map(|i| self.get(&format!("t_r[{i}]"))).collect()
+    }
+    fn initialize(&self) {
+        unsafe {
+            assert_eq!(
+                abi::setup_experiment::<F>(self.c, 0, 0.0, 0.0, 0, 0.0),
+                Fmi2Status::Ok
+            );
+            assert_eq!(abi::enter_initialization_mode::<F>(self.c), Fmi2Status::Ok);
+            assert_eq!(abi::exit_initialization_mode::<F>(self.c), Fmi2Status::Ok);
+        }
+    }
+    fn step(&self, t: f64, h: f64) {
+        assert_eq!(
+            unsafe { abi::do_step::<F>(self.c, t, h, 1) },
+            Fmi2Status::Ok
+        );
+    }
+    /// fmi2GetFMUstate, then fmi2SerializeFMUstate.
+    fn save(&self) -> Vec<u8> {
+        unsafe {
+            let mut s: Fmi2FmuState = std::ptr::null_mut();
+            assert_eq!(abi::get_fmu_state::<F>(self.c, &mut s), Fmi2Status::Ok);
+            let mut size = 0;
+            assert_eq!(
+                abi::serialized_fmu_state_size::<F>(self.c, s, &mut size),
+                Fmi2Status::Ok
+            );
+            let mut bytes = vec![0u8; size];
+            let buffer = bytes.as_mut_ptr().cast::<c_char>();
+            assert_eq!(
+                abi::serialize_fmu_state::<F>(self.c, s, buffer, size),
+                Fmi2Status::Ok
+            );
+            assert_eq!(abi::free_fmu_state::<F>(self.c, &mut s), Fmi2Status::Ok);
+            bytes
+        }
+    }
+    /// fmi2DeSerializeFMUstate, then fmi2SetFMUstate: the first status that is not fmi2OK.
+    fn restore(&self, bytes: &[u8]) -> Fmi2Status {
+        unsafe {
+            let mut s: Fmi2FmuState = std::ptr::null_mut();
+            let buffer = bytes.as_ptr().cast::<c_char>();
+            let mut status = abi::deserialize_fmu_state::<F>(self.c, buffer, bytes.len(), &mut s);
+            if status == Fmi2Status::Ok {
+                status = abi::set_fmu_state::<F>(self.c, s);
+            }
+            assert_eq!(abi::free_fmu_state::<F>(self.c, &mut s), Fmi2Status::Ok);
+            status
+        }
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { abi::free_instance::<F>(self.c) }
+    }
+}
+
+/// `bytes` with the solver code (the i32 after t_min, t_max, alpha at their start values) set to
+/// `code` and the frame's checksum made valid again: a state only the model can refuse.
+fn with_solver_code(bytes: &[u8], code: i32) -> Vec<u8> {
+    let parameters: Vec<u8> = [TENSION_MIN, TENSION_MAX, DEFAULT_ALPHA]
+        .iter()
+        .flat_map(|x| x.to_le_bytes())
+        .collect();
+    let at = bytes
+        .windows(parameters.len())
+        .position(|w| w == parameters.as_slice())
+        .expect("the parameters in the state")
+        + parameters.len();
+    let mut v = bytes.to_vec();
+    v[at..at + 4].copy_from_slice(&code.to_le_bytes());
+    let n = v.len() - 8;
+    let sum = fmi_export::fmu_state::checksum(&v[..n]);
+    v[n..].copy_from_slice(&sum.to_le_bytes());
+    v
+}
+
 #[test]
 fn state_round_trips_and_restores_the_last_valid_tensions() {
-    let mut d = Driver::new();
-    d.initialize().unwrap();
+    let d = Fmu::new();
+    d.initialize();
     d.set("w_r[1]", 0.8);
-    d.step(0.01);
+    d.step(0.0, 0.01);
     let at_save = d.tensions();
-    let mut saved = Vec::new();
-    d.model.save_state(&mut saved).unwrap();
+    let saved = d.save();
     // Move on to other valid tensions, then restore and ask for the impossible: the tensions of
     // the saved state are kept, not the newer ones.
     d.set("w_r[2]", -0.7);
-    d.step(0.01);
+    d.step(0.01, 0.01);
     assert!(d.tensions() != at_save);
-    d.model.load_state(&saved).unwrap();
+    assert_eq!(d.restore(&saved), Fmi2Status::Ok);
     assert_eq!(d.tensions(), at_save);
     assert_eq!(d.get("w_r[2]"), 0.0);
     d.set("w_r[3]", 1000.0);
     assert_eq!(d.get_int("status"), 1);
     assert_eq!(d.tensions(), at_save);
     // Into a fresh instance with another solver: the saved solver comes back.
-    let mut fresh = Driver::new();
+    let fresh = Fmu::new();
     fresh.set_int("solver", 1);
-    fresh.model.load_state(&saved).unwrap();
+    assert_eq!(fresh.restore(&saved), Fmi2Status::Ok);
     assert_eq!(fresh.get_int("solver"), 0);
     assert_eq!(fresh.tensions(), at_save);
-    fresh.step(0.01);
+    fresh.step(0.01, 0.01);
     assert_close(&fresh.tensions(), &at_save, 1e-12);
     // Short, long and foreign buffers are refused and leave the state alone.
     let before = d.tensions();
-    assert!(d.model.load_state(&saved[..saved.len() - 1]).is_err());
-    assert!(d
-        .model
-        .load_state(&[saved.as_slice(), &[0u8]].concat())
-        .is_err());
-    assert!(d.model.load_state(b"not a state at all").is_err());
+    assert_eq!(d.restore(&saved[..saved.len() - 1]), Fmi2Status::Error);
+    assert_eq!(
+        d.restore(&[saved.as_slice(), &[0u8]].concat()),
+        Fmi2Status::Error
+    );
+    assert_eq!(d.restore(b"not a state at all"), Fmi2Status::Error);
+    // A well-framed state naming a solver this FMU does not have (another one restores).
+    assert_eq!(d.restore(&with_solver_code(&saved, 3)), Fmi2Status::Error);
+    assert_eq!(fresh.restore(&with_solver_code(&saved, 2)), Fmi2Status::Ok);
+    assert_eq!(fresh.get_int("solver"), 2);
     assert_eq!(before, d.tensions());
+}
+
+#[test]
+fn saving_over_a_saved_state_does_not_allocate() {
+    let d = Fmu::new();
+    d.initialize();
+    let mut s: Fmi2FmuState = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { abi::get_fmu_state::<F>(d.c, &mut s) },
+        Fmi2Status::Ok
+    );
+    let w_r1 = d.vr("w_r[1]");
+    let before = allocations();
+    for k in 0..200 {
+        let t = k as f64 * 0.01;
+        unsafe {
+            assert_eq!(abi::get_fmu_state::<F>(d.c, &mut s), Fmi2Status::Ok);
+            abi::set_real::<F>(d.c, &w_r1, 1, &(0.01 * k as f64));
+            assert_eq!(abi::do_step::<F>(d.c, t, 0.01, 1), Fmi2Status::Ok);
+        }
+    }
+    assert_eq!(allocations() - before, 0);
+    assert_eq!(
+        unsafe { abi::free_fmu_state::<F>(d.c, &mut s) },
+        Fmi2Status::Ok
+    );
 }
 
 #[test]

@@ -7,31 +7,44 @@
 //! at `t + h` are the shaped trajectory evaluated between samples with the last sample's acceleration
 //! held, which is exact for the sampled system. A sample at `s_k = t + h` belongs to the next step,
 //! so no output at a communication point depends on the input set there: no direct feedthrough.
+//!
+//! FMU state: parameters, inputs, both shapers' parameters and state, the sample clock and the
+//! samples, as serde values; a restore rebuilds the shapers through their checked constructors.
 
-use fmi_export::{Context, Model, ModelInfo, StepOutcome, Variability, Variable};
+use fmi_export::table::{indexed, Table, NO_INPUTS};
+use fmi_export::{
+    place, Context, Model, ModelInfo, StateReader, StateWriter, StepOutcome, Variability, Variable,
+};
 use nalgebra::Vector3;
 
 use super::range_limit::{RangeActivity, RangeLimiter, RangeParams, RangeSample, RangeState};
-use super::snapshot::{self, Loader, Saver, Visitor};
 use super::tracking::{Saturation, Tracker, TrackingParams, TrackingSample, TrackingState};
+
+/// The model, as the tables name it.
+type Fmu = InputShaperFmu;
 
 /// A step longer than this many samples is refused rather than run for minutes.
 const MAX_SAMPLES_PER_STEP: f64 = 1e8;
 
 /// The input shaper of Appendix A as an FMU.
-#[derive(Clone, Copy, Debug)]
+#[derive(Debug)]
 pub struct InputShaperFmu {
     // Parameters (fixed), as set by the importer.
     tracking: TrackingParams,
     range: RangeParams,
+    /// `x_ref(t_0)` (m), world frame.
     x_0: Vector3<f64>,
+    /// `eta_des(t_0)` (rad).
     eta_0: f64,
     // Inputs.
+    /// Velocity command (m/s), world frame.
     v_cmd: Vector3<f64>,
+    /// Elevation rate command (rad/s).
     eta_dot_cmd: f64,
-    // The running shapers, built from the parameters in initialize().
+    // The running shapers, built from the parameters in `rebuild`.
     tracker: Tracker,
     limiter: RangeLimiter,
+    /// Time of sample 0 (s).
     t_0: f64,
     /// Samples computed so far; the last one is `done - 1`.
     done: u64,
@@ -59,352 +72,125 @@ fn rest_samples(x_0: Vector3<f64>, eta_0: f64) -> (TrackingSample, RangeSample) 
 }
 
 impl InputShaperFmu {
-    fn build(&mut self) -> Result<(), String> {
-        let (lo, hi) = (self.range.eta_min, self.range.eta_max);
-        if !(lo <= self.eta_0 && self.eta_0 <= hi) {
-            return Err(format!(
-                "input shaper: eta_0 = {} rad is outside [eta_min, eta_max] = [{lo}, {hi}] rad",
-                self.eta_0
-            ));
-        }
-        self.tracker = Tracker::new(self.tracking, TrackingState::at_rest(self.x_0))?;
-        self.limiter = RangeLimiter::new(self.range, RangeState::at_rest(self.eta_0))?;
-        self.done = 0;
-        Ok(())
-    }
-
     /// `s_k` (s).
     fn sample_time(&self, k: u64) -> f64 {
         self.t_0 + k as f64 * self.tracker.params().t_s
     }
-
-    /// Every field of the state, parameters included, for save/load.
-    fn visit(&mut self, v: &mut dyn Visitor) -> Result<(), String> {
-        visit_tracking_params(v, &mut self.tracking);
-        visit_range_params(v, &mut self.range);
-        snapshot::vector3(v, &mut self.x_0);
-        v.real(&mut self.eta_0);
-        snapshot::vector3(v, &mut self.v_cmd);
-        v.real(&mut self.eta_dot_cmd);
-        let (mut tp, mut ts) = (*self.tracker.params(), *self.tracker.state());
-        visit_tracking_params(v, &mut tp);
-        snapshot::vector3(v, &mut ts.filter.v_lp);
-        snapshot::vector3(v, &mut ts.filter.v_dot_lp);
-        snapshot::vector3(v, &mut ts.x_ref);
-        snapshot::vector3(v, &mut ts.v_ref);
-        let (mut rp, mut rs) = (*self.limiter.params(), *self.limiter.state());
-        visit_range_params(v, &mut rp);
-        for x in [
-            &mut rs.filter.v_lp,
-            &mut rs.filter.v_dot_lp,
-            &mut rs.eta,
-            &mut rs.eta_dot,
-        ] {
-            v.real(x);
-        }
-        v.real(&mut self.t_0);
-        v.count(&mut self.done);
-        for s in [&mut self.last_track, &mut self.out_track] {
-            visit_tracking_sample(v, s);
-        }
-        for s in [&mut self.last_range, &mut self.out_range] {
-            visit_range_sample(v, s);
-        }
-        self.tracker = Tracker::new(tp, ts)?;
-        self.limiter = RangeLimiter::new(rp, rs)?;
-        Ok(())
-    }
 }
 
-fn visit_tracking_params(v: &mut dyn Visitor, p: &mut TrackingParams) {
-    for x in [
-        &mut p.k_r,
-        &mut p.v_max,
-        &mut p.a_max,
-        &mut p.tau,
-        &mut p.t_s,
-    ] {
-        v.real(x);
-    }
-}
-
-fn visit_range_params(v: &mut dyn Visitor, p: &mut RangeParams) {
-    let RangeParams {
-        k_eta,
-        eta_min,
-        eta_max,
-        eta_dot_max,
-        eta_ddot_max,
-        tau,
-        t_s,
-    } = p;
-    for x in [k_eta, eta_min, eta_max, eta_dot_max, eta_ddot_max, tau, t_s] {
-        v.real(x);
-    }
-}
-
-fn visit_tracking_sample(v: &mut dyn Visitor, s: &mut TrackingSample) {
-    snapshot::vector3(v, &mut s.x_ref);
-    snapshot::vector3(v, &mut s.v_ref);
-    snapshot::vector3(v, &mut s.a_ref);
-    let mut code = match s.saturation {
-        Saturation::None => 0,
-        Saturation::Acceleration => 1,
-        Saturation::Velocity => 2,
-    };
-    v.count(&mut code);
-    s.saturation = match code {
-        1 => Saturation::Acceleration,
-        2 => Saturation::Velocity,
-        _ => Saturation::None,
-    };
-}
-
-fn visit_range_sample(v: &mut dyn Visitor, s: &mut RangeSample) {
-    for x in [&mut s.eta_des, &mut s.eta_dot_des, &mut s.eta_ddot_des] {
-        v.real(x);
-    }
-    let mut code = match s.activity {
-        RangeActivity::Free => 0,
-        RangeActivity::Saturated => 1,
-        RangeActivity::Range => 2,
-    };
-    v.count(&mut code);
-    s.activity = match code {
-        1 => RangeActivity::Saturated,
-        2 => RangeActivity::Range,
-        _ => RangeActivity::Free,
-    };
-}
-
-/// A fixed Real parameter.
-fn parameter(
-    name: &str,
-    unit: &str,
-    text: &str,
-    get: impl Fn(&InputShaperFmu) -> f64 + Send + Sync + 'static,
-    set: impl Fn(&mut InputShaperFmu, f64) + Send + Sync + 'static,
-) -> Variable<InputShaperFmu> {
-    Variable::real(name, get)
-        .set_real(set)
-        .parameter(Variability::Fixed)
-        .unit(unit)
-        .describe(text)
-}
-
-/// An output without direct feedthrough.
-fn output(
-    name: &str,
-    unit: &str,
-    text: &str,
-    get: impl Fn(&InputShaperFmu) -> f64 + Send + Sync + 'static,
-) -> Variable<InputShaperFmu> {
-    Variable::real(name, get)
-        .output(&[])
-        .unit(unit)
-        .describe(text)
-}
-
-/// Component `i` (0-based) of a vector; `get` cannot fail for i < 3.
+/// Component `i` (0-based) of a 3-vector; NaN past the end, as an absent place reads.
 fn at(v: &Vector3<f64>, i: usize) -> f64 {
     v.get(i).copied().unwrap_or(f64::NAN)
 }
 
-fn set_at(v: &mut Vector3<f64>, i: usize, x: f64) {
-    if let Some(c) = v.get_mut(i) {
-        *c = x;
-    }
-}
-
-fn tracking_parameters() -> Vec<Variable<InputShaperFmu>> {
-    let mut vars = vec![
-        parameter(
-            "k_r",
-            "1/s",
-            "Eq. 48 tracking gain k_r",
-            |m| m.tracking.k_r,
-            |m, x| m.tracking.k_r = x,
-        ),
-        parameter(
-            "V",
-            "m/s",
-            "velocity limit V: ||v_ref|| <= V",
-            |m| m.tracking.v_max,
-            |m, x| m.tracking.v_max = x,
-        ),
-        parameter(
-            "A",
-            "m/s2",
-            "acceleration limit A: ||a_ref|| <= A",
-            |m| m.tracking.a_max,
-            |m, x| m.tracking.a_max = x,
-        ),
-        parameter(
-            "tau_r",
-            "s",
-            "time constant of each first-order stage of the v_cmd filter",
-            |m| m.tracking.tau,
-            |m, x| m.tracking.tau = x,
-        ),
-        parameter(
-            "T",
-            "s",
-            "internal sample time of both shapers",
-            |m| m.tracking.t_s,
-            |m, x| {
-                m.tracking.t_s = x;
-                m.range.t_s = x;
-            },
-        ),
-    ];
-    for i in 0..3 {
-        vars.push(parameter(
-            &format!("x_0[{}]", i + 1),
-            "m",
-            "initial shaped position x_ref(t_0)",
-            move |m| at(&m.x_0, i),
-            move |m, x| set_at(&mut m.x_0, i, x),
-        ));
-    }
+/// Parameters of Eq. 48 and the start position; `T` sets the sample time of both shapers.
+fn tracking_parameters(t: &mut Table<Fmu>) {
     // k_r, V, A, tau_r, T: zero is caught by TrackingParams::validate, negatives already here.
-    for v in vars.iter_mut().take(5) {
-        v.min = Some(0.0);
-    }
-    vars
-}
-
-fn range_parameters() -> Vec<Variable<InputShaperFmu>> {
-    let angle = |v: Variable<InputShaperFmu>| {
-        v.display_unit("deg")
-            .bounds(Some(0.0), Some(core::f64::consts::FRAC_PI_2))
-    };
-    vec![
-        parameter(
-            "k_eta",
-            "1/s",
-            "Eq. 49 tracking gain k_eta",
-            |m| m.range.k_eta,
-            |m, x| m.range.k_eta = x,
-        )
-        .bounds(Some(0.0), None),
-        angle(parameter(
-            "eta_min",
-            "rad",
-            "lower elevation limit",
-            |m| m.range.eta_min,
-            |m, x| m.range.eta_min = x,
-        )),
-        angle(parameter(
-            "eta_max",
-            "rad",
-            "upper elevation limit",
-            |m| m.range.eta_max,
-            |m, x| m.range.eta_max = x,
-        )),
-        parameter(
-            "eta_dot_max",
-            "rad/s",
-            "elevation rate limit",
-            |m| m.range.eta_dot_max,
-            |m, x| m.range.eta_dot_max = x,
-        )
-        .display_unit("deg/s")
-        .bounds(Some(0.0), None),
-        parameter(
-            "eta_ddot_max",
-            "rad/s2",
-            "elevation acceleration limit, also the braking deceleration",
-            |m| m.range.eta_ddot_max,
-            |m, x| m.range.eta_ddot_max = x,
-        )
-        .display_unit("deg/s2")
-        .bounds(Some(0.0), None),
-        parameter(
-            "tau_eta",
-            "s",
-            "time constant of each first-order stage of the eta filter",
-            |m| m.range.tau,
-            |m, x| m.range.tau = x,
-        )
-        .bounds(Some(0.0), None),
-        angle(parameter(
-            "eta_0",
-            "rad",
-            "initial desired elevation eta_des(t_0)",
-            |m| m.eta_0,
-            |m, x| m.eta_0 = x,
-        )),
-    ]
-}
-
-fn inputs() -> Vec<Variable<InputShaperFmu>> {
-    let mut vars: Vec<_> = (0..3)
-        .map(|i| {
-            Variable::real(format!("v_cmd[{}]", i + 1), move |m: &InputShaperFmu| {
-                at(&m.v_cmd, i)
+    let text = "Eq. 48 tracking gain k_r";
+    t.fixed("k_r", "1/s", text, place!(s.tracking.k_r)).min(0.0);
+    let text = "velocity limit V: ||v_ref|| <= V";
+    t.fixed("V", "m/s", text, place!(s.tracking.v_max)).min(0.0);
+    let text = "acceleration limit A: ||a_ref|| <= A";
+    t.fixed("A", "m/s2", text, place!(s.tracking.a_max))
+        .min(0.0);
+    let text = "time constant of each first-order stage of the v_cmd filter";
+    t.fixed("tau_r", "s", text, place!(s.tracking.tau)).min(0.0);
+    t.push(
+        Variable::real("T", |s: &Fmu| s.tracking.t_s)
+            .set_real(|s, x| {
+                s.tracking.t_s = x;
+                s.range.t_s = x;
             })
-            .set_real(move |m, x| set_at(&mut m.v_cmd, i, x))
-            .input()
-            .unit("m/s")
-            .describe("velocity command (the DIB output), world frame")
-        })
-        .collect();
-    vars.push(
-        Variable::real("eta_dot_cmd", |m: &InputShaperFmu| m.eta_dot_cmd)
-            .set_real(|m, x| m.eta_dot_cmd = x)
-            .input()
-            .unit("rad/s")
-            .display_unit("deg/s")
-            .describe("elevation rate command of the operator"),
-    );
-    vars
+            .parameter(Variability::Fixed)
+            .unit("s")
+            .describe("internal sample time of both shapers"),
+    )
+    .min(0.0);
+    for i in 0..3 {
+        let text = "initial shaped position x_ref(t_0)";
+        t.fixed(indexed("x_0[#]", &[i]), "m", text, place!(s.x_0[i]));
+    }
 }
 
-fn outputs() -> Vec<Variable<InputShaperFmu>> {
-    let mut vars = Vec::new();
+/// Parameters of Eq. 49 and the start elevation; angles in [0, 90] deg.
+fn range_parameters(t: &mut Table<Fmu>) {
+    use core::f64::consts::FRAC_PI_2 as RIGHT;
+    let text = "Eq. 49 tracking gain k_eta";
+    t.fixed("k_eta", "1/s", text, place!(s.range.k_eta))
+        .min(0.0);
+    let text = "lower elevation limit";
+    t.fixed("eta_min", "rad", text, place!(s.range.eta_min))
+        .shown_in("deg")
+        .min(0.0)
+        .max(RIGHT);
+    let text = "upper elevation limit";
+    t.fixed("eta_max", "rad", text, place!(s.range.eta_max))
+        .shown_in("deg")
+        .min(0.0)
+        .max(RIGHT);
+    let text = "elevation rate limit";
+    t.fixed("eta_dot_max", "rad/s", text, place!(s.range.eta_dot_max))
+        .shown_in("deg/s")
+        .min(0.0);
+    let text = "elevation acceleration limit, also the braking deceleration";
+    t.fixed("eta_ddot_max", "rad/s2", text, place!(s.range.eta_ddot_max))
+        .shown_in("deg/s2")
+        .min(0.0);
+    let text = "time constant of each first-order stage of the eta filter";
+    t.fixed("tau_eta", "s", text, place!(s.range.tau)).min(0.0);
+    let text = "initial desired elevation eta_des(t_0)";
+    t.fixed("eta_0", "rad", text, place!(s.eta_0))
+        .shown_in("deg")
+        .min(0.0)
+        .max(RIGHT);
+}
+
+fn inputs(t: &mut Table<Fmu>) {
     for i in 0..3 {
-        let n = i + 1;
-        vars.push(output(
-            &format!("x_ref[{n}]"),
-            "m",
-            "shaped position",
-            move |m| at(&m.out_track.x_ref, i),
-        ));
-        vars.push(output(
-            &format!("v_ref[{n}]"),
-            "m/s",
-            "shaped velocity",
-            move |m| at(&m.out_track.v_ref, i),
-        ));
-        vars.push(output(
-            &format!("a_ref[{n}]"),
-            "m/s2",
-            "shaped acceleration",
-            move |m| at(&m.out_track.a_ref, i),
-        ));
+        let text = "velocity command (the DIB output), world frame";
+        t.input(indexed("v_cmd[#]", &[i]), "m/s", text, place!(s.v_cmd[i]));
     }
-    vars.push(
-        output("eta_des", "rad", "desired elevation", |m| {
-            m.out_range.eta_des
-        })
-        .display_unit("deg"),
-    );
-    vars.push(
-        output("eta_dot_des", "rad/s", "desired elevation rate", |m| {
-            m.out_range.eta_dot_des
-        })
-        .display_unit("deg/s"),
-    );
-    vars.push(
-        output(
-            "eta_ddot_des",
-            "rad/s2",
-            "desired elevation acceleration",
-            |m| m.out_range.eta_ddot_des,
-        )
-        .display_unit("deg/s2"),
-    );
-    vars
+    let text = "elevation rate command of the operator";
+    t.input("eta_dot_cmd", "rad/s", text, place!(s.eta_dot_cmd))
+        .shown_in("deg/s");
+}
+
+/// The shaped references; none feeds through (see the module docs).
+fn outputs(t: &mut Table<Fmu>) {
+    for i in 0..3 {
+        let (x, v, a) = (
+            indexed("x_ref[#]", &[i]),
+            indexed("v_ref[#]", &[i]),
+            indexed("a_ref[#]", &[i]),
+        );
+        let text = "shaped position";
+        t.output(x, "m", text, NO_INPUTS, move |s: &Fmu| {
+            at(&s.out_track.x_ref, i)
+        });
+        let text = "shaped velocity";
+        t.output(v, "m/s", text, NO_INPUTS, move |s: &Fmu| {
+            at(&s.out_track.v_ref, i)
+        });
+        let text = "shaped acceleration";
+        t.output(a, "m/s2", text, NO_INPUTS, move |s: &Fmu| {
+            at(&s.out_track.a_ref, i)
+        });
+    }
+    let text = "desired elevation";
+    t.output("eta_des", "rad", text, NO_INPUTS, |s: &Fmu| {
+        s.out_range.eta_des
+    })
+    .shown_in("deg");
+    let text = "desired elevation rate";
+    t.output("eta_dot_des", "rad/s", text, NO_INPUTS, |s: &Fmu| {
+        s.out_range.eta_dot_des
+    })
+    .shown_in("deg/s");
+    let text = "desired elevation acceleration";
+    t.output("eta_ddot_des", "rad/s2", text, NO_INPUTS, |s: &Fmu| {
+        s.out_range.eta_ddot_des
+    })
+    .shown_in("deg/s2");
 }
 
 impl Model for InputShaperFmu {
@@ -420,15 +206,17 @@ impl Model for InputShaperFmu {
             default_stop_time: 10.0,
             default_step_size: 0.01,
             variable_step: true,
+            provenance: fmi_export::provenance!(),
         }
     }
 
     fn variables() -> Vec<Variable<Self>> {
-        let mut vars = tracking_parameters();
-        vars.extend(range_parameters());
-        vars.extend(inputs());
-        vars.extend(outputs());
-        vars
+        let mut t = Table::new();
+        tracking_parameters(&mut t);
+        range_parameters(&mut t);
+        inputs(&mut t);
+        outputs(&mut t);
+        t.into_vec()
     }
 
     fn new(_ctx: &Context) -> Result<Self, String> {
@@ -453,8 +241,23 @@ impl Model for InputShaperFmu {
         })
     }
 
+    /// Both shapers at rest at the start values, from the parameters as set.
+    fn rebuild(&mut self, _ctx: &Context, _t: f64) -> Result<(), String> {
+        let (lo, hi) = (self.range.eta_min, self.range.eta_max);
+        if !(lo <= self.eta_0 && self.eta_0 <= hi) {
+            return Err(format!(
+                "input shaper: eta_0 = {} rad is outside [eta_min, eta_max] = [{lo}, {hi}] rad",
+                self.eta_0
+            ));
+        }
+        self.tracker = Tracker::new(self.tracking, TrackingState::at_rest(self.x_0))?;
+        self.limiter = RangeLimiter::new(self.range, RangeState::at_rest(self.eta_0))?;
+        self.done = 0;
+        Ok(())
+    }
+
+    /// The shapers are as `rebuild` left them (the layer calls it first if a parameter changed).
     fn initialize(&mut self, _ctx: &Context, start_time: f64) -> Result<(), String> {
-        self.build()?;
         self.t_0 = start_time;
         self.update_outputs(start_time)
     }
@@ -494,18 +297,43 @@ impl Model for InputShaperFmu {
 
     const CAN_SAVE_STATE: bool = true;
 
-    fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        let mut copy = *self;
-        copy.visit(&mut Saver::new(out))
+    /// The parameters as set and the shapers' own: they differ while a rebuild is pending.
+    fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
+        out.put(&(&self.tracking, &self.range, &self.x_0, self.eta_0))?;
+        out.put(&(&self.v_cmd, self.eta_dot_cmd))?;
+        out.put(&(self.tracker.params(), self.tracker.state()))?;
+        out.put(&(self.limiter.params(), self.limiter.state()))?;
+        out.put(&(self.t_0, self.done))?;
+        out.put(&(&self.last_track, &self.last_range))?;
+        out.put(&(&self.out_track, &self.out_range))
     }
 
-    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let mut copy = *self;
-        let mut loader = Loader::new(bytes)?;
-        let visited = copy.visit(&mut loader);
-        loader.finish()?;
-        visited?;
-        *self = copy;
+    /// Reads what `save_state` wrote, pair by pair; nothing changes unless both shapers accept
+    /// their parameters.
+    fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
+        let (tracking, range, x_0, eta_0) = input.get()?;
+        let (v_cmd, eta_dot_cmd) = input.get()?;
+        let (tracker_params, tracker_state) = input.get()?;
+        let (limiter_params, limiter_state) = input.get()?;
+        let (t_0, done) = input.get()?;
+        let (last_track, last_range) = input.get()?;
+        let (out_track, out_range) = input.get()?;
+        *self = InputShaperFmu {
+            tracking,
+            range,
+            x_0,
+            eta_0,
+            v_cmd,
+            eta_dot_cmd,
+            tracker: Tracker::new(tracker_params, tracker_state)?,
+            limiter: RangeLimiter::new(limiter_params, limiter_state)?,
+            t_0,
+            done,
+            last_track,
+            last_range,
+            out_track,
+            out_range,
+        };
         Ok(())
     }
 }

@@ -15,7 +15,6 @@
 mod fmu;
 pub mod lowpass;
 pub mod range_limit;
-mod snapshot;
 pub mod tracking;
 
 pub use fmu::InputShaperFmu;

@@ -119,7 +119,7 @@ pub enum Saturation {
 }
 
 /// The reference at sample k; between samples the acceleration is held ([`TrackingSample::at`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrackingSample {
     pub x_ref: Vector3<f64>,
     pub v_ref: Vector3<f64>,

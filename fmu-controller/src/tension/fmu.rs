@@ -11,21 +11,26 @@
 //! The block is static: every output is a function of the inputs at the same instant (direct
 //! feedthrough from every input, declared so in ModelStructure). It is solved whenever the importer
 //! reads outputs after a set (`update_outputs`) and in every doStep, with the inputs held over the
-//! step; any h > 0 works. The solver is built once (when the `solver` parameter is final), so a solve
-//! allocates nothing. Infeasible, rank-deficient or failed solves keep the last valid t_r, as in the
-//! paper; before the first valid solve after initialization, t_r = t_tilde(alpha).
+//! step; any h > 0 works. The solver is built when the `solver` parameter changes (`rebuild`, only
+//! before initialization: the parameter is fixed), so a solve allocates nothing. Infeasible,
+//! rank-deficient or failed solves keep the last valid t_r, as in the paper; before the first valid
+//! solve after initialization, t_r = t_tilde(alpha).
 //!
-//! FMU state (save/restore): parameters, inputs, outputs and the last valid t_r as plain
-//! little-endian numbers. The active set that warm-starts the next ActiveSet solve is dropped on
-//! restore: t_r after a restore is the same (the QP's optimum is unique), `iterations` may differ.
+//! FMU state (save/restore): parameters, inputs, outputs and the last valid t_r ([`State`]) as one
+//! serde value. The active set that warm-starts the next ActiveSet solve is dropped on restore: t_r
+//! after a restore is the same (the QP's optimum is unique), `iterations` may differ.
 
 use acts_interface::geometry::{
     attachment_point, cable_direction, nominal_azimuth, ELEVATION_NOMINAL, GRAVITY, PAYLOAD_MASS,
     TENSION_MAX, TENSION_MIN,
 };
 use acts_interface::M;
-use fmi_export::{Context, LogLevel, Model, ModelInfo, StepOutcome, Variability, Variable};
+use fmi_export::table::{indexed, Table};
+use fmi_export::{
+    place, Context, LogLevel, Model, ModelInfo, StateReader, StateWriter, StepOutcome, Variable,
+};
 use nalgebra::{SMatrix, SVector, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
 
 use super::{Solver, Status, TensionDistribution, DEFAULT_ALPHA, FULL_POSE};
 use crate::model::kinematics::wrench_column;
@@ -44,7 +49,7 @@ pub struct TensionDistributionFmu {
 }
 
 /// Everything but the solver: plain numbers, what save/restore carries.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     // Parameters (fixed).
     /// t_min, t_max of Eq. 22 (N), the same for every cable.
@@ -55,14 +60,18 @@ struct State {
     /// 0 active set, 1 Clarabel full, 2 Clarabel reduced.
     solver_code: i32,
     // Inputs.
+    /// W of Eq. 21 (rows 1-3 unit-less, rows 4-6 in m), in the frame of w_r.
     w: WrenchMatrix,
+    /// w_r of Eq. 36 (N, N.m).
     w_r: Vector6<f64>,
     // Outputs.
+    /// t_r (N).
     t_r: PerCable,
     status: i32,
     iterations: i32,
+    /// ||W t_r - w_r||_2 (N, N.m).
     residual: f64,
-    /// The last t_r that solved Eq. 38-42, if `has_valid`.
+    /// The last t_r that solved Eq. 38-42 (N), if `has_valid`.
     t_valid: PerCable,
     has_valid: bool,
 }
@@ -81,7 +90,7 @@ fn solver_from(code: i32) -> Result<Solver, String> {
 
 /// W (Eq. 21) of the nominal formation with the payload at rest, level (R_P = I, so F_P = F_W up
 /// to a translation): column i = [n_i; b_i x n_i] with n_i at the nominal elevation and azimuth.
-pub fn nominal_wrench_matrix() -> SMatrix<f64, FULL_POSE, M> {
+fn nominal_wrench_matrix() -> WrenchMatrix {
     let mut w = WrenchMatrix::zeros();
     for (i, mut column) in w.column_iter_mut().enumerate() {
         let n_i = Vector3::from(cable_direction(ELEVATION_NOMINAL, nominal_azimuth(i, M)));
@@ -92,7 +101,7 @@ pub fn nominal_wrench_matrix() -> SMatrix<f64, FULL_POSE, M> {
 }
 
 /// The wrench that holds the payload in hover (Eq. 36 at rest, c_P = 0): [0, 0, m_P g, 0, 0, 0].
-pub fn hover_wrench() -> Vector6<f64> {
+fn hover_wrench() -> Vector6<f64> {
     Vector6::new(0.0, 0.0, PAYLOAD_MASS * GRAVITY, 0.0, 0.0, 0.0)
 }
 
@@ -120,18 +129,21 @@ impl State {
     }
 }
 
-impl TensionDistributionFmu {
-    /// Rebuilds the solver if the `solver` parameter names another one (only before initialization:
-    /// the parameter is fixed afterwards, so no solver is ever rebuilt while stepping).
-    fn ensure_solver(&mut self) -> Result<(), String> {
-        let wanted = solver_from(self.state.solver_code)?;
-        if self.solver.solver() != wanted {
-            self.solver = TensionDistribution::new(M, wanted)
-                .map_err(|e| format!("tension distribution for m = {M}: {e:?}"))?;
-        }
-        Ok(())
+/// A new solver if `code` names another one than `current` (`None`: keep it).
+fn other_solver(
+    current: &TensionDistribution,
+    code: i32,
+) -> Result<Option<TensionDistribution>, String> {
+    let wanted = solver_from(code)?;
+    if current.solver() == wanted {
+        return Ok(None);
     }
+    TensionDistribution::new(M, wanted)
+        .map(Some)
+        .map_err(|e| format!("tension distribution for m = {M}: {e:?}"))
+}
 
+impl TensionDistributionFmu {
     /// Solves Eq. 38-42 for the current inputs and refreshes every output. No allocation.
     fn solve(&mut self) {
         let s = &mut self.state;
@@ -152,8 +164,9 @@ impl TensionDistributionFmu {
         s.residual = (s.w * s.t_r - s.w_r).norm();
     }
 
-    /// Refuses parameters the problem cannot be posed with.
-    fn check_parameters(&self) -> Result<(), String> {
+    /// Refuses tension bounds the problem cannot be posed with (the solver code is checked when
+    /// the solver is built).
+    fn check_bounds(&self) -> Result<(), String> {
         let s = &self.state;
         if !(0.0 <= s.t_min && s.t_min <= s.t_max) {
             return Err(format!(
@@ -161,70 +174,34 @@ impl TensionDistributionFmu {
                 s.t_min, s.t_max
             ));
         }
-        solver_from(s.solver_code).map(|_| ())
+        Ok(())
     }
 }
 
 // ---- variables ----
 
-/// `i`-th entry (0-based) of a fixed-size vector or matrix in column-major order.
-fn entry<const R: usize, const C: usize>(x: &SMatrix<f64, R, C>, i: usize) -> f64 {
-    x.as_slice().get(i).copied().unwrap_or(f64::NAN)
+/// The model, as the tables name it.
+type Fmu = TensionDistributionFmu;
+
+/// Entry `i` (0-based) of a vector; NaN past the end, as an absent place reads.
+fn at<const R: usize>(x: &SVector<f64, R>, i: usize) -> f64 {
+    x.get(i).copied().unwrap_or(f64::NAN)
 }
 
-fn set_entry<const R: usize, const C: usize>(x: &mut SMatrix<f64, R, C>, i: usize, value: f64) {
-    if let Some(e) = x.as_mut_slice().get_mut(i) {
-        *e = value;
-    }
-}
-
-/// A fixed Real parameter.
-fn parameter(
-    name: &str,
-    text: &str,
-    get: impl Fn(&State) -> f64 + Send + Sync + 'static,
-    set: impl Fn(&mut State, f64) + Send + Sync + 'static,
-) -> Variable<TensionDistributionFmu> {
-    Variable::real(name, move |f: &TensionDistributionFmu| get(&f.state))
-        .set_real(move |f, x| set(&mut f.state, x))
-        .parameter(Variability::Fixed)
-        .describe(text)
-}
-
-fn parameters() -> Vec<Variable<TensionDistributionFmu>> {
-    let solver = Variable::integer("solver", |f: &TensionDistributionFmu| f.state.solver_code)
-        .set_integer(|f, x| f.state.solver_code = x)
-        .parameter(Variability::Fixed)
-        .describe(
-            "solver of Eq. 38-42: 0 active set on the reduced form (App. B, exact, warm-started), \
-             1 Clarabel on the full form, 2 Clarabel on the reduced form (Eq. 51-56)",
-        );
-    vec![
-        parameter(
-            "t_min",
-            "lower tension bound of every cable (Eq. 22, 41)",
-            |s| s.t_min,
-            |s, x| s.t_min = x,
-        )
-        .unit("N")
-        .bounds(Some(0.0), None),
-        parameter(
-            "t_max",
-            "upper tension bound of every cable (Eq. 22, 42)",
-            |s| s.t_max,
-            |s, x| s.t_max = x,
-        )
-        .unit("N")
-        .bounds(Some(0.0), None),
-        parameter(
-            "alpha",
-            "alpha of Eq. 39: t_tilde = t_min + alpha (t_max - t_min); 0.5 is furthest from the bounds",
-            |s| s.alpha,
-            |s, x| s.alpha = x,
-        )
-        .bounds(Some(0.0), Some(1.0)),
-        solver,
-    ]
+fn parameters(t: &mut Table<Fmu>) {
+    let text = "lower tension bound of every cable (Eq. 22, 41)";
+    t.fixed("t_min", "N", text, place!(s.state.t_min)).min(0.0);
+    let text = "upper tension bound of every cable (Eq. 22, 42)";
+    t.fixed("t_max", "N", text, place!(s.state.t_max)).min(0.0);
+    let text =
+        "alpha of Eq. 39: t_tilde = t_min + alpha (t_max - t_min); 0.5 is furthest from the bounds";
+    t.fixed("alpha", "1", text, place!(s.state.alpha))
+        .min(0.0)
+        .max(1.0);
+    let text = "solver of Eq. 38-42: 0 active set on the reduced form (App. B, exact, \
+                warm-started), 1 Clarabel on the full form, 2 Clarabel on the reduced form \
+                (Eq. 51-56)";
+    t.fixed("solver", "", text, place!(s.state.solver_code));
 }
 
 /// Names of the components of a 3-vector, for descriptions.
@@ -233,196 +210,56 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 /// Input names, in declaration order: `W[r,c]` column by column (cable by cable), then `w_r[k]`.
 fn input_names() -> Vec<String> {
     let mut names: Vec<String> = (0..M)
-        .flat_map(|c| (0..FULL_POSE).map(move |r| format!("W[{},{}]", r + 1, c + 1)))
+        .flat_map(|c| (0..FULL_POSE).map(move |r| indexed("W[#,#]", &[r, c])))
         .collect();
-    names.extend((0..FULL_POSE).map(|k| format!("w_r[{}]", k + 1)));
+    names.extend((0..FULL_POSE).map(|k| indexed("w_r[#]", &[k])));
     names
 }
 
-fn inputs() -> Vec<Variable<TensionDistributionFmu>> {
-    let mut vars = Vec::new();
+fn inputs(t: &mut Table<Fmu>) {
     for c in 0..M {
         for r in 0..FULL_POSE {
-            let i = c * FULL_POSE + r;
             let axis = AXES.get(r % 3).copied().unwrap_or("?");
-            let text = if r < 3 {
-                format!("{axis} of n_i (force row, unit-less)")
+            let (unit, row) = if r < 3 {
+                ("", format!("{axis} of n_i (force row, unit-less)"))
             } else {
-                format!("{axis} of b_i x n_i (moment row, m)")
+                ("m", format!("{axis} of b_i x n_i (moment row, m)"))
             };
-            let mut v = Variable::real(
-                format!("W[{},{}]", r + 1, c + 1),
-                move |f: &TensionDistributionFmu| entry(&f.state.w, i),
-            )
-            .set_real(move |f, x| set_entry(&mut f.state.w, i, x))
-            .input()
-            .describe(format!(
-                "wrench matrix W (Eq. 21), column i = {} (cable {}): {text}",
-                c + 1,
-                c + 1
-            ));
-            if r >= 3 {
-                v = v.unit("m");
-            }
-            vars.push(v);
+            let n = c + 1;
+            let text = format!("wrench matrix W (Eq. 21), column i = {n} (cable {n}): {row}");
+            let name = indexed("W[#,#]", &[r, c]);
+            t.input(name, unit, text, place!(s.state.w[(r, c)]));
         }
     }
     for k in 0..FULL_POSE {
         let axis = AXES.get(k % 3).copied().unwrap_or("?");
-        let (unit, text) = if k < 3 {
+        let (unit, what) = if k < 3 {
             ("N", format!("desired force on the payload, {axis}"))
         } else {
-            (
-                "N.m",
-                format!("desired moment on the payload about its centre of mass, {axis}"),
-            )
+            let moment = "desired moment on the payload about its centre of mass";
+            ("N.m", format!("{moment}, {axis}"))
         };
-        vars.push(
-            Variable::real(
-                format!("w_r[{}]", k + 1),
-                move |f: &TensionDistributionFmu| entry(&f.state.w_r, k),
-            )
-            .set_real(move |f, x| set_entry(&mut f.state.w_r, k, x))
-            .input()
-            .unit(unit)
-            .describe(format!("{text} (Eq. 36), in the frame of W")),
-        );
-    }
-    vars
-}
-
-fn outputs() -> Vec<Variable<TensionDistributionFmu>> {
-    let names = input_names();
-    let all: Vec<&str> = names.iter().map(String::as_str).collect();
-    let mut vars: Vec<_> = (0..M)
-        .map(|i| {
-            Variable::real(
-                format!("t_r[{}]", i + 1),
-                move |f: &TensionDistributionFmu| entry(&f.state.t_r, i),
-            )
-            .output(&all)
-            .unit("N")
-            .describe("tension of cable i (Eq. 38-42); the last valid one unless status = 0")
-        })
-        .collect();
-    vars.push(
-        Variable::integer("status", |f: &TensionDistributionFmu| f.state.status)
-            .output(&all)
-            .describe(
-                "0 optimal, 1 infeasible, 2 W rank deficient, 3 solver failure, 4 invalid input; \
-                 t_r is the last valid one unless 0",
-            ),
-    );
-    vars.push(
-        Variable::integer("iterations", |f: &TensionDistributionFmu| {
-            f.state.iterations
-        })
-        .output(&all)
-        .describe(
-            "active-set changes (solver 0) or interior-point iterations (1, 2) of the last solve",
-        ),
-    );
-    vars.push(
-        Variable::real("residual", |f: &TensionDistributionFmu| f.state.residual)
-            .output(&all)
-            .describe("||W t_r - w_r||_2 over forces (N) and moments (N.m): 0 when Eq. 40 holds"),
-    );
-    vars
-}
-
-// ---- FMU state: plain little-endian numbers ----
-
-/// First bytes of a saved state; the next four are m (u32).
-const STATE_TAG: &[u8; 4] = b"TDS1";
-
-/// Walks every number of a [`State`] in one fixed order, to write or to read it.
-trait Visitor {
-    fn real(&mut self, x: &mut f64);
-    fn int(&mut self, x: &mut i32);
-}
-
-impl State {
-    fn visit(&mut self, v: &mut dyn Visitor) {
-        for x in [&mut self.t_min, &mut self.t_max, &mut self.alpha] {
-            v.real(x);
-        }
-        v.int(&mut self.solver_code);
-        let vectors = self.w.iter_mut().chain(self.w_r.iter_mut());
-        let vectors = vectors
-            .chain(self.t_r.iter_mut())
-            .chain(self.t_valid.iter_mut());
-        for x in vectors {
-            v.real(x);
-        }
-        v.real(&mut self.residual);
-        v.int(&mut self.status);
-        v.int(&mut self.iterations);
-        let mut valid = i32::from(self.has_valid);
-        v.int(&mut valid);
-        self.has_valid = valid != 0;
+        let text = format!("{what} (Eq. 36), in the frame of W");
+        t.input(indexed("w_r[#]", &[k]), unit, text, place!(s.state.w_r[k]));
     }
 }
 
-struct Saver<'a>(&'a mut Vec<u8>);
-
-impl Visitor for Saver<'_> {
-    fn real(&mut self, x: &mut f64) {
-        self.0.extend_from_slice(&x.to_le_bytes());
+/// Every output depends on every input (the block is static).
+fn outputs(t: &mut Table<Fmu>) {
+    let all = input_names();
+    for i in 0..M {
+        let text = "tension of cable i (Eq. 38-42); the last valid one unless status = 0";
+        let name = indexed("t_r[#]", &[i]);
+        t.output(name, "N", text, &all, move |s: &Fmu| at(&s.state.t_r, i));
     }
-    fn int(&mut self, x: &mut i32) {
-        self.0.extend_from_slice(&x.to_le_bytes());
-    }
-}
-
-/// Reads numbers from the front of `rest`; `short` records running out of bytes.
-struct Loader<'a> {
-    rest: &'a [u8],
-    short: bool,
-}
-
-impl Loader<'_> {
-    fn take<const N: usize>(&mut self) -> [u8; N] {
-        match self.rest.split_first_chunk::<N>() {
-            Some((head, tail)) => {
-                self.rest = tail;
-                *head
-            }
-            None => {
-                self.short = true;
-                [0; N]
-            }
-        }
-    }
-}
-
-impl Visitor for Loader<'_> {
-    fn real(&mut self, x: &mut f64) {
-        *x = f64::from_le_bytes(self.take());
-    }
-    fn int(&mut self, x: &mut i32) {
-        *x = i32::from_le_bytes(self.take());
-    }
-}
-
-fn decode(bytes: &[u8]) -> Result<State, String> {
-    let m = u32::try_from(M).map_err(|e| e.to_string())?;
-    let body = bytes
-        .strip_prefix(STATE_TAG.as_slice())
-        .and_then(|b| b.strip_prefix(m.to_le_bytes().as_slice()))
-        .ok_or_else(|| format!("not a TensionDistribution state for m = {M}"))?;
-    let mut state = State::nominal();
-    let mut loader = Loader {
-        rest: body,
-        short: false,
-    };
-    state.visit(&mut loader);
-    if loader.short || !loader.rest.is_empty() {
-        return Err(format!(
-            "TensionDistribution state of {} bytes: the wrong length for m = {M}",
-            bytes.len()
-        ));
-    }
-    Ok(state)
+    let text = "0 optimal, 1 infeasible, 2 W rank deficient, 3 solver failure, 4 invalid input; \
+                t_r is the last valid one unless 0";
+    t.output("status", "", text, &all, |s: &Fmu| s.state.status);
+    let text =
+        "active-set changes (solver 0) or interior-point iterations (1, 2) of the last solve";
+    t.output("iterations", "", text, &all, |s: &Fmu| s.state.iterations);
+    let text = "||W t_r - w_r||_2 over forces (N) and moments (N.m): 0 when Eq. 40 holds";
+    t.output("residual", "", text, &all, |s: &Fmu| s.state.residual);
 }
 
 // ---- the model ----
@@ -440,14 +277,16 @@ impl Model for TensionDistributionFmu {
             default_stop_time: 10.0,
             default_step_size: 0.01,
             variable_step: true,
+            provenance: fmi_export::provenance!(),
         }
     }
 
     fn variables() -> Vec<Variable<Self>> {
-        let mut vars = parameters();
-        vars.extend(inputs());
-        vars.extend(outputs());
-        vars
+        let mut t = Table::new();
+        parameters(&mut t);
+        inputs(&mut t);
+        outputs(&mut t);
+        t.into_vec()
     }
 
     fn new(_ctx: &Context) -> Result<Self, String> {
@@ -462,9 +301,16 @@ impl Model for TensionDistributionFmu {
         Ok(fmu)
     }
 
+    /// Builds the solver the `solver` parameter names, if it is another one.
+    fn rebuild(&mut self, _ctx: &Context, _t: f64) -> Result<(), String> {
+        if let Some(solver) = other_solver(&self.solver, self.state.solver_code)? {
+            self.solver = solver;
+        }
+        Ok(())
+    }
+
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {
-        self.check_parameters()?;
-        self.ensure_solver()?;
+        self.check_bounds()?;
         // The run starts here: tensions of the start values or of Initialization Mode do not count.
         self.state.has_valid = false;
         self.solver.reset_warm_start();
@@ -473,7 +319,6 @@ impl Model for TensionDistributionFmu {
     }
 
     fn update_outputs(&mut self, _t: f64) -> Result<(), String> {
-        self.ensure_solver()?;
         self.solve();
         Ok(())
     }
@@ -497,22 +342,16 @@ impl Model for TensionDistributionFmu {
 
     const CAN_SAVE_STATE: bool = true;
 
-    fn save_state(&self, out: &mut Vec<u8>) -> Result<(), String> {
-        out.extend_from_slice(STATE_TAG);
-        out.extend_from_slice(&u32::try_from(M).map_err(|e| e.to_string())?.to_le_bytes());
-        let mut copy = self.state;
-        copy.visit(&mut Saver(out));
-        Ok(())
+    fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
+        out.put(&self.state)
     }
 
-    fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let state = decode(bytes)?;
-        let before = self.state;
-        self.state = state;
-        if let Err(e) = self.ensure_solver() {
-            self.state = before;
-            return Err(e);
+    fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
+        let state: State = input.get()?;
+        if let Some(solver) = other_solver(&self.solver, state.solver_code)? {
+            self.solver = solver;
         }
+        self.state = state;
         // The warm start belongs to the solves before the restore: dropped (see the module docs).
         self.solver.reset_warm_start();
         self.reported_status = self.state.status;
