@@ -10,6 +10,14 @@ pub struct Origin {
     pub line: usize,
 }
 
+impl Origin {
+    /// A value given on the command line (or by a program through the library), not written in a
+    /// file: such values override what the system description gives (see [`crate::wiring`]).
+    pub fn is_command_line(&self) -> bool {
+        self.file.as_os_str().is_empty()
+    }
+}
+
 impl std::fmt::Display for Origin {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         if self.file.as_os_str().is_empty() {
@@ -108,6 +116,52 @@ pub struct StartValue {
     pub origin: Origin,
 }
 
+/// `ssd:Connector kind="parameter"` of a system, root or nested (SSP 1.0 Connectors): a value the
+/// system is given once, by a ParameterBinding of its own ("world") or of an enclosing system
+/// ("Sub.world"), or by `--set`, and hands on through its connections to component parameters and to
+/// nested systems' parameter connectors ([`ParameterLink`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SystemParameter {
+    /// Full path of the system ("" = the root).
+    pub system: String,
+    pub connector: Connector,
+}
+
+impl SystemParameter {
+    /// The connector's name relative to the root: "world" on the root, "Sub.world" on system Sub.
+    pub fn qualified(&self) -> String {
+        if self.system.is_empty() {
+            self.connector.name.clone()
+        } else {
+            format!("{}.{}", self.system, self.connector.name)
+        }
+    }
+}
+
+/// A value a ParameterBinding gives a system parameter connector, as text.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterValue {
+    /// The connector, by [`SystemParameter::qualified`] name.
+    pub parameter: String,
+    pub value: String,
+    /// How deeply nested the binding system is (0 = the root): the outermost binding wins.
+    pub depth: usize,
+    pub origin: Origin,
+}
+
+/// An `ssd:Connection` from a system parameter connector to a component variable or to a nested
+/// system's parameter connector (kept apart from the signal connections: it carries a start value,
+/// not a signal, and passes it as it is: no transformation).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterLink {
+    /// The source connector, by [`SystemParameter::qualified`] name.
+    pub from: String,
+    /// Full path of the component or system at the other end, and its connector.
+    pub to_element: String,
+    pub to_connector: String,
+    pub origin: Origin,
+}
+
 /// `ssd:DefaultExperiment` plus the step from vendor annotations.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Experiment {
@@ -129,6 +183,12 @@ pub struct System {
     pub units: Vec<model_description::Unit>,
     /// Connectors of the root system (inputs and outputs of the whole system).
     pub connectors: Vec<Connector>,
+    /// Parameter connectors of every system, root and nested.
+    pub parameters: Vec<SystemParameter>,
+    /// What the ParameterBindings give them.
+    pub parameter_values: Vec<ParameterValue>,
+    /// The connections that start at them.
+    pub parameter_links: Vec<ParameterLink>,
 }
 
 impl System {
@@ -164,6 +224,13 @@ impl System {
             })
             .max_by_key(|(len, _, _)| *len)
             .map(|(_, i, rest)| (i, rest))
+    }
+
+    /// The system parameter connector with this [`SystemParameter::qualified`] name.
+    pub fn parameter(&self, qualified: &str) -> Option<usize> {
+        self.parameters
+            .iter()
+            .position(|p| p.qualified() == qualified)
     }
 
     /// The root system's connector named `name`.

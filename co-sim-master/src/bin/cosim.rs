@@ -15,7 +15,8 @@ const EXIT_CODES: &str = "Exit codes:
   2  command-line usage error
   3  FMU refused: unsafe or malformed archive, invalid modelDescription.xml (with --strict, or any
      problem for `validate`), missing binary or FMI functions
-  4  system description refused: SSP parse error, connection/parameter problems, bad --set or --input
+  4  system description refused: SSP parse error, connection/parameter problems, connected
+     components given different values of a shared parameter, bad --set or --input
   5  run stopped on fmi2Discard (no FMU-state support for a rollback, or retries exhausted)
   6  an FMU returned fmi2Error or fmi2Fatal (or failed to instantiate)
 Rows computed before a failure are always in the result file.";
@@ -77,7 +78,9 @@ struct RunArgs {
     #[arg(long, value_delimiter = ',')]
     output_variables: Option<Vec<String>>,
     /// Start value: `var=value` (run-single), `element.var=value` (run; nested components by their
-    /// dotted path) or `connector=value` for an input connector of the root system. Repeatable.
+    /// dotted path), `connector=value` for an input or parameter connector of the root system, or
+    /// `Sub.connector=value` for a nested system's parameter connector. Wins over the SSD's values;
+    /// the last one given wins. Repeatable.
     #[arg(long = "set", value_name = "VAR=VALUE")]
     set: Vec<String>,
     /// Input signals CSV: time first, one column per input.
@@ -257,7 +260,7 @@ fn run_system(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
         let (target, value) = s
             .split_once('=')
             .ok_or_else(|| Failure(4, format!("--set {s:?}: expected ELEMENT.VAR=VALUE")))?;
-        // No dot: an input connector of the root system.
+        // No dot: a connector of the root system.
         let (element, var) = target.split_once('.').unwrap_or(("", target));
         system.start_values.push(StartValue {
             element: element.to_owned(),

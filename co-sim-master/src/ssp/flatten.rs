@@ -59,7 +59,7 @@ pub fn flatten(raw: &[Raw], systems: &Systems, problems: &mut Problems) -> Vec<C
 }
 
 /// A connector named on a system must be declared in that system's `ssd:Connectors`.
-fn check_declared(e: &End, systems: &Systems, origin: &Origin, problems: &mut Problems) {
+pub fn check_declared(e: &End, systems: &Systems, origin: &Origin, problems: &mut Problems) {
     if let Some(declared) = systems.get(&e.element) {
         if !declared.contains(&e.connector) {
             let which = if e.element.is_empty() {

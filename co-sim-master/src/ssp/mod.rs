@@ -2,20 +2,32 @@
 //!
 //! Read: System/Elements/Component (source relative to the .ssd), nested ssd:System elements to any
 //! depth (flattened at read time, see [`flatten`]: components named by their dotted path), Connectors
-//! (kind, type, unit) of components and systems, Connections with their transformation (the `transform` module),
-//! ParameterBindings (inline ssv:ParameterSet or a .ssv file, on components or on a system with names
-//! relative to it, "element.variable"), DefaultExperiment, and the
-//! step-size annotations of libcosim (`com.opensimulationplatform`: osp:FixedStepAlgorithm
-//! baseStepSize on the DefaultExperiment, osp:StepSizeHint on a component) and OMSimulator
-//! (`org.openmodelica`: oms:FixedStepMaster stepSize on the system).
+//! (kind, type, unit) of components and systems, Connections with their transformation (the
+//! `transform` module), system parameter connectors (`kind="parameter"` on a system: their
+//! connections are kept apart as [`crate::system::ParameterLink`]s, the `parameters` module),
+//! ParameterBindings (inline ssv:ParameterSet or a .ssv file; on a component its variables, on a
+//! system names relative to it: "world" its own parameter connector, "element.variable", "Sub.world";
+//! the `bindings` module), DefaultExperiment, and the step-size annotations of libcosim
+//! (`com.opensimulationplatform`: osp:FixedStepAlgorithm baseStepSize on the DefaultExperiment,
+//! osp:StepSizeHint on a component) and OMSimulator (`org.openmodelica`: oms:FixedStepMaster stepSize
+//! on the system), both in the `experiment` module.
+//!
+//! What the values mean once the FMUs are loaded (who wins when several are given, the checks) is the
+//! wiring's question: see [`crate::wiring`].
 
+mod bindings;
 pub mod dom;
+mod experiment;
 pub mod flatten;
+mod parameters;
 mod ssv;
 mod transform;
 
 use crate::archive::{self, Limits, Unpacked};
-use crate::system::{Component, Connector, Experiment, Origin, StartValue, System};
+use crate::system::{
+    Component, Connector, Origin, ParameterValue, StartValue, System, SystemParameter,
+};
+use bindings::Scope;
 use dom::Element;
 use flatten::{End, Raw, Systems};
 use std::path::{Path, PathBuf};
@@ -64,6 +76,8 @@ pub fn read_ssd(path: &Path) -> Result<System, SspError> {
         problems: Vec::new(),
         raw: Vec::new(),
         systems: Systems::new(),
+        parameters: Vec::new(),
+        parameter_values: Vec::new(),
         hints: Vec::new(),
     }
     .system(&root)
@@ -77,16 +91,13 @@ struct Reader {
     raw: Vec<Raw>,
     /// Every system's full path ("" = root) and declared connector names.
     systems: Systems,
+    /// Parameter connectors of every system read so far (a system's bindings may name those of the
+    /// systems inside it, read before them).
+    parameters: Vec<SystemParameter>,
+    /// What system bindings give them.
+    parameter_values: Vec<ParameterValue>,
     /// osp:StepSizeHint per component: (full name, hint [s], where it was written).
     hints: Vec<(String, f64, Origin)>,
-}
-
-/// Where a ParameterBinding's names point: a component's variables, or "element.variable" names
-/// relative to the system at this path ("" = root).
-#[derive(Clone, Copy)]
-enum Scope<'a> {
-    Component(&'a str),
-    System(&'a str),
 }
 
 /// The full path of element `name` in the system at `path` ("" = root: names stay plain).
@@ -180,8 +191,14 @@ impl Reader {
             name: sys.attr("name").unwrap_or("system").to_owned(),
             ..System::default()
         };
-        system.connectors = self.elements_of(sys, "", &mut system);
-        system.connections = flatten::flatten(&self.raw, &self.systems, &mut self.problems);
+        system.connectors = self.elements_of(sys, "", 0, &mut system);
+        let raw = std::mem::take(&mut self.raw);
+        let (links, signals) =
+            parameters::links(raw, &self.parameters, &self.systems, &mut self.problems);
+        system.connections = flatten::flatten(&signals, &self.systems, &mut self.problems);
+        system.parameter_links = links;
+        system.parameters = std::mem::take(&mut self.parameters);
+        system.parameter_values = std::mem::take(&mut self.parameter_values);
         system.experiment = self.experiment(root, sys);
         system.units = self.units(root);
         self.step_multiples(&mut system);
@@ -192,13 +209,29 @@ impl Reader {
         }
     }
 
-    /// One system (the root at path "", or a nested one): its components and subsystems into
-    /// `system`, its connections into `self.raw`, its bindings; returns its declared connectors.
-    fn elements_of(&mut self, sys: &Element, path: &str, system: &mut System) -> Vec<Connector> {
+    /// One system (the root at path "" and depth 0, or a nested one): its components and subsystems
+    /// into `system`, its connections into `self.raw`, its parameter connectors and bindings; returns
+    /// its declared connectors.
+    fn elements_of(
+        &mut self,
+        sys: &Element,
+        path: &str,
+        depth: usize,
+        system: &mut System,
+    ) -> Vec<Connector> {
         let connectors = self.connectors(sys);
         self.systems.insert(
             path.to_owned(),
             connectors.iter().map(|c| c.name.clone()).collect(),
+        );
+        self.parameters.extend(
+            connectors
+                .iter()
+                .filter(|c| c.kind == "parameter")
+                .map(|c| SystemParameter {
+                    system: path.to_owned(),
+                    connector: c.clone(),
+                }),
         );
         for e in sys.child("Elements").iter().flat_map(|el| &el.children) {
             let Some(name) = e.attr("name") else {
@@ -214,7 +247,7 @@ impl Reader {
                     }
                 }
                 "System" => {
-                    self.elements_of(e, &full, system);
+                    self.elements_of(e, &full, depth + 1, system);
                 }
                 other => self.problem(
                     e,
@@ -234,7 +267,7 @@ impl Reader {
             }
         }
         if let Some(bindings) = sys.child("ParameterBindings") {
-            let values = self.bindings(bindings, Scope::System(path));
+            let values = self.bindings(bindings, Scope::System { path, depth });
             system.start_values.extend(values);
         }
         connectors
@@ -326,285 +359,7 @@ impl Reader {
             origin: self.origin(c),
         })
     }
-
-    /// ParameterBindings of a component (names are its variables) or of a system (names are
-    /// "element.variable" relative to it; a nested element's variables as "Inner.Comp.var", split by
-    /// the wiring at the longest component path).
-    fn bindings(&mut self, b: &Element, scope: Scope<'_>) -> Vec<StartValue> {
-        let mut out = Vec::new();
-        for binding in b.children_named("ParameterBinding") {
-            let prefix = binding.attr("prefix").unwrap_or("");
-            let parameters = match (binding.attr("source"), binding.child("ParameterValues")) {
-                (Some(src), _) => {
-                    let path = self.base.join(src);
-                    match ssv::read_file(&path) {
-                        Ok(p) => p,
-                        Err(e) => {
-                            self.problem(binding, e.to_string());
-                            continue;
-                        }
-                    }
-                }
-                (None, Some(values)) => match values.child("ParameterSet") {
-                    Some(set) => ssv::parameters(set, &self.file),
-                    None => {
-                        self.problem(
-                            values,
-                            "<ssd:ParameterValues> without <ssv:ParameterSet>".into(),
-                        );
-                        continue;
-                    }
-                },
-                (None, None) => {
-                    self.problem(
-                        binding,
-                        "<ssd:ParameterBinding> has neither source nor ParameterValues".into(),
-                    );
-                    continue;
-                }
-            };
-            let parameters = match parameters {
-                Ok(p) => p,
-                Err(problems) => {
-                    self.problems.extend(problems);
-                    continue;
-                }
-            };
-            for p in parameters {
-                let name = p.name.strip_prefix(prefix).unwrap_or(&p.name).to_owned();
-                let (el, var) = match scope {
-                    Scope::Component(e) => (e.to_owned(), name),
-                    Scope::System(path) => match name.split_once('.') {
-                        Some((e, v)) => (join(path, e), v.to_owned()),
-                        None => {
-                            self.problems.push((p.origin.clone(), format!("system-level parameter {name:?} must be named element.variable")));
-                            continue;
-                        }
-                    },
-                };
-                out.push(StartValue {
-                    element: el,
-                    variable: var,
-                    value: p.value,
-                    origin: p.origin,
-                });
-            }
-        }
-        out
-    }
-
-    /// `<ssd:Units>`: `ssc:Unit` with `ssc:BaseUnit`, the same shape as FMI's UnitDefinitions.
-    fn units(&mut self, root: &Element) -> Vec<model_description::Unit> {
-        let mut out = Vec::new();
-        for u in root
-            .child("Units")
-            .into_iter()
-            .flat_map(|u| u.children_named("Unit"))
-        {
-            let Some(name) = u.attr("name") else {
-                self.problem(u, "<ssc:Unit> without name".into());
-                continue;
-            };
-            let base_unit = u.child("BaseUnit").map(|b| {
-                let mut exp = |a: &str| match b.attr(a).map(|v| v.trim().parse::<i32>()) {
-                    Some(Ok(e)) => Some(e),
-                    Some(Err(_)) => {
-                        self.problem(b, format!("{a}: not an integer exponent"));
-                        None
-                    }
-                    None => None,
-                };
-                let (kg, m, s, a, k, mol, cd, rad) = (
-                    exp("kg"),
-                    exp("m"),
-                    exp("s"),
-                    exp("A"),
-                    exp("K"),
-                    exp("mol"),
-                    exp("cd"),
-                    exp("rad"),
-                );
-                model_description::BaseUnit {
-                    kg,
-                    m,
-                    s,
-                    a,
-                    k,
-                    mol,
-                    cd,
-                    rad,
-                    factor: self.num(b, "factor"),
-                    offset: self.num(b, "offset"),
-                }
-            });
-            out.push(model_description::Unit {
-                name: name.to_owned(),
-                base_unit,
-                display_units: Vec::new(),
-            });
-        }
-        out
-    }
-
-    fn experiment(&mut self, root: &Element, sys: &Element) -> Experiment {
-        let mut ex = Experiment::default();
-        if let Some(de) = root.child("DefaultExperiment") {
-            ex.start_time = self.num(de, "startTime");
-            ex.stop_time = self.num(de, "stopTime");
-            for a in de.annotations("com.opensimulationplatform") {
-                if let Some(f) = a.find("FixedStepAlgorithm") {
-                    ex.step_size = self
-                        .num(f, "baseStepSize")
-                        .or_else(|| self.num(f, "stepSize"));
-                }
-            }
-        }
-        if ex.step_size.is_none() {
-            for a in sys.annotations("org.openmodelica") {
-                if let Some(f) = a.find("FixedStepMaster") {
-                    ex.step_size = self.num(f, "stepSize");
-                }
-            }
-        }
-        ex
-    }
-
-    /// Notes a component's osp:StepSizeHint (applied once the base step is known).
-    fn hint(&mut self, e: &Element, full: &str) {
-        let Some(hint_el) = e
-            .annotations("com.opensimulationplatform")
-            .find_map(|a| a.find("StepSizeHint"))
-        else {
-            return;
-        };
-        if let Some(hint) = self.num(hint_el, "value") {
-            let o = self.origin(hint_el);
-            self.hints.push((full.to_owned(), hint, o));
-        }
-    }
-
-    /// osp:StepSizeHint per component -> step multiple of the base step (rounded, at least 1).
-    fn step_multiples(&mut self, system: &mut System) {
-        for (name, hint, origin) in std::mem::take(&mut self.hints) {
-            let Some(base) = system.experiment.step_size else {
-                self.problems.push((
-                    origin,
-                    "osp:StepSizeHint without a base step (osp:FixedStepAlgorithm baseStepSize)"
-                        .into(),
-                ));
-                continue;
-            };
-            let multiple = (hint / base).round().max(1.0);
-            if ((multiple * base) - hint).abs() > 1e-9 * hint.abs().max(1e-300) {
-                log::warn!(
-                    "{origin}: step size hint {hint} rounded to {multiple} x base step {base}"
-                );
-            }
-            if let Some(c) = system.components.iter_mut().find(|c| c.name == name) {
-                c.step_multiple = multiple as u64;
-            }
-        }
-    }
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::indexing_slicing)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn component_sources_are_uri_references() {
-        assert_eq!(
-            source_path("resources/a%20b.fmu"),
-            PathBuf::from("resources/a b.fmu")
-        );
-        assert_eq!(
-            source_path("file:///tmp/x.fmu"),
-            PathBuf::from("///tmp/x.fmu")
-        );
-        assert_eq!(
-            source_path("file://localhost/tmp/x.fmu"),
-            PathBuf::from("/tmp/x.fmu")
-        );
-        assert_eq!(source_path("100%.fmu"), PathBuf::from("100%.fmu"));
-        assert_eq!(
-            Path::new("/base").join(source_path("file:///tmp/x.fmu")),
-            PathBuf::from("/tmp/x.fmu")
-        );
-    }
-
-    /// A root with a component and Outer { k, Inner { m } }; Outer binds "k.mode" and "Inner.m.mode".
-    const NESTED: &str = r#"<ssd:SystemStructureDescription xmlns:ssd="x" xmlns:ssc="y" xmlns:ssv="z" version="1.0" name="n">
-<ssd:System name="root">
- <ssd:Connectors><ssd:Connector name="x" kind="input"><ssc:Real/></ssd:Connector></ssd:Connectors>
- <ssd:Elements>
-  <ssd:Component name="top" source="top.fmu"/>
-  <ssd:System name="Outer">
-   <ssd:Connectors><ssd:Connector name="in" kind="input"/></ssd:Connectors>
-   <ssd:Elements>
-    <ssd:Component name="k" source="sub/k.fmu"/>
-    <ssd:System name="Inner"><ssd:Elements><ssd:Component name="m" source="m.fmu"/></ssd:Elements></ssd:System>
-   </ssd:Elements>
-   <ssd:Connections><ssd:Connection startElement="" startConnector="in" endElement="k" endConnector="u"/></ssd:Connections>
-   <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="p"><ssv:Parameters>
-    <ssv:Parameter name="k.mode"><ssv:Integer value="1"/></ssv:Parameter>
-    <ssv:Parameter name="Inner.m.mode"><ssv:Integer value="2"/></ssv:Parameter>
-   </ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
-  </ssd:System>
- </ssd:Elements>
- <ssd:Connections>
-  <ssd:Connection startConnector="x" endElement="Outer" endConnector="in"><ssc:LinearTransformation factor="2"/></ssd:Connection>
-  <ssd:Connection startElement="top" startConnector="y" endElement="Outer" endConnector="in"/>
- </ssd:Connections>
-</ssd:System>
-</ssd:SystemStructureDescription>"#;
-
-    #[test]
-    fn nested_systems_flatten_into_dotted_components_bindings_and_connections() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("n.ssd");
-        std::fs::write(&path, NESTED).unwrap();
-        let e = read_ssd(&path).err().unwrap().to_string();
-        // Outer.in is driven twice (from x and from top.y): one problem, at the inner connection.
-        assert!(
-            e.contains("1 problem(s)")
-                && e.contains(
-                    "n.ssd:12: connector \"in\" of system \"Outer\" is driven by 2 connections ("
-                ),
-            "{e}"
-        );
-        std::fs::write(&path, NESTED.replace(r#"<ssd:Connection startElement="top" startConnector="y" endElement="Outer" endConnector="in"/>"#, "")).unwrap();
-        let s = read_ssd(&path).unwrap();
-        let names: Vec<&str> = s.components.iter().map(|c| c.name.as_str()).collect();
-        assert_eq!(names, ["top", "Outer.k", "Outer.Inner.m"]);
-        assert_eq!(s.components[1].source, dir.path().join("sub/k.fmu"));
-        assert_eq!(s.connectors.len(), 1);
-        let c = &s.connections[0];
-        assert_eq!(
-            (c.start_element.as_str(), c.start_connector.as_str()),
-            ("", "x")
-        );
-        assert_eq!(
-            (c.end_element.as_str(), c.end_connector.as_str()),
-            ("Outer.k", "u")
-        );
-        assert_eq!(
-            c.transformation,
-            Some(crate::system::Transformation::Linear {
-                factor: 2.0,
-                offset: 0.0
-            })
-        );
-        let starts: Vec<(&str, &str)> = s
-            .start_values
-            .iter()
-            .map(|v| (v.element.as_str(), v.variable.as_str()))
-            .collect();
-        assert_eq!(starts, [("Outer.k", "mode"), ("Outer.Inner", "m.mode")]);
-        assert_eq!(
-            s.split_qualified("Outer.Inner.m.mode")
-                .map(|(i, v)| (i, v.to_owned())),
-            Some((2, "mode".to_owned()))
-        );
-    }
-}
+mod tests;

@@ -8,6 +8,8 @@ use std::path::Path;
 pub struct Parameter {
     pub name: String,
     pub value: String,
+    /// The typed element the value was written in: Real, Integer, Boolean, String or Enumeration.
+    pub type_name: String,
     pub origin: Origin,
 }
 
@@ -66,10 +68,11 @@ pub fn parameters(set: &Element, file: &Path) -> Parameters {
                 "Real" | "Integer" | "Boolean" | "String" | "Enumeration"
             )
         });
-        match typed.and_then(|t| t.attr("value")) {
-            Some(v) => out.push(Parameter {
+        match typed.and_then(|t| Some((t.name.as_str(), t.attr("value")?))) {
+            Some((type_name, v)) => out.push(Parameter {
                 name: name.to_owned(),
                 value: v.to_owned(),
+                type_name: type_name.to_owned(),
                 origin,
             }),
             None => problems.push((

@@ -1,17 +1,23 @@
-//! Resolving a [`System`] against its loaded FMUs: every connection, start value and declared connector
-//! checked, all problems reported at once with file and line; then the Gauss-Seidel order and the
-//! algebraic loops, from the ModelStructure output dependencies.
+//! Resolving a [`System`] against its loaded FMUs: every connection, start value, system parameter
+//! connector and declared connector checked, and connected components' shared parameters compared,
+//! all problems reported at once with file and line; then the Gauss-Seidel order and the algebraic
+//! loops, from the ModelStructure output dependencies.
 //!
 //! One module per question: `connection` (may this output drive that input, and how is the value
 //! converted), `transformation` (what a mapping or linear transformation asks for), `units`
 //! (the factor and offset between two units), `root` (what the root system's connectors drive
-//! and record), `connectors` (do declared connectors match their FMU), `starts` (which start
-//! values are set, to what), `order` (in which order to step, and where the algebraic loops are).
+//! and record), `connectors` (do declared connectors match their FMU), `parameters` (which value
+//! each system parameter connector holds and which component parameters receive it), `starts`
+//! (which start values are set, to what: the precedence rules), [`shared`] (do connected
+//! components agree on the parameters they must share), `order` (in which order to step, and
+//! where the algebraic loops are).
 
 mod connection;
 mod connectors;
 mod order;
+mod parameters;
 mod root;
+pub mod shared;
 mod starts;
 mod transformation;
 mod units;
@@ -67,10 +73,15 @@ pub struct Wire {
     pub map: Option<ValueMap>,
 }
 
+/// A value set before initialization: the one that won for this variable (see the `starts` module).
 #[derive(Clone, Debug, PartialEq)]
 pub struct StartSetting {
     pub target: VarRef,
     pub value: Value,
+    /// Where the value was given (a binding's file and line, or the command line).
+    pub origin: Origin,
+    /// The system parameter connector it came through, if any.
+    pub via: Option<String>,
 }
 
 #[derive(Clone, Debug, Default)]
@@ -152,7 +163,11 @@ pub fn resolve(system: &System, fmus: &[Fmu]) -> Result<Wiring, Vec<Problem>> {
             Err(messages) => messages.into_iter().for_each(&mut bad),
         }
     }
-    starts::resolve_starts(system, fmus, &mut wiring, &mut problems);
+    let mut offers = starts::offers(system, fmus, &mut wiring, &mut problems);
+    let propagation = parameters::propagate(system, fmus, &mut problems);
+    offers.extend(propagation.offers);
+    wiring.starts = starts::settle(offers, &mut problems);
+    shared::check(system, fmus, &wiring, &propagation.groups, &mut problems);
     if !problems.is_empty() {
         return Err(problems);
     }
