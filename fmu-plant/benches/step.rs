@@ -283,24 +283,27 @@ fn explore_scenario() {
     );
 }
 
-/// fmi2GetFMUstate / fmi2SetFMUstate cost (the master's rollback) and the state's size.
+/// fmi2GetFMUstate / fmi2SetFMUstate cost (the master's rollback: saving over the state saved
+/// before, restoring it), through the export layer as an importer calls it, and the size of the
+/// serialized state.
 fn bench_state() {
-    use fmi_export::Model;
-    let mut f = CablePlantFmu::standalone(Params::default()).unwrap();
-    f.advance(H).unwrap();
-    let mut bytes = Vec::new();
+    use fmi_export::harness::Harness;
+    let mut f = Harness::<CablePlantFmu>::instantiate("bench", None).unwrap();
+    f.initialize(0.0, None).unwrap();
+    f.do_step(0.0, H).unwrap();
+    let mut state = f.get_state().unwrap();
     let n = 200;
     let t0 = Instant::now();
     for _ in 0..n {
-        bytes.clear();
-        f.save_state(&mut bytes).unwrap();
+        f.get_state_into(&mut state).unwrap();
     }
     let save = t0.elapsed().as_secs_f64() / n as f64;
     let t0 = Instant::now();
     for _ in 0..n {
-        f.load_state(black_box(&bytes)).unwrap();
+        f.set_state(black_box(&state)).unwrap();
     }
     let load = t0.elapsed().as_secs_f64() / n as f64;
+    let bytes = f.serialize_state(&state).unwrap();
     println!(
         "FMU state, m = {:2}: {} bytes, save {:.1} us, restore {:.1} us",
         acts_interface::M,

@@ -13,7 +13,6 @@ pub mod params;
 pub mod physics;
 pub mod sensors;
 pub mod truth;
-mod variables;
 pub mod ziggurat;
 
 pub use config::PlantConfig;

@@ -84,7 +84,7 @@ impl Default for Params {
 
 impl Params {
     /// The scenario ([`Scenario::resolve`]); an empty name gives no obstacles and `start`.
-    pub fn scenario(&self, resources: Option<&Path>) -> Result<Scenario, String> {
+    fn scenario(&self, resources: Option<&Path>) -> Result<Scenario, String> {
         match Spec::parse(&self.scenario) {
             Spec::None => Ok(Scenario::empty(self.start.clone())),
             _ => Scenario::resolve(&self.scenario, resources).map_err(|e| e.to_string()),

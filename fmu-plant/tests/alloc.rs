@@ -1,6 +1,8 @@
 //! Heap allocations per communication step, counted by a global allocator: the plant's own per-step
 //! work (noise, outputs, clearance) allocates nothing; rapier 0.36's step allocates a fixed few
 //! temporary buffers per step inside its pipeline (not reachable from here), which must not grow.
+//! Saving the FMU state over the one saved before (a master's rollback, every step) allocates a
+//! fixed few too: the obstacles' JSON text and a sorted copy of one of rapier's maps.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -9,8 +11,9 @@
 )]
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::cell::Cell;
 
+use fmi_export::harness::{Harness, Step};
 use fmu_plant::hover::{static_tensions, Hover};
 use fmu_plant::outputs::{Noise, Outputs};
 use fmu_plant::params::Params;
@@ -19,19 +22,27 @@ use fmu_plant::{CablePlantFmu, Inputs};
 
 struct Counting;
 
-static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+thread_local! {
+    // Per thread: the test harness's own threads allocate at any time. `const` and without a
+    // destructor, so that reading it never allocates.
+    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+fn count() {
+    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+}
 
 // SAFETY: forwards to the system allocator; only counts.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -39,8 +50,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
+/// Allocations on this thread so far (the plant's world steps on the calling thread).
 fn allocations() -> u64 {
-    ALLOCATIONS.load(Ordering::Relaxed)
+    ALLOCATIONS.with(Cell::get)
 }
 
 /// The FMU at its defaults (default scenario, hover attitude), hovering at its statics.
@@ -66,7 +78,24 @@ fn steps(f: &mut CablePlantFmu, hover: &Hover, u: &mut Inputs, n: usize) -> u64 
     allocations() - a0
 }
 
-// One test only: the counter is global, and tests in one binary run on parallel threads.
+/// Allocations of `n` fmi2GetFMUstate calls over a state saved before, through the export layer,
+/// on an instance at its defaults (the default scenario's obstacles) after a few steps.
+fn state_saves(n: usize) -> u64 {
+    let mut f = Harness::<CablePlantFmu>::instantiate("alloc", None).unwrap();
+    f.initialize(0.0, None).unwrap();
+    let mut state = f.get_state().unwrap();
+    for k in 0..10 {
+        assert_eq!(f.do_step(k as f64 * 0.002, 0.002).unwrap(), Step::Completed);
+        f.get_state_into(&mut state).unwrap();
+    }
+    let a0 = allocations();
+    for _ in 0..n {
+        f.get_state_into(&mut state).unwrap();
+    }
+    allocations() - a0
+}
+
+// One test: its parts share the hovering plant.
 #[test]
 fn allocations_per_step() {
     let (mut f, hover) = hovering_fmu();
@@ -96,4 +125,13 @@ fn allocations_per_step() {
     println!("allocations per FMU step: {:.2}", first as f64 / 500.0);
     assert_eq!(first, second, "allocations per step changed over time");
     assert!(first <= 500 * 6, "{first} allocations in 500 steps");
+
+    let first = state_saves(200);
+    let second = state_saves(200);
+    println!(
+        "allocations per FMU state save: {:.2}",
+        first as f64 / 200.0
+    );
+    assert_eq!(first, second, "allocations per save changed");
+    assert!(first <= 200 * 4, "{first} allocations in 200 saves");
 }

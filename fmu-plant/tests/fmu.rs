@@ -1,4 +1,5 @@
-//! The FMU model driven directly: determinism, save/restore, parameters, outputs.
+//! The FMU model driven directly (determinism, parameters, outputs) and through the export layer's C
+//! functions as an importer drives it (parameters taken in, saved states restored or refused).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -6,7 +7,13 @@
     clippy::panic
 )]
 
-use fmi_export::{Access, Context, LogLevel, Model, Variable};
+use fmi_export::ffi::Fmi2Status;
+use fmi_export::harness::{Harness, Step};
+use fmi_export::table::Table;
+use fmi_export::{
+    place, Access, Context, LogLevel, Model, ModelInfo, StateReader, StateWriter, StepOutcome,
+    Variable,
+};
 use fmu_plant::params::Params;
 use fmu_plant::CablePlantFmu;
 
@@ -39,6 +46,15 @@ fn set(vars: &[Variable<CablePlantFmu>], f: &mut CablePlantFmu, name: &str, x: f
     }
 }
 
+/// The outputs a run records each step.
+const TRACED: [&str; 5] = [
+    "payload.p[3]",
+    "payload.q[2]",
+    "quad[2].omega[1]",
+    "truth.quad[5].p[1]",
+    "cable[4].tension",
+];
+
 /// Hover thrust on every quadrotor (the payload sinks a bit: no controller), a few outputs per step.
 fn run(f: &mut CablePlantFmu, vars: &[Variable<CablePlantFmu>], steps: usize) -> Vec<u64> {
     let ctx = Context::new("plant", None, &logger);
@@ -56,13 +72,7 @@ fn run(f: &mut CablePlantFmu, vars: &[Variable<CablePlantFmu>], steps: usize) ->
         set(vars, f, "payload.f_ext[1]", 0.3);
         f.do_step(&ctx, k as f64 * 0.002, 0.002).unwrap();
         f.update_outputs(0.0).unwrap();
-        for name in [
-            "payload.p[3]",
-            "payload.q[2]",
-            "quad[2].omega[1]",
-            "truth.quad[5].p[1]",
-            "cable[4].tension",
-        ] {
+        for name in TRACED {
             trace.push(get(vars, f, name).to_bits());
         }
     }
@@ -77,21 +87,20 @@ fn same_parameters_same_seed_same_bits() {
     assert_eq!(a, b);
 }
 
+/// Through the layer: fmi2GetFMUstate / fmi2SerializeFMUstate, then the same run twice.
 #[test]
 fn state_save_restore_reproduces_the_run() {
-    let vars = CablePlantFmu::variables();
-    let mut f = new_fmu();
-    run(&mut f, &vars, 100);
-    let mut saved = vec![];
-    f.save_state(&mut saved).unwrap();
-    let first = run(&mut f, &vars, 200);
-    f.load_state(&saved).unwrap();
-    let second = run(&mut f, &vars, 200);
+    let mut f = initialized::<CablePlantFmu>("save");
+    hover(&mut f, 0, 100);
+    let saved = serialized_state(&mut f);
+    let first = hover(&mut f, 100, 200);
+    restore(&mut f, &saved).unwrap();
+    let second = hover(&mut f, 100, 200);
     assert_eq!(first, second);
     // Into a fresh instance as well (fmi2DeSerializeFMUstate on another instance).
-    let mut g = new_fmu();
-    g.load_state(&saved).unwrap();
-    assert_eq!(run(&mut g, &vars, 200), first);
+    let mut g = initialized::<CablePlantFmu>("fresh");
+    restore(&mut g, &saved).unwrap();
+    assert_eq!(hover(&mut g, 100, 200), first);
 }
 
 #[test]
@@ -170,6 +179,7 @@ fn defaults_are_the_default_scenario_in_equilibrium() {
     assert!(get(&vars, &f, "truth.quad[1].rpy[2]").abs() > 0.05);
 }
 
+/// `rebuild` (the layer calls it after fixed parameters were set) builds the world they define.
 #[test]
 fn parameters_rebuild_the_world_before_initialization() {
     let vars = CablePlantFmu::variables();
@@ -178,11 +188,11 @@ fn parameters_rebuild_the_world_before_initialization() {
     assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 4.0);
     // No scenario: no obstacles, the start pose of the start.* parameters.
     set_string(&vars, &mut f, "scenario", "");
-    f.update_outputs(0.0).unwrap();
+    f.rebuild(&ctx, 0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 2.0);
     set(&vars, &mut f, "start.p[3]", 3.5);
     set(&vars, &mut f, "noise.position", 0.0);
-    f.update_outputs(0.0).unwrap();
+    f.rebuild(&ctx, 0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 3.5);
     assert_eq!(get(&vars, &f, "payload.p[3]"), 3.5);
     // Cables start taut: zero stretch, not slack; no obstacles: clearance 1000 m.
@@ -214,6 +224,7 @@ fn scenario_file_sets_obstacles_and_start() {
     let vars = CablePlantFmu::variables();
     let mut f = CablePlantFmu::new(&ctx).unwrap();
     set_string(&vars, &mut f, "scenario", "s.json");
+    f.rebuild(&ctx, 0.0).unwrap();
     f.initialize(&ctx, 0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[2]"), 2.0);
     assert!((get(&vars, &f, "truth.payload.rpy[3]") - 0.5).abs() < 1e-12);
@@ -223,7 +234,7 @@ fn scenario_file_sets_obstacles_and_start() {
     // A missing file fails the build of the world, naming the file.
     let mut g = CablePlantFmu::new(&ctx).unwrap();
     set_string(&vars, &mut g, "scenario", "missing.json");
-    let e = g.initialize(&ctx, 0.0).unwrap_err();
+    let e = g.rebuild(&ctx, 0.0).unwrap_err();
     assert!(
         e.contains(&dir.join("missing.json").display().to_string()),
         "{e}"
@@ -294,4 +305,158 @@ fn hover_attitude_starts_in_equilibrium() {
             }
         }
     }
+}
+
+/// An instance of `M` behind the export layer's C functions, initialized at t = 0 with its start
+/// values.
+fn initialized<M: Model>(name: &str) -> Harness<M> {
+    let mut h = Harness::<M>::instantiate(name, None).unwrap();
+    h.initialize(0.0, None).unwrap();
+    h
+}
+
+/// Steps `k0 .. k0 + steps` through the layer with [`run`]'s inputs (thrust counted from k0), the
+/// same outputs recorded.
+fn hover(f: &mut Harness<CablePlantFmu>, k0: usize, steps: usize) -> Vec<u64> {
+    let mut trace = vec![];
+    for k in 0..steps {
+        for i in 1..=acts_interface::M {
+            let name = format!("quad[{i}].thrust");
+            f.set_real(&name, 9.0 + 0.01 * k as f64).unwrap();
+        }
+        f.set_real("payload.f_ext[1]", 0.3).unwrap();
+        let t = (k0 + k) as f64 * 0.002;
+        assert_eq!(f.do_step(t, 0.002).unwrap(), Step::Completed);
+        for name in TRACED {
+            trace.push(f.real(name).unwrap().to_bits());
+        }
+    }
+    trace
+}
+
+/// fmi2GetFMUstate, then fmi2SerializeFMUstate: the bytes an importer would store.
+fn serialized_state<M: Model>(h: &mut Harness<M>) -> Vec<u8> {
+    let state = h.get_state().unwrap();
+    let bytes = h.serialize_state(&state).unwrap();
+    h.free_state(state).unwrap();
+    bytes
+}
+
+/// fmi2DeSerializeFMUstate, then fmi2SetFMUstate; `Err` is what the layer logged.
+fn restore<M: Model>(h: &mut Harness<M>, bytes: &[u8]) -> Result<(), String> {
+    let state = h.deserialize_state(bytes)?;
+    let restored = h.set_state(&state);
+    h.free_state(state)?;
+    restored
+}
+
+/// Another model of this export layer, whose saved states the plant must refuse.
+struct Other {
+    x: f64,
+}
+
+impl Model for Other {
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "Other".into(),
+            model_identifier: "Other".into(),
+            description: "one number".into(),
+            default_start_time: 0.0,
+            default_stop_time: 1.0,
+            default_step_size: 0.1,
+            variable_step: true,
+            provenance: fmi_export::provenance!(),
+        }
+    }
+
+    fn variables() -> Vec<Variable<Self>> {
+        let mut t = Table::<Self>::new();
+        t.input("x", "1", "a number", place!(s.x));
+        t.into_vec()
+    }
+
+    fn new(_ctx: &Context) -> Result<Self, String> {
+        Ok(Other { x: 0.0 })
+    }
+
+    fn do_step(&mut self, _ctx: &Context, _t: f64, _h: f64) -> Result<StepOutcome, String> {
+        Ok(StepOutcome::Completed)
+    }
+
+    const CAN_SAVE_STATE: bool = true;
+
+    fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
+        out.put(&self.x)
+    }
+
+    fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
+        self.x = input.get()?;
+        Ok(())
+    }
+}
+
+/// `bytes` restored into `f` fails with fmi2Error, and the layer's message says `why`.
+fn refused(f: &mut Harness<CablePlantFmu>, bytes: &[u8], why: &str) {
+    let said = restore(f, bytes).unwrap_err();
+    assert!(said.contains(why), "'{said}' does not say '{why}'");
+    let last = f.log().pop().unwrap();
+    assert_eq!(last.status, Fmi2Status::Error as i32, "{last:?}");
+    assert_eq!(last.category, "logStatusError");
+}
+
+/// `good` with its model values edited by `edit`, framed again with a valid checksum.
+fn reframed(good: &[u8], edit: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
+    let mut body = good[..good.len() - 8].to_vec();
+    edit(&mut body);
+    let sum = fmi_export::fmu_state::checksum(&body);
+    body.extend_from_slice(&sum.to_le_bytes());
+    body
+}
+
+/// A truncated, a corrupted and another model's state are refused with fmi2Error, saying why, and
+/// so are well-framed states whose values are cut short or followed by more; the plant is
+/// untouched and still restores its own state bit for bit.
+#[test]
+fn damaged_or_foreign_states_are_refused() {
+    let mut f = initialized::<CablePlantFmu>("refuse");
+    hover(&mut f, 0, 10);
+    let good = serialized_state(&mut f);
+    let next = hover(&mut f, 10, 20);
+    refused(&mut f, &good[..good.len() - 1], "truncated");
+    refused(&mut f, &good[..good.len() / 2], "truncated");
+    let mut corrupted = good.clone();
+    corrupted[good.len() / 2] ^= 0x10;
+    refused(&mut f, &corrupted, "corrupt");
+    let foreign = serialized_state(&mut initialized::<Other>("other"));
+    refused(&mut f, &foreign, "another build or model");
+    let cut = reframed(&good, |b| b.truncate(b.len() - 100));
+    refused(&mut f, &cut, "restoring the state");
+    let extended = reframed(&good, |b| b.push(0));
+    refused(&mut f, &extended, "did not read");
+    // Nothing of the refused states reached the plant: its outputs are those of its last step...
+    let now: Vec<u64> = TRACED
+        .iter()
+        .map(|n| f.real(n).unwrap().to_bits())
+        .collect();
+    assert_eq!(now, next[next.len() - TRACED.len()..]);
+    // ... and its own state still restores.
+    restore(&mut f, &good).unwrap();
+    assert_eq!(hover(&mut f, 10, 20), next);
+}
+
+/// Through the layer: fixed parameters set before and in Initialization Mode rebuild the world
+/// before the next read, so outputs in Initialization Mode show the initial state.
+#[test]
+fn parameters_set_through_the_layer_rebuild_the_world() {
+    let mut f = Harness::<CablePlantFmu>::instantiate("rebuild", None).unwrap();
+    f.set_string("scenario", "").unwrap();
+    f.setup_experiment(0.0, None).unwrap();
+    f.enter_initialization_mode().unwrap();
+    assert_eq!(f.real("truth.payload.p[3]").unwrap(), 2.0);
+    f.set_real("start.p[3]", 3.5).unwrap();
+    assert_eq!(f.real("truth.payload.p[3]").unwrap(), 3.5);
+    f.set_real("start.p[3]", 3.0).unwrap();
+    f.exit_initialization_mode().unwrap();
+    assert_eq!(f.real("truth.payload.p[3]").unwrap(), 3.0);
+    assert_eq!(f.real("clearance.min").unwrap(), 1000.0);
 }
