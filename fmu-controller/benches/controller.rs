@@ -16,9 +16,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use acts_interface::scenario::COLUMNS_SCENARIO_JSON;
+use acts_interface::world::COLUMNS_WORLD_JSON;
 use acts_interface::Geometry;
-use acts_interface::Scenario;
+use acts_interface::World;
 use criterion::{BenchmarkId, Criterion};
 use fmu_controller::shared::{Measured, Operator, SharedController, SharedParams};
 use nalgebra::{Rotation3, Vector3};
@@ -61,9 +61,7 @@ fn start(m: usize) -> Measured {
 
 fn setup(m: usize) -> (SharedController, Measured, Operator) {
     let measured = start(m);
-    let obstacles = Scenario::from_json(COLUMNS_SCENARIO_JSON)
-        .unwrap()
-        .obstacles;
+    let obstacles = World::from_json(COLUMNS_WORLD_JSON).unwrap().obstacles;
     let controller =
         SharedController::new(SharedParams::nominal(m), &obstacles, 0.0, &measured).unwrap();
     (controller, measured, Operator::default())

@@ -1,5 +1,5 @@
 //! Cost per sample of the inputs provider and the reference trajectory generator (Fig. 3, 5) at
-//! m = 8 and m = 12, in the default scenario (narrow passage) with the avoidance active.
+//! m = 8 and m = 12, in the default world (narrow passage) with the avoidance active.
 //! A plain bench binary (`cargo bench -p fmu-controller --bench reference`): mean wall time per
 //! call over many calls after a warm-up.
 #![allow(
@@ -12,7 +12,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use acts_interface::{geometry, Scenario};
+use acts_interface::{geometry, World};
 use fmu_controller::input_shaper::{RangeLimiter, RangeParams, RangeState};
 use fmu_controller::inputs::{HumanCommand, ObstacleAvoidance};
 use fmu_controller::model::rotation::rpy_from_rotation;
@@ -39,7 +39,7 @@ fn time(n: usize, mut f: impl FnMut()) -> f64 {
 
 fn bench(m: usize) {
     let sys = SystemParams::nominal(m);
-    let scenario = Scenario::default_scenario().unwrap();
+    let world = World::default_world().unwrap();
     let alpha: Vec<f64> = (0..m).map(|i| geometry::nominal_azimuth(i, m)).collect();
     let eta_0 = geometry::ELEVATION_NOMINAL;
     let n_des: Vec<_> = alpha.iter().map(|a| direction(eta_0, *a)).collect();
@@ -54,7 +54,7 @@ fn bench(m: usize) {
     let n = 20_000;
 
     let mut oa =
-        ObstacleAvoidance::new(Default::default(), &scenario.obstacles, &sys.b, &sys.rho).unwrap();
+        ObstacleAvoidance::new(Default::default(), &world.obstacles, &sys.b, &sys.rho).unwrap();
     let t_obs = time(n, || oa.update(black_box(&p), &r, &n_ref));
 
     let mut dib_box = Dib::new(dib_params(Reading::Box), m).unwrap();
@@ -103,7 +103,7 @@ fn bench(m: usize) {
     let mut chain = ReferenceChain::new(
         &GeneratorParams::nominal(&sys),
         formation,
-        &scenario.obstacles,
+        &world.obstacles,
         &start,
     )
     .unwrap();

@@ -272,9 +272,9 @@ fn run(duration: f64, command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64)) -> Vec
     run_in("", duration, command)
 }
 
-/// As [`run`], among the obstacles of `scenario` (the FMU's `scenario` parameter).
+/// As [`run`], among the obstacles of `world` (the FMU's `world` parameter).
 fn run_in(
-    scenario: &str,
+    world: &str,
     duration: f64,
     command: impl Fn(f64) -> ([f64; 3], [f64; 3], f64),
 ) -> Vec<Sample> {
@@ -283,8 +283,8 @@ fn run_in(
     let mut h = Harness::new();
     let step = 0.002;
     let substeps = 4;
-    // Free space: the default scenario's walls would be around the start pose.
-    h.set_string("scenario", scenario);
+    // Free space: the default world's walls would be around the start pose.
+    h.set_string("world", world);
     h.fmu.rebuild(&ctx, 0.0).unwrap();
     h.measure(&plant);
     h.fmu.initialize(&ctx, 0.0).unwrap();
@@ -456,10 +456,10 @@ fn obstacle_avoidance_stops_short_of_a_wall() {
 }
 
 #[test]
-fn shipped_scenarios_resolve_with_the_interface_rule() {
-    // The FMU's resources/ is interface/scenarios itself (fmus/shared-controller/Cargo.toml).
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../interface/scenarios");
-    let resolve = acts_interface::Scenario::resolve;
+fn shipped_worlds_resolve_with_the_interface_rule() {
+    // The FMU's resources/ is interface/worlds itself (fmus/shared-controller/Cargo.toml).
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../interface/worlds");
+    let resolve = acts_interface::World::resolve;
     assert_eq!(
         resolve("columns.json", Some(&dir)).unwrap().obstacles.len(),
         4
@@ -468,39 +468,39 @@ fn shipped_scenarios_resolve_with_the_interface_rule() {
     assert!(resolve("", None).unwrap().obstacles.is_empty());
 }
 
-/// The `scenario` parameter goes through the shared rule: a missing file fails the rebuild (so
-/// fmi2EnterInitializationMode) with its path, and the default is the interface's default scenario.
+/// The `world` parameter goes through the shared rule: a missing file fails the rebuild (so
+/// fmi2EnterInitializationMode) with its path, and the default is the interface's default world.
 #[test]
-fn scenario_parameter_uses_the_shared_rule() {
-    let ctx = Context::new("scenario", None, &log);
+fn world_parameter_uses_the_shared_rule() {
+    let ctx = Context::new("world", None, &log);
     let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
     let mut h = Harness::new();
-    let default = h.fmu_string("scenario");
-    assert_eq!(default, acts_interface::scenario::DEFAULT_SCENARIO);
-    h.set_string("scenario", "/nonexistent/scenario.json");
+    let default = h.fmu_string("world");
+    assert_eq!(default, acts_interface::world::DEFAULT_WORLD);
+    h.set_string("world", "/nonexistent/world.json");
     h.measure(&plant);
     let e = h.fmu.rebuild(&ctx, 0.0).unwrap_err();
-    assert!(e.contains("/nonexistent/scenario.json"), "{e}");
+    assert!(e.contains("/nonexistent/world.json"), "{e}");
 }
 
-/// The scenario file is read when the `scenario` parameter changes, not when another fixed
+/// The world file is read when the `world` parameter changes, not when another fixed
 /// parameter does, nor at initialization or at a read in Initialization Mode.
 #[test]
-fn the_scenario_file_is_read_only_when_the_parameter_changes() {
-    let ctx = Context::new("scenario", None, &log);
+fn the_world_file_is_read_only_when_the_parameter_changes() {
+    let ctx = Context::new("world", None, &log);
     let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
     let path = std::env::temp_dir().join(format!("wall-{}.json", std::process::id()));
     let wall = r#"{"obstacles": [{"type": "box", "centre": [3.5, 0.0, 2.0], "half_extents": [0.2, 3.0, 3.0]}]}"#;
     std::fs::write(&path, wall).unwrap();
     let mut h = Harness::new();
-    h.set_string("scenario", path.to_str().unwrap());
+    h.set_string("world", path.to_str().unwrap());
     h.fmu.rebuild(&ctx, 0.0).unwrap();
     std::fs::remove_file(&path).unwrap();
-    // Gone from here on: another fixed parameter, or the same scenario set again, reads nothing.
+    // Gone from here on: another fixed parameter, or the same world set again, reads nothing.
     let v = h.index["shaper.V"];
     h.set_at(v, 0.4);
     h.fmu.rebuild(&ctx, 0.0).unwrap();
-    h.set_string("scenario", path.to_str().unwrap());
+    h.set_string("world", path.to_str().unwrap());
     h.fmu.rebuild(&ctx, 0.0).unwrap();
     h.measure(&plant);
     h.fmu.update_outputs(0.0).unwrap();
@@ -513,7 +513,7 @@ fn the_scenario_file_is_read_only_when_the_parameter_changes() {
     );
     // A fresh instance does read it, and finds it gone.
     let mut fresh = Harness::new();
-    fresh.set_string("scenario", path.to_str().unwrap());
+    fresh.set_string("world", path.to_str().unwrap());
     let e = fresh.fmu.rebuild(&ctx, 0.0).unwrap_err();
     assert!(e.contains(path.to_str().unwrap()), "{e}");
 }
@@ -525,7 +525,7 @@ fn declared_output_dependencies_are_complete() {
     let ctx = Context::new("dependencies", None, &log);
     let plant = Plant::nominal(Vector3::new(0.0, 0.0, 2.0));
     let mut h = Harness::new();
-    h.set_string("scenario", "");
+    h.set_string("world", "");
     h.fmu.rebuild(&ctx, 0.0).unwrap();
     h.measure(&plant);
     h.fmu.initialize(&ctx, 0.0).unwrap();

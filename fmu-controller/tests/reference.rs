@@ -533,7 +533,7 @@ mod counting {
 #[global_allocator]
 static ALLOCATOR: counting::Counting = counting::Counting;
 
-/// The chain of Fig. 5 in the default scenario, beside the end of a wall (avoidance active).
+/// The chain of Fig. 5 in the default world, beside the end of a wall (avoidance active).
 fn chain(m: usize, reading: Reading) -> ReferenceChain {
     let sys = SystemParams::nominal(m);
     let mut params = GeneratorParams::nominal(&sys);
@@ -545,8 +545,8 @@ fn chain(m: usize, reading: Reading) -> ReferenceChain {
         0.0,
         geometry::ELEVATION_NOMINAL,
     );
-    let scenario = acts_interface::Scenario::default_scenario().unwrap();
-    ReferenceChain::new(&params, formation, &scenario.obstacles, &start).unwrap()
+    let world = acts_interface::World::default_world().unwrap();
+    ReferenceChain::new(&params, formation, &world.obstacles, &start).unwrap()
 }
 
 /// No heap allocation per sample in the whole reference chain (box reading), after the first.

@@ -1,7 +1,7 @@
 //! FMU states of `SharedController.fmu` (canGetAndSetFMUstate, canSerializeFMUstate), driven
 //! through the export layer's FMI functions (`fmi_export::abi`, as the shared library exports them)
 //! in a closed loop with a toy plant that follows the controller's own references with a lag and a
-//! wobble, so every block (shapers, obstacle filters among the default scenario's obstacles, N_ref,
+//! wobble, so every block (shapers, obstacle filters among the default world's obstacles, N_ref,
 //! the tension distribution) keeps changing:
 //!
 //! - run N steps, save, run M more, restore, run M more: identical outputs, bit for bit;
@@ -27,7 +27,7 @@ use std::cell::Cell;
 use std::collections::HashMap;
 use std::ffi::{c_char, CString};
 
-use acts_interface::{signals as sig, Geometry, Scenario, M};
+use acts_interface::{signals as sig, Geometry, World, M};
 use fmi_export::ffi::*;
 use fmi_export::{abi, Access, Causality, Context, LogLevel, Model, Variable};
 use fmu_controller::reference::Reading;
@@ -73,11 +73,11 @@ fn allocations() -> usize {
 const H: f64 = 0.003;
 
 /// Steps before the save: by then a tension bound is active (the ActiveSet warm start is not
-/// empty) and the sphere of [`SCENARIO`] is within delta_max of the cables.
+/// empty) and the sphere of [`WORLD`] is within delta_max of the cables.
 const SAVE_AT: usize = 780;
 
 /// The default start with a sphere 0.6 m beside the payload's path (+y).
-const SCENARIO: &str = r#"{"start": {"position": [15.0, 0.0, 4.0], "yaw": 0.0},
+const WORLD: &str = r#"{"start": {"position": [15.0, 0.0, 4.0], "yaw": 0.0},
     "obstacles": [{"type": "sphere", "centre": [15.0, 2.6, 4.5], "radius": 0.5}]}"#;
 
 fn ignore(_: LogLevel, _: &str) {}
@@ -220,7 +220,7 @@ impl Harness {
     /// Non-default parameters, so that a restore must bring them along, and a sphere next to the
     /// start, so that the obstacle avoidance acts.
     fn set_parameters(&mut self, clarabel: bool) {
-        self.set_string("scenario", SCENARIO);
+        self.set_string("world", WORLD);
         self.set("shaper.V", 0.8);
         self.set("shaper.V_rot", 0.4);
         if clarabel {
@@ -557,7 +557,7 @@ fn period(c: &mut SharedController, t: f64) -> Vec<u8> {
 
 #[test]
 fn restart_is_new_bit_for_bit() {
-    let obstacles = Scenario::from_json(SCENARIO).unwrap().obstacles;
+    let obstacles = World::from_json(WORLD).unwrap().obstacles;
     let solvers = [
         (Solver::ActiveSet, Reading::Box),
         (Solver::Clarabel, Reading::Lp),

@@ -2,8 +2,8 @@
 //! real-time factor h / cost. Run: `cargo bench -p fmu-plant --bench step`.
 //!
 //! Measured: the plant world (rapier steps, forces, tensions), plus clearance against the default
-//! scenario's obstacles and the outputs (also with rapier's default CCD, the baseline of the
-//! plant's CCD-off setting); and the whole FMU model at this build's m (default scenario, noise,
+//! world's obstacles and the outputs (also with rapier's default CCD, the baseline of the
+//! plant's CCD-off setting); and the whole FMU model at this build's m (default world, noise,
 //! all outputs). Thread CPU time is the figure to read on a shared machine; instruction counts
 //! (`valgrind --tool=callgrind --toggle-collect='*CablePlantFmu*advance*'` on this binary) are
 //! the repeatable one.
@@ -17,7 +17,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use acts_interface::Scenario;
+use acts_interface::World;
 use fmu_plant::clearance::Clearance;
 use fmu_plant::hover::{self, Hover};
 use fmu_plant::params::Params;
@@ -81,13 +81,13 @@ fn hovering(mut cfg: PlantConfig) -> (Plant, Hover) {
     (plant, h)
 }
 
-/// One round of the plant world plus clearance at m quadrotors (default scenario), CPU seconds per
+/// One round of the plant world plus clearance at m quadrotors (default world), CPU seconds per
 /// step. `ccd_substeps`: `None` for the plant's setting, `Some(1)` for rapier's default (the
 /// baseline the plant's CCD-off setting is measured against, in the same run).
 fn plant_round(m: usize, ccd_substeps: Option<usize>) -> f64 {
-    let scenario = Scenario::default_scenario().unwrap();
-    let mut cfg = PlantConfig::nominal(m, &scenario.start);
-    cfg.obstacles = scenario.obstacles;
+    let world = World::default_world().unwrap();
+    let mut cfg = PlantConfig::nominal(m, &world.start);
+    cfg.obstacles = world.obstacles;
     let (mut plant, hover) = hovering(cfg);
     if let Some(n) = ccd_substeps {
         plant.state.params.max_ccd_substeps = n;
@@ -257,11 +257,11 @@ fn explore() {
     }
 }
 
-/// The default scenario at m = 8: plant steps alone, then clearance alone.
-fn explore_scenario() {
-    let scenario = Scenario::default_scenario().unwrap();
-    let mut cfg = PlantConfig::nominal(8, &scenario.start);
-    cfg.obstacles = scenario.obstacles;
+/// The default world at m = 8: plant steps alone, then clearance alone.
+fn explore_world() {
+    let world = World::default_world().unwrap();
+    let mut cfg = PlantConfig::nominal(8, &world.start);
+    cfg.obstacles = world.obstacles;
     let (mut plant, hover) = hovering(cfg);
     let mut u = Inputs::zero(8);
     let t0 = Instant::now();
@@ -277,7 +277,7 @@ fn explore_scenario() {
     }
     let clearance = t0.elapsed().as_secs_f64() / STEPS as f64;
     println!(
-        "default scenario, m = 8: step {:.1} us, clearance {:.1} us",
+        "default world, m = 8: step {:.1} us, clearance {:.1} us",
         step * 1e6,
         clearance * 1e6
     );
@@ -326,7 +326,7 @@ fn main() {
         return;
     }
     if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
-        explore_scenario();
+        explore_world();
         explore();
         return;
     }
@@ -342,14 +342,14 @@ fn main() {
         1 => plant_round(8, Some(1)),
         _ => plant_round(12, None),
     });
-    report("plant + clearance (default scenario), m = 8", m8);
+    report("plant + clearance (default world), m = 8", m8);
     report("  the same, rapier's default CCD", m8_ccd);
-    report("plant + clearance (default scenario), m = 12", m12);
+    report("plant + clearance (default world), m = 12", m12);
     let configs = [Params::default(), two_by_one()];
     let [fmu, baseline] = interleaved(|j| fmu_round(&configs[j]));
     let m = acts_interface::M;
     report(
-        &format!("CablePlantFmu::advance (default scenario), m = {m}"),
+        &format!("CablePlantFmu::advance (default world), m = {m}"),
         fmu,
     );
     report("  the same, 2 solver substeps x 1 PGS sweep", baseline);

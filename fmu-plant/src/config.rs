@@ -62,7 +62,7 @@ pub struct PlantConfig {
     pub quad: QuadConfig,
     /// One per quadrotor: m = cables.len().
     pub cables: Vec<CableConfig>,
-    /// Fixed obstacles, from the scenario file (`acts_interface::Scenario`).
+    /// Fixed obstacles, from the world file (`acts_interface::World`).
     #[serde(with = "obstacles_as_json")]
     pub obstacles: Vec<Obstacle>,
     /// g, m/s^2 (along -e3).
@@ -160,7 +160,7 @@ impl Default for PlantConfig {
     }
 }
 
-/// Obstacles as their scenario JSON inside the saved FMU state (bincode): the scenario format tags
+/// Obstacles as their world JSON inside the saved FMU state (bincode): the world format tags
 /// each obstacle with a "type" field, which only self-describing formats can read back.
 mod obstacles_as_json {
     use acts_interface::Obstacle;

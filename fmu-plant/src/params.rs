@@ -3,8 +3,8 @@
 use std::path::Path;
 
 use acts_interface::geometry as nominal;
-use acts_interface::scenario::{Spec, DEFAULT_SCENARIO};
-use acts_interface::{Geometry, Scenario, Start, M};
+use acts_interface::world::{Spec, DEFAULT_WORLD};
+use acts_interface::{Geometry, Start, World, M};
 use serde::{Deserialize, Serialize};
 
 use crate::config::{CableConfig, PlantConfig, QuadConfig};
@@ -36,10 +36,10 @@ pub struct Params {
     pub pgs_iterations: i32,
     pub noise: NoiseConfig,
     pub seed: i32,
-    /// The scenario as [`Scenario::resolve`] names it (default [`DEFAULT_SCENARIO`], as the
+    /// The world as [`World::resolve`] names it (default [`DEFAULT_WORLD`], as the
     /// controller's); its start pose replaces `start`.
-    pub scenario: String,
-    /// The start pose when `scenario` is empty (no obstacles).
+    pub world: String,
+    /// The start pose when `world` is empty (no obstacles).
     pub start: Start,
     /// Start every quadrotor tilted along its static hover thrust (minimum-norm tensions of the
     /// formation, `hover::static_tensions`) instead of level: the system then starts in equilibrium.
@@ -75,7 +75,7 @@ impl Default for Params {
             pgs_iterations: cfg.pgs_iterations as i32,
             noise: NoiseConfig::default(),
             seed: 1,
-            scenario: DEFAULT_SCENARIO.to_string(),
+            world: DEFAULT_WORLD.to_string(),
             start: Start::default(),
             hover_attitude: true,
         }
@@ -83,19 +83,19 @@ impl Default for Params {
 }
 
 impl Params {
-    /// The scenario ([`Scenario::resolve`]); an empty name gives no obstacles and `start`.
-    fn scenario(&self, resources: Option<&Path>) -> Result<Scenario, String> {
-        match Spec::parse(&self.scenario) {
-            Spec::None => Ok(Scenario::empty(self.start.clone())),
-            _ => Scenario::resolve(&self.scenario, resources).map_err(|e| e.to_string()),
+    /// The world ([`World::resolve`]); an empty name gives no obstacles and `start`.
+    fn world(&self, resources: Option<&Path>) -> Result<World, String> {
+        match Spec::parse(&self.world) {
+            Spec::None => Ok(World::empty(self.start.clone())),
+            _ => World::resolve(&self.world, resources).map_err(|e| e.to_string()),
         }
     }
 
     /// The plant configuration: every cable taut, every quadrotor at the payload's start yaw, level
     /// or (`hover_attitude`) tilted along its static hover thrust.
     pub fn config(&self, resources: Option<&Path>) -> Result<PlantConfig, String> {
-        let scenario = self.scenario(resources)?;
-        let start = &scenario.start;
+        let world = self.world(resources)?;
+        let start = &world.start;
         let positive = |x: i32, what: &str| {
             usize::try_from(x)
                 .ok()
@@ -118,7 +118,7 @@ impl Params {
             })
             .collect();
         cfg.quad = self.quad.clone();
-        cfg.obstacles = scenario.obstacles;
+        cfg.obstacles = world.obstacles;
         cfg.gravity = self.gravity;
         cfg.substeps = positive(self.substeps, "substeps")?;
         cfg.solver_iterations = positive(self.solver_iterations, "solver_iterations")?;

@@ -55,7 +55,7 @@ fn allocations() -> u64 {
     ALLOCATIONS.with(Cell::get)
 }
 
-/// The FMU at its defaults (default scenario, hover attitude), hovering at its statics.
+/// The FMU at its defaults (default world, hover attitude), hovering at its statics.
 fn hovering_fmu() -> (CablePlantFmu, Hover) {
     let f = CablePlantFmu::standalone(Params::default()).unwrap();
     let t = static_tensions(&f.plant().cfg).unwrap();
@@ -79,7 +79,7 @@ fn steps(f: &mut CablePlantFmu, hover: &Hover, u: &mut Inputs, n: usize) -> u64 
 }
 
 /// Allocations of `n` fmi2GetFMUstate calls over a state saved before, through the export layer,
-/// on an instance at its defaults (the default scenario's obstacles) after a few steps.
+/// on an instance at its defaults (the default world's obstacles) after a few steps.
 fn state_saves(n: usize) -> u64 {
     let mut f = Harness::<CablePlantFmu>::instantiate("alloc", None).unwrap();
     f.initialize(0.0, None).unwrap();
@@ -113,10 +113,7 @@ fn allocations_per_step() {
         out.update(f.plant(), &noise).unwrap();
     }
     assert_eq!(allocations() - a0, 0, "noise and outputs allocated");
-    assert!(
-        out.clearance.min < 1e3,
-        "the default scenario has obstacles"
-    );
+    assert!(out.clearance.min < 1e3, "the default world has obstacles");
 
     // The whole step: rapier's fixed few, the same in every step once its buffers have grown.
     steps(&mut f, &hover, &mut u, 500);

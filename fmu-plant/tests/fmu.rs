@@ -157,16 +157,16 @@ fn get_bool(vars: &[Variable<CablePlantFmu>], f: &CablePlantFmu, name: &str) -> 
     }
 }
 
-/// Left alone, the plant is the controller's default system: the default scenario (start at rest
+/// Left alone, the plant is the controller's default system: the default world (start at rest
 /// at (15, 0, 4), its obstacles), quadrotors tilted along their hover thrust.
 #[test]
-fn defaults_are_the_default_scenario_in_equilibrium() {
+fn defaults_are_the_default_world_in_equilibrium() {
     let vars = CablePlantFmu::variables();
     let ctx = Context::new("plant", None, &logger);
     let f = CablePlantFmu::new(&ctx).unwrap();
-    assert_eq!(get_string(&vars, &f, "scenario"), "default.json");
+    assert_eq!(get_string(&vars, &f, "world"), "default.json");
     assert!(get_bool(&vars, &f, "start.hover_attitude"));
-    let d = acts_interface::Scenario::default_scenario().unwrap();
+    let d = acts_interface::World::default_world().unwrap();
     for (k, x) in d.start.position.iter().enumerate() {
         assert_eq!(get(&vars, &f, &format!("truth.payload.p[{}]", k + 1)), *x);
     }
@@ -186,8 +186,8 @@ fn parameters_rebuild_the_world_before_initialization() {
     let ctx = Context::new("plant", None, &logger);
     let mut f = CablePlantFmu::new(&ctx).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 4.0);
-    // No scenario: no obstacles, the start pose of the start.* parameters.
-    set_string(&vars, &mut f, "scenario", "");
+    // No world: no obstacles, the start pose of the start.* parameters.
+    set_string(&vars, &mut f, "world", "");
     f.rebuild(&ctx, 0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[3]"), 2.0);
     set(&vars, &mut f, "start.p[3]", 3.5);
@@ -204,7 +204,7 @@ fn parameters_rebuild_the_world_before_initialization() {
 }
 
 #[test]
-fn scenario_file_sets_obstacles_and_start() {
+fn world_file_sets_obstacles_and_start() {
     let dir = std::env::temp_dir().join(format!("cable-plant-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("s.json");
@@ -214,16 +214,16 @@ fn scenario_file_sets_obstacles_and_start() {
             "obstacles": [{"type": "sphere", "centre": [1.0, 2.0, 0.0], "radius": 0.5}]}"#,
     )
     .unwrap();
-    // The FMU's resources ship the interface's scenarios: the default is read from there.
+    // The FMU's resources ship the interface's worlds: the default is read from there.
     std::fs::write(
         dir.join("default.json"),
-        acts_interface::scenario::DEFAULT_SCENARIO_JSON,
+        acts_interface::world::DEFAULT_WORLD_JSON,
     )
     .unwrap();
     let ctx = Context::new("plant", Some(dir.as_path()), &logger);
     let vars = CablePlantFmu::variables();
     let mut f = CablePlantFmu::new(&ctx).unwrap();
-    set_string(&vars, &mut f, "scenario", "s.json");
+    set_string(&vars, &mut f, "world", "s.json");
     f.rebuild(&ctx, 0.0).unwrap();
     f.initialize(&ctx, 0.0).unwrap();
     assert_eq!(get(&vars, &f, "truth.payload.p[2]"), 2.0);
@@ -233,7 +233,7 @@ fn scenario_file_sets_obstacles_and_start() {
     assert!((get(&vars, &f, "clearance.payload") - 2.4).abs() < 1e-9);
     // A missing file fails the build of the world, naming the file.
     let mut g = CablePlantFmu::new(&ctx).unwrap();
-    set_string(&vars, &mut g, "scenario", "missing.json");
+    set_string(&vars, &mut g, "world", "missing.json");
     let e = g.rebuild(&ctx, 0.0).unwrap_err();
     assert!(
         e.contains(&dir.join("missing.json").display().to_string()),
@@ -449,7 +449,7 @@ fn damaged_or_foreign_states_are_refused() {
 #[test]
 fn parameters_set_through_the_layer_rebuild_the_world() {
     let mut f = Harness::<CablePlantFmu>::instantiate("rebuild", None).unwrap();
-    f.set_string("scenario", "").unwrap();
+    f.set_string("world", "").unwrap();
     f.setup_experiment(0.0, None).unwrap();
     f.enter_initialization_mode().unwrap();
     assert_eq!(f.real("truth.payload.p[3]").unwrap(), 2.0);

@@ -21,11 +21,11 @@ use co_sim_master::system::System;
 /// Communication step of the packaged loop (s), the controller's sample time.
 pub const STEP: f64 = 0.002;
 
-/// Gives both FMUs of the loop the scenario `scenario` (a file of the FMUs' resources, or inline
+/// Gives both FMUs of the loop the world `world` (a file of the FMUs' resources, or inline
 /// JSON); the packaged system binds `default.json`.
-pub fn give_scenario(system: &mut System, scenario: &str) {
+pub fn give_world(system: &mut System, world: &str) {
     for element in ["plant", "controller"] {
-        cosim::set_start(system, element, "scenario", scenario);
+        cosim::set_start(system, element, "world", world);
     }
 }
 
@@ -54,17 +54,17 @@ pub fn run_loop(
 }
 
 /// Runs the packaged closed loop with the input table `script` until `stop_time` (the system's
-/// 20 s if `None`), both FMUs given `scenario` if set, recording `variables` into `csv`.
+/// 20 s if `None`), both FMUs given `world` if set, recording `variables` into `csv`.
 pub fn run_closed_loop(
     script: &Path,
     stop_time: Option<f64>,
-    scenario: Option<&str>,
+    world: Option<&str>,
     variables: Vec<String>,
     csv: &Path,
 ) -> Summary {
     let (mut system, _unpacked) = cosim::read(&dist::closed_loop_file("ClosedLoop.ssd"));
-    if let Some(scenario) = scenario {
-        give_scenario(&mut system, scenario);
+    if let Some(world) = world {
+        give_world(&mut system, world);
     }
     let inputs = InputTable::read(script).unwrap();
     let summary = run_loop(&system, &inputs, stop_time, variables, csv).summary;
@@ -80,11 +80,11 @@ pub fn assert_tension_distribution_always_optimal(r: &Table) {
     );
 }
 
-/// An operator's script of `scenarios/`.
+/// An operator's script of `operator-scripts/`.
 pub fn script(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("..")
-        .join("scenarios")
+        .join("operator-scripts")
         .join(name)
 }
 

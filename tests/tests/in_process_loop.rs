@@ -4,8 +4,8 @@
 //! the master runs the packaged loop: plant outputs -> controller inputs, controller outputs (a
 //! feedthrough of its measured inputs) -> plant inputs, then both step.
 //!
-//! Both FMUs run at their defaults, which agree: the same scenario (`default.json`), the plant in
-//! equilibrium (`start.hover_attitude`). They must be given the same scenario: when the plant had no
+//! Both FMUs run at their defaults, which agree: the same world (`default.json`), the plant in
+//! equilibrium (`start.hover_attitude`). They must be given the same world: when the plant had no
 //! obstacles and started at (0, 0, 2) by default, inside the controller's default transversal bar,
 //! the obstacle potential drove the anchor references at up to 3 m/s from t = 0 (first thrusts
 //! 7.4 N against 9.25 N of statics, then slack cables and snaps of 75-250 N). Here the loop holds
@@ -76,10 +76,10 @@ fn controller_holds_the_plant_in_hover() {
     ctrl.setup_experiment(0.0, None).unwrap();
     plant.enter_initialization_mode().unwrap();
     ctrl.enter_initialization_mode().unwrap();
-    // Both FMUs left at their defaults: the same scenario (default.json, start at rest at
+    // Both FMUs left at their defaults: the same world (default.json, start at rest at
     // (15, 0, 4), obstacles 5 m away or more), the plant in equilibrium (start.hover_attitude).
-    assert_eq!(plant.string("scenario").unwrap(), "default.json");
-    assert_eq!(ctrl.string("scenario").unwrap(), "default.json");
+    assert_eq!(plant.string("world").unwrap(), "default.json");
+    assert_eq!(ctrl.string("world").unwrap(), "default.json");
     couple(&mut plant, &mut ctrl);
     plant.exit_initialization_mode().unwrap();
     ctrl.exit_initialization_mode().unwrap();

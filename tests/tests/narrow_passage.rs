@@ -1,5 +1,5 @@
 //! The paper's translation task (Section 5.1.1) on the packaged loop: `dist/ClosedLoop/ClosedLoop.ssd`
-//! with the operator's script `scenarios/narrow-passage.csv`, 74 s through our master, in the scenario
+//! with the operator's script `operator-scripts/narrow-passage.csv`, 74 s through our master, in the world
 //! both FMUs read (`default.json`: two walls along x with a 2.9 m gap between x = -4 and 4, a low
 //! transversal bar in the gap, a sphere off to the side). The operator flies -x at 0.5 m/s, raises
 //! the cables' elevation by 0.3 rad before the passage (the formation narrows, as the paper's

@@ -1,6 +1,6 @@
 //! The paper's rotation task (Section 5.1.2) on the packaged loop: `dist/ClosedLoop/ClosedLoop.ssd`
 //! with both FMUs given `columns.json` (the payload holds (0, 0, 4) among four vertical columns) and
-//! the operator's script `scenarios/rotation-among-columns.csv`, 24 s through our master: yaw at
+//! the operator's script `operator-scripts/rotation-among-columns.csv`, 24 s through our master: yaw at
 //! 0.2 rad/s for 8 s (1.6 rad, the quadrotors sweep past the columns), then roll to 0.1 rad and back,
 //! then pitch to 0.1 rad and back.
 //!

@@ -9,7 +9,7 @@
 //! payload holds its start while hovering, follows the commanded x, stays at its start y, z, level
 //! and at its yaw, the cable tensions stay in the paper's [0.1, 10] N after the first 0.2 s, and the
 //! controller's tension distribution is always optimal (`tension.status` = 0). Twice: from
-//! default.json's start (yaw 0), and from the same position yawed by 1 rad (an inline JSON scenario
+//! default.json's start (yaw 0), and from the same position yawed by 1 rad (an inline JSON world
 //! given to both FMUs), where a payload rate reported in F_P instead of F_W differs from the truth.
 //!
 //! The closed loop tolerates some convention errors (rates in the wrong frame only rotate the
@@ -210,8 +210,8 @@ fn rpy(q: [f64; 4]) -> [f64; 3] {
 }
 
 /// dist's ClosedLoop.ssd with the third-party plant, run with the script (both FMUs given
-/// `scenario` if set): the result, the run's summary and the number of resolved connections.
-fn run_swapped(scenario: Option<&str>, csv: &Path) -> (Table, Summary, usize) {
+/// `world` if set): the result, the run's summary and the number of resolved connections.
+fn run_swapped(world: Option<&str>, csv: &Path) -> (Table, Summary, usize) {
     thirdparty::preload_python();
     let (mut system, _unpacked) = cosim::read(&dist::closed_loop_file("ClosedLoop.ssd"));
     let plant = cosim::component(&mut system, "plant");
@@ -221,18 +221,18 @@ fn run_swapped(scenario: Option<&str>, csv: &Path) -> (Table, Summary, usize) {
         "the dist system is not built for m = {M}, the third-party plant's"
     );
     plant.source = thirdparty::fmu("SpringCablePlant");
-    if let Some(scenario) = scenario {
-        acts_tests::give_scenario(&mut system, scenario);
+    if let Some(world) = world {
+        acts_tests::give_world(&mut system, world);
     }
     let outcome = acts_tests::run_loop(&system, &script(), Some(STOP), recorded(), csv);
     assert_eq!(outcome.wires, system.connections.len());
     (Table::read(csv), outcome.summary, outcome.wires)
 }
 
-/// Runs and checks everything from the start (p0, yaw0) the scenario gives.
-fn swapped_plant_carries_the_payload(scenario: Option<&str>, p0: [f64; 3], yaw0: f64) {
+/// Runs and checks everything from the start (p0, yaw0) the world gives.
+fn swapped_plant_carries_the_payload(world: Option<&str>, p0: [f64; 3], yaw0: f64) {
     let dir = tempfile::tempdir().unwrap();
-    let (r, summary, wires) = run_swapped(scenario, &dir.path().join("swap-plant.csv"));
+    let (r, summary, wires) = run_swapped(world, &dir.path().join("swap-plant.csv"));
     let t = r.col("time");
     assert_eq!(t.len(), (STOP / STEP).round() as usize + 1);
     let p = vector(&r, "plant.payload.p", 3);
@@ -240,7 +240,7 @@ fn swapped_plant_carries_the_payload(scenario: Option<&str>, p0: [f64; 3], yaw0:
     assert_eq!(
         [p[0][0], p[1][0], p[2][0]],
         p0,
-        "the scenario's start position"
+        "the world's start position"
     );
     let x_ref = r.col("controller.ref.p[1]");
     let (mut hover, mut e_cmd, mut e_ref, mut e_yz, mut angle) =

@@ -5,8 +5,8 @@
 //! every measured-state signal plant -> controller, every actuator command controller -> plant.
 //! Parameter bindings state the system both FMUs describe: the plant starts in equilibrium
 //! (`start.hover_attitude`: quadrotors tilted along their static hover thrust, cables taut), and both
-//! read the same obstacle world from their resources ([`SCENARIO`]: obstacles and start pose). These
-//! are the FMUs' defaults too (docs/interface.md, "Scenario and start"); the bindings keep the
+//! read the same obstacle world from their resources ([`WORLD`]: obstacles and start pose). These
+//! are the FMUs' defaults too (docs/interface.md, "World and start"); the bindings keep the
 //! system explicit.
 //!
 //! The world is given once, for both: in `ClosedLoop.ssv` beside the .ssd ([`ssv`]), which each
@@ -35,11 +35,11 @@ use crate::Result;
 /// Component names: the CSV columns are `plant.<variable>` and `controller.<variable>`.
 pub const PLANT: &str = "plant";
 pub const CONTROLLER: &str = "controller";
-/// The scenario both FMUs read (interface/scenarios, shipped in both FMUs' resources): the paper's
+/// The world both FMUs read (interface/worlds, shipped in both FMUs' resources): the paper's
 /// translation task, starting at rest at (15, 0, 4), the obstacles 5 m away or more.
-pub const SCENARIO: &str = acts_interface::scenario::DEFAULT_SCENARIO;
+pub const WORLD: &str = acts_interface::world::DEFAULT_WORLD;
 /// The name of the parameter both FMUs read the obstacle world from.
-pub const WORLD_PARAMETER: &str = "scenario";
+pub const WORLD_PARAMETER: &str = "world";
 /// The parameter file both components bind, beside the .ssd.
 pub const SSV_FILE: &str = "ClosedLoop.ssv";
 /// Communication step h (s): the controller's sample time T and the plant's nominal step.
@@ -163,7 +163,7 @@ pub fn ssv() -> String {
         x,
         "  <ssv:Parameters>\n    <ssv:Parameter name=\"{}\"><ssv:String value=\"{}\"/></ssv:Parameter>\n  </ssv:Parameters>",
         escape(WORLD_PARAMETER),
-        escape(SCENARIO)
+        escape(WORLD)
     );
     x.push_str("</ssv:ParameterSet>\n");
     x
@@ -270,13 +270,10 @@ mod tests {
     #[test]
     fn the_world_is_given_once_and_bound_first_by_both_components() {
         let (x, v) = (ssd(), ssv());
-        assert!(
-            !x.contains(SCENARIO),
-            "the world is not written in the .ssd"
-        );
+        assert!(!x.contains(WORLD), "the world is not written in the .ssd");
         assert_eq!(
             v.matches(&format!(
-                "<ssv:Parameter name=\"{WORLD_PARAMETER}\"><ssv:String value=\"{SCENARIO}\"/></ssv:Parameter>"
+                "<ssv:Parameter name=\"{WORLD_PARAMETER}\"><ssv:String value=\"{WORLD}\"/></ssv:Parameter>"
             ))
             .count(),
             1

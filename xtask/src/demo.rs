@@ -1,8 +1,8 @@
 //! `cargo xtask demo`: the project's main job. Packages every FMU (and the closed loop's SSP system),
 //! runs the closed loop of SharedController.fmu and CablePlant.fmu through our master (`cosim`,
-//! Gauss-Seidel, h = 2 ms) with each operator's script of [`SCRIPTS`]: `scenarios/translate-and-yaw.csv`
+//! Gauss-Seidel, h = 2 ms) with each operator's script of [`SCRIPTS`]: `operator-scripts/translate-and-yaw.csv`
 //! (20 s: `results/closed-loop.csv`, `results/closed-loop-summary.json`, the figure
-//! `results/closed-loop.svg`) and `scenarios/narrow-passage.csv` (74 s, the paper's translation task:
+//! `results/closed-loop.svg`) and `operator-scripts/narrow-passage.csv` (74 s, the paper's translation task:
 //! `results/narrow-passage.*`), printing the figures; runs the same system under the paper's
 //! disturbances D1-D4 (`results/disturbances.csv`, `results/disturbances.svg`); then simulates each FMU
 //! alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
@@ -29,35 +29,35 @@ struct Scripted {
     /// results/<name>.csv, -summary.json, .svg.
     name: &'static str,
     stop_time: f64,
-    /// The scenario both FMUs read instead of the system's `default.json`.
-    scenario: Option<&'static str>,
+    /// The world both FMUs read instead of the system's `default.json`.
+    world: Option<&'static str>,
     /// What the figure shows against the reference, besides the tensions.
     coordinates: [Coordinate; 3],
 }
 
 /// The scripted translation and yaw, the paper's translation task through the narrow passage of
-/// the default scenario to its goal (Section 5.1.1), and its rotation task among four columns
+/// the default world to its goal (Section 5.1.1), and its rotation task among four columns
 /// (Section 5.1.2).
 const SCRIPTS: [Scripted; 3] = [
     Scripted {
-        script: "scenarios/translate-and-yaw.csv",
+        script: "operator-scripts/translate-and-yaw.csv",
         name: "closed-loop",
         stop_time: 20.0,
-        scenario: None,
+        world: None,
         coordinates: TRANSLATION,
     },
     Scripted {
-        script: "scenarios/narrow-passage.csv",
+        script: "operator-scripts/narrow-passage.csv",
         name: "narrow-passage",
         stop_time: 74.0,
-        scenario: None,
+        world: None,
         coordinates: TRANSLATION,
     },
     Scripted {
-        script: "scenarios/rotation-among-columns.csv",
+        script: "operator-scripts/rotation-among-columns.csv",
         name: "rotation-among-columns",
         stop_time: 24.0,
-        scenario: Some("columns.json"),
+        world: Some("columns.json"),
         coordinates: ROTATION,
     },
 ];
@@ -133,13 +133,13 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         script: script_name,
         name,
         stop_time,
-        scenario,
+        world,
         coordinates,
     } = *scripted;
-    // Both FMUs must read the same scenario (docs/interface.md, "Scenario and start").
-    let scenario_sets: Vec<String> = scenario
+    // Both FMUs must read the same world (docs/interface.md, "World and start").
+    let world_sets: Vec<String> = world
         .iter()
-        .flat_map(|s| [PLANT, CONTROLLER].map(|e| format!("{e}.scenario={s}")))
+        .flat_map(|s| [PLANT, CONTROLLER].map(|e| format!("{e}.world={s}")))
         .flat_map(|set| ["--set".to_string(), set])
         .collect();
     let cosim = cosim(ws)?;
@@ -151,7 +151,7 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         .arg(closed_loop::ssd_path(&ws.dist_dir()))
         .args(["--algorithm", "gauss-seidel", "--stop-time"])
         .arg(stop_time.to_string())
-        .args(&scenario_sets)
+        .args(&world_sets)
         .arg("--input")
         .arg(&script)
         .arg("--output")

@@ -1,5 +1,5 @@
-//! Exact signed distance and direction from a point to an obstacle O_k of the scenario (boxes with
-//! a yaw about the vertical, vertical cylinders, spheres; acts_interface::scenario), all in F_W.
+//! Exact signed distance and direction from a point to an obstacle O_k of the world (boxes with
+//! a yaw about the vertical, vertical cylinders, spheres; acts_interface::world), all in F_W.
 //!
 //! For a point c the signed distance `s(c)` is the Euclidean distance to the obstacle's surface,
 //! negative inside. The direction `d` of Eq. 27-28 points from the point to the obstacle: it is

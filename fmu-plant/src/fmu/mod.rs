@@ -51,13 +51,13 @@ fn build(
 }
 
 impl CablePlantFmu {
-    /// A plant of these parameters, outside any FMI importer (tests, benchmarks): scenario files
+    /// A plant of these parameters, outside any FMI importer (tests, benchmarks): world files
     /// are absolute paths or the shipped ones (embedded copies).
     pub fn standalone(params: Params) -> Result<Self, String> {
         Self::with_resources(params, None)
     }
 
-    /// A plant of these parameters whose scenario files resolve inside `resources`.
+    /// A plant of these parameters whose world files resolve inside `resources`.
     fn with_resources(params: Params, resources: Option<&Path>) -> Result<Self, String> {
         let (plant, rng, noise, out) = build(&params, resources)?;
         Ok(CablePlantFmu {
@@ -116,7 +116,7 @@ impl Model for CablePlantFmu {
     }
 
     fn new(ctx: &Context) -> Result<Self, String> {
-        // The default scenario comes from the FMU's own resources, as any other would.
+        // The default world comes from the FMU's own resources, as any other would.
         CablePlantFmu::with_resources(Params::default(), ctx.resources)
     }
 

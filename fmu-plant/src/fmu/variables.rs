@@ -103,7 +103,7 @@ fn airframe_params(t: &mut T) {
     t.fixed(name, "N", text, place!(s.params.quad.thrust_max));
 }
 
-/// Gravity, noise, start pose, stepping, seed and scenario.
+/// Gravity, noise, start pose, stepping, seed and world.
 fn run_params(t: &mut T) {
     let text = "gravitational acceleration g (along -z of F_W)";
     t.fixed("gravity", "m/s2", text, place!(s.params.gravity));
@@ -125,10 +125,10 @@ fn run_params(t: &mut T) {
         .min(0.0);
     for (k, ax) in XYZ.iter().enumerate() {
         let name = indexed("start.p[#]", &[k]);
-        let text = format!("initial payload position {ax} (used when scenario is empty)");
+        let text = format!("initial payload position {ax} (used when world is empty)");
         t.fixed(name, "m", text, place!(s.params.start.position[k]));
     }
-    let text = "initial payload yaw (used when scenario is empty)";
+    let text = "initial payload yaw (used when world is empty)";
     t.fixed("start.yaw", "rad", text, place!(s.params.start.yaw));
     let text = "rapier steps per communication step";
     t.fixed("substeps", "", text, place!(s.params.substeps));
@@ -144,10 +144,11 @@ fn run_params(t: &mut T) {
     let text = "start the quadrotors tilted along their static hover thrust, the system in \
                 equilibrium (default); false: level";
     t.fixed(name, "", text, place!(s.params.hover_attitude));
-    let text = "obstacles and start pose, the same scenario as the controller's: a file in the \
+    let text = "obstacles and start pose, the same world as the controller's: a file in the \
                 FMU's resources (default.json, columns.json) or an absolute path, inline JSON \
                 starting with {, or empty for none (docs/interface.md)";
-    t.fixed("scenario", "", text, place!(s.params.scenario));
+    t.fixed("world", "", text, place!(s.params.world))
+        .shared_with_peers();
 }
 
 /// Thrust tau_i and torque zeta_i (Eq. 23, 24), disturbance forces.

@@ -103,7 +103,7 @@ fn quad_shape(half_height: f64, radius: f64) -> ColliderBuilder {
     ColliderBuilder::compound(vec![(part, SharedShape::cylinder(half_height, radius))])
 }
 
-/// A fixed collider for a scenario obstacle; cylinders stand upright (axis along world z).
+/// A fixed collider for a world obstacle; cylinders stand upright (axis along world z).
 pub fn obstacle_collider(o: &Obstacle) -> Collider {
     let (builder, pose) = match *o {
         Obstacle::Box {

@@ -8,8 +8,8 @@
 //! in value-reference order: modules `parameters`, then `signals` (inputs, commands), then
 //! `diagnostics`.
 //!
-//! What is built when: the scenario file is read at instantiation and again only when the
-//! `scenario` parameter changes; the blocks are built when a fixed parameter changed
+//! What is built when: the world file is read at instantiation and again only when the
+//! `world` parameter changes; the blocks are built when a fixed parameter changed
 //! ([`Model::rebuild`]); tunable gains are copied in ([`Model::retune`]). Until
 //! fmi2ExitInitializationMode the outputs are those of the controller starting at the measured
 //! pose ([`SharedController::restart`]). It can save, restore and serialize its state (module
@@ -17,8 +17,8 @@
 
 use std::path::Path;
 
-use acts_interface::scenario::DEFAULT_SCENARIO;
-use acts_interface::{Obstacle, Scenario, M};
+use acts_interface::world::DEFAULT_WORLD;
+use acts_interface::{Obstacle, World, M};
 use fmi_export::table::Scalar;
 use fmi_export::{
     Context, Model, ModelInfo, StateReader, StateWriter, StepOutcome, Table, Variable,
@@ -46,21 +46,21 @@ pub struct SharedControllerFmu {
     payload_q: [f64; 4],
     quad_q: Vec<[f64; 4]>,
     operator: Operator,
-    /// The `scenario` parameter, resolved by [`Scenario::resolve`] (default [`DEFAULT_SCENARIO`]).
-    scenario: String,
+    /// The `world` parameter, resolved by [`World::resolve`] (default [`DEFAULT_WORLD`]).
+    world: String,
     /// DIB reading of Eq. 32 as an FMI Integer: 0 box (as printed), 1 wrench-feasible LP.
     dib_reading: i32,
-    /// Built among the obstacles of `built_scenario`, which it keeps.
+    /// Built among the obstacles of `built_world`, which it keeps.
     controller: SharedController,
-    /// The scenario the controller's obstacles were read from.
-    built_scenario: String,
+    /// The world the controller's obstacles were read from.
+    built_world: String,
     /// fmi2ExitInitializationMode is done: from here on the controller runs from its start.
     initialized: bool,
 }
 
-/// The obstacles named by the `scenario` parameter ([`Scenario::resolve`]: the rule both FMUs share).
-fn obstacles_of(scenario: &str, resources: Option<&Path>) -> Result<Vec<Obstacle>, String> {
-    Scenario::resolve(scenario, resources)
+/// The obstacles named by the `world` parameter ([`World::resolve`]: the rule both FMUs share).
+fn obstacles_of(world: &str, resources: Option<&Path>) -> Result<Vec<Obstacle>, String> {
+    World::resolve(world, resources)
         .map(|s| s.obstacles)
         .map_err(|e| e.to_string())
 }
@@ -84,13 +84,11 @@ fn reading_from(code: i32) -> Result<Reading, String> {
     }
 }
 
-/// The system at rest at the default scenario's start pose with the nominal formation: the inputs'
+/// The system at rest at the default world's start pose with the nominal formation: the inputs'
 /// start values, so that the FMU run alone with constant inputs hovers clear of the obstacles.
 fn nominal_measured(m: usize) -> Measured {
     let mut measured = Measured::at_rest(m);
-    let start = Scenario::default_scenario()
-        .map(|s| s.start)
-        .unwrap_or_default();
+    let start = World::default_world().map(|s| s.start).unwrap_or_default();
     let p = Vector3::from(start.position);
     measured.payload.p = p;
     let geometry = acts_interface::Geometry::nominal(m);
@@ -163,7 +161,7 @@ impl Model for SharedControllerFmu {
     fn new(ctx: &Context) -> Result<Self, String> {
         let params = SharedParams::nominal(M);
         let measured = nominal_measured(M);
-        let obstacles = obstacles_of(DEFAULT_SCENARIO, ctx.resources)?;
+        let obstacles = obstacles_of(DEFAULT_WORLD, ctx.resources)?;
         let mut controller = SharedController::new(params.clone(), &obstacles, 0.0, &measured)?;
         let operator = Operator::default();
         controller.evaluate(&measured, &operator);
@@ -174,15 +172,15 @@ impl Model for SharedControllerFmu {
             payload_q: [1.0, 0.0, 0.0, 0.0],
             quad_q: vec![[1.0, 0.0, 0.0, 0.0]; M],
             operator,
-            scenario: DEFAULT_SCENARIO.to_string(),
+            world: DEFAULT_WORLD.to_string(),
             dib_reading: 0,
             controller,
-            built_scenario: DEFAULT_SCENARIO.to_string(),
+            built_world: DEFAULT_WORLD.to_string(),
             initialized: false,
         })
     }
 
-    /// Builds the controller from the parameters as set, at the measured pose; reads the scenario
+    /// Builds the controller from the parameters as set, at the measured pose; reads the world
     /// only if it is not the one the running controller was built from. On error the running
     /// controller and the parameters stay as they were.
     fn rebuild(&mut self, ctx: &Context, t: f64) -> Result<(), String> {
@@ -191,16 +189,16 @@ impl Model for SharedControllerFmu {
         params.dib.reading = reading_from(self.dib_reading)?;
         self.sync_measured();
         let read;
-        let obstacles = if self.scenario == self.built_scenario {
+        let obstacles = if self.world == self.built_world {
             self.controller.obstacles()
         } else {
-            read = obstacles_of(&self.scenario, ctx.resources)?;
+            read = obstacles_of(&self.world, ctx.resources)?;
             &read
         };
         let controller = SharedController::new(params.clone(), obstacles, t, &self.measured)?;
         self.params = params;
         self.controller = controller;
-        self.built_scenario.clone_from(&self.scenario);
+        self.built_world.clone_from(&self.world);
         Ok(())
     }
 

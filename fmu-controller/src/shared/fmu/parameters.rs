@@ -1,6 +1,6 @@
 //! The parameters of `SharedController.fmu`, one line each: the physical system (Section 5), the
 //! tension distribution (Eq. 38-42), the shapers (Eq. 48-49), the gains (Eq. 35, 43-44, 47) and
-//! the reference generation (scenario, DIB Eq. 31-34, internal motions Eq. 30, obstacle avoidance
+//! the reference generation (world, DIB Eq. 31-34, internal motions Eq. 30, obstacle avoidance
 //! Eq. 27-28). The gains are tunable (copied into the running controller); everything else is
 //! fixed (the controller is rebuilt from it).
 
@@ -189,8 +189,9 @@ pub(super) fn gains(t: &mut Table<Fmu>) {
 }
 
 pub(super) fn references(t: &mut Table<Fmu>) {
-    let text = "obstacles, the same scenario as the plant's: a file in the FMU's resources (default.json, columns.json) or an absolute path, inline JSON starting with {, or empty for none (docs/interface.md)";
-    t.fixed("scenario", "", text, place!(s.scenario));
+    let text = "obstacles, the same world as the plant's: a file in the FMU's resources (default.json, columns.json) or an absolute path, inline JSON starting with {, or empty for none (docs/interface.md)";
+    t.fixed("world", "", text, place!(s.world))
+        .shared_with_peers();
     let text = "Eq. 33 threshold eps_trn";
     t.fixed("dib.eps_trn", "1", text, place!(s.params.dib.eps_trn))
         .min(0.0)

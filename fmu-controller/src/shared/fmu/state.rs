@@ -1,7 +1,7 @@
 //! The FMU state of `SharedController.fmu` (canGetAndSetFMUstate, canSerializeFMUstate): every
 //! parameter and input as set, the raw quaternions, and the controller's state (references,
 //! tension memory with the ActiveSet warm start, cached outputs), as serde values the export
-//! layer frames. Restoring rebuilds the blocks only when the saved parameters or scenario differ
+//! layer frames. Restoring rebuilds the blocks only when the saved parameters or world differ
 //! from those the running controller was built from; otherwise they keep their solvers, so a
 //! rollback in the same instance is exact for every solver. Into a fresh instance it is exact for
 //! the ActiveSet tension solver and the box reading of the DIB; Clarabel (tension.solver 1, 2 or
@@ -23,8 +23,8 @@ struct SavedRef<'a> {
     params: &'a SharedParams,
     solver_code: i32,
     dib_reading: i32,
-    scenario: &'a str,
-    built_scenario: &'a str,
+    world: &'a str,
+    built_world: &'a str,
     measured: &'a Measured,
     payload_q: [f64; 4],
     quad_q: &'a [[f64; 4]],
@@ -38,9 +38,9 @@ struct Saved {
     params: SharedParams,
     solver_code: i32,
     dib_reading: i32,
-    scenario: String,
-    /// Scenario the controller was built from (the parameter may have changed since, before init).
-    built_scenario: String,
+    world: String,
+    /// World the controller was built from (the parameter may have changed since, before init).
+    built_world: String,
     measured: Measured,
     payload_q: [f64; 4],
     quad_q: Vec<[f64; 4]>,
@@ -55,8 +55,8 @@ impl SharedControllerFmu {
             params: &self.params,
             solver_code: self.solver_code,
             dib_reading: self.dib_reading,
-            scenario: &self.scenario,
-            built_scenario: &self.built_scenario,
+            world: &self.world,
+            built_world: &self.built_world,
             measured: &self.measured,
             payload_q: self.payload_q,
             quad_q: &self.quad_q,
@@ -76,26 +76,26 @@ impl SharedControllerFmu {
         crate::state::check_len("quadrotor quaternions", s.quad_q.len(), m)?;
         crate::state::check_len("measured quadrotors", s.measured.quads.len(), m)?;
         let same = self.controller.params.same_structure(&s.controller.params)
-            && self.built_scenario == s.built_scenario;
+            && self.built_world == s.built_world;
         if same {
             self.controller.set_state(s.controller)?;
         } else {
             // Built at rest at any pose and time: set_state overwrites all that evolves.
             let params = s.controller.params.clone();
-            let mut controller = if self.built_scenario == s.built_scenario {
+            let mut controller = if self.built_world == s.built_world {
                 SharedController::new(params, self.controller.obstacles(), 0.0, &s.measured)?
             } else {
-                let obstacles = obstacles_of(&s.built_scenario, ctx.resources)?;
+                let obstacles = obstacles_of(&s.built_world, ctx.resources)?;
                 SharedController::new(params, &obstacles, 0.0, &s.measured)?
             };
             controller.set_state(s.controller)?;
             self.controller = controller;
-            self.built_scenario = s.built_scenario;
+            self.built_world = s.built_world;
         }
         self.params = s.params;
         self.solver_code = s.solver_code;
         self.dib_reading = s.dib_reading;
-        self.scenario = s.scenario;
+        self.world = s.world;
         self.measured = s.measured;
         self.payload_q = s.payload_q;
         self.quad_q = s.quad_q;

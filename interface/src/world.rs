@@ -1,4 +1,4 @@
-//! The obstacle scenario shared by the controller (obstacle avoidance, Eq. 27-28) and the plant
+//! The obstacle world shared by the controller (obstacle avoidance, Eq. 27-28) and the plant
 //! (collision geometry): a JSON document, all lengths in m, angles in rad, coordinates in F_W.
 //!
 //! ```json
@@ -12,27 +12,27 @@
 //! A box's yaw rotates it about the vertical axis through its centre; a cylinder is vertical with
 //! its centre at mid-height. Unknown fields are errors, so that typos are not silently ignored.
 //!
-//! Both FMUs name their scenario with the same String parameter `scenario`, resolved by
-//! [`Scenario::resolve`] under one rule (see [`Spec`]); both default to [`DEFAULT_SCENARIO`].
+//! Both FMUs name their world with the same String parameter `world`, resolved by
+//! [`World::resolve`] under one rule (see [`Spec`]); both default to [`DEFAULT_WORLD`].
 
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-/// The default scenario: the paper's translation task (Section 5.1.1), a narrow passage.
-pub const DEFAULT_SCENARIO_JSON: &str = include_str!("../scenarios/default.json");
+/// The default world: the paper's translation task (Section 5.1.1), a narrow passage.
+pub const DEFAULT_WORLD_JSON: &str = include_str!("../worlds/default.json");
 /// The paper's rotation task (Section 5.1.2): columns around the payload.
-pub const COLUMNS_SCENARIO_JSON: &str = include_str!("../scenarios/columns.json");
+pub const COLUMNS_WORLD_JSON: &str = include_str!("../worlds/columns.json");
 
-/// The `scenario` both FMUs load when the importer leaves it alone: the paper's translation task,
+/// The `world` both FMUs load when the importer leaves it alone: the paper's translation task,
 /// starting at rest at (15, 0, 4) m, its obstacles 5 m away or more.
-pub const DEFAULT_SCENARIO: &str = "default.json";
+pub const DEFAULT_WORLD: &str = "default.json";
 
-/// The files of interface/scenarios (shipped in both FMUs' resources) and their embedded copies, the
+/// The files of interface/worlds (shipped in both FMUs' resources) and their embedded copies, the
 /// fallback when an FMU is driven without a resources directory (tests, tools).
-pub const SHIPPED_SCENARIOS: [(&str, &str); 2] = [
-    (DEFAULT_SCENARIO, DEFAULT_SCENARIO_JSON),
-    ("columns.json", COLUMNS_SCENARIO_JSON),
+pub const SHIPPED_WORLDS: [(&str, &str); 2] = [
+    (DEFAULT_WORLD, DEFAULT_WORLD_JSON),
+    ("columns.json", COLUMNS_WORLD_JSON),
 ];
 
 /// Initial payload pose: both FMUs start from it (the plant places the system, the controller
@@ -77,10 +77,10 @@ pub enum Obstacle {
     },
 }
 
-/// A scenario: the start pose and the obstacles.
+/// A world: the start pose and the obstacles.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Scenario {
+pub struct World {
     #[serde(default)]
     pub description: String,
     #[serde(default)]
@@ -88,45 +88,45 @@ pub struct Scenario {
     pub obstacles: Vec<Obstacle>,
 }
 
-/// Why a scenario was refused.
+/// Why a world was refused.
 #[derive(Debug, thiserror::Error, PartialEq)]
-pub enum ScenarioError {
+pub enum WorldError {
     /// Not valid JSON or not the expected shape; the message names the field, line and column.
-    #[error("scenario is not valid: {0}")]
+    #[error("world is not valid: {0}")]
     Syntax(String),
     /// Valid JSON, impossible geometry.
-    #[error("scenario obstacle {index} ({kind}): {problem}")]
+    #[error("world obstacle {index} ({kind}): {problem}")]
     Invalid {
         index: usize,
         kind: &'static str,
         problem: String,
     },
-    #[error("scenario start pose: {0}")]
+    #[error("world start pose: {0}")]
     InvalidStart(String),
-    /// A scenario file could not be read.
-    #[error("scenario file {}: {message}", path.display())]
+    /// A world file could not be read.
+    #[error("world file {}: {message}", path.display())]
     Unreadable { path: PathBuf, message: String },
-    /// A relative file name, no resources directory to look in, and not a shipped scenario.
-    #[error("scenario file {}: no resources directory to read it from (shipped without one: {})", name.display(), shipped_names())]
+    /// A relative file name, no resources directory to look in, and not a shipped world.
+    #[error("world file {}: no resources directory to read it from (shipped without one: {})", name.display(), shipped_names())]
     NoResources { name: PathBuf },
-    /// A scenario file was read but refused.
-    #[error("scenario file {}: {error}", path.display())]
+    /// A world file was read but refused.
+    #[error("world file {}: {error}", path.display())]
     InFile {
         path: PathBuf,
-        error: Box<ScenarioError>,
+        error: Box<WorldError>,
     },
 }
 
 fn shipped_names() -> String {
-    SHIPPED_SCENARIOS.map(|(name, _)| name).join(", ")
+    SHIPPED_WORLDS.map(|(name, _)| name).join(", ")
 }
 
-/// What a `scenario` parameter names, after trimming white space:
-/// - empty: no scenario, i.e. no obstacles and [`Start::default`] (the plant replaces that start by
+/// What a `world` parameter names, after trimming white space:
+/// - empty: no world, i.e. no obstacles and [`Start::default`] (the plant replaces that start by
 ///   its `start.p`/`start.yaw` parameters);
-/// - starting with `{`: the scenario itself, inline JSON;
+/// - starting with `{`: the world itself, inline JSON;
 /// - anything else: a file; an absolute path as it is, a relative one inside the FMU's resources/
-///   directory; without a resources directory, only a shipped name ([`SHIPPED_SCENARIOS`]), read
+///   directory; without a resources directory, only a shipped name ([`SHIPPED_WORLDS`]), read
 ///   from the copy embedded in this crate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Spec<'a> {
@@ -203,25 +203,25 @@ impl Obstacle {
     }
 }
 
-impl Scenario {
-    /// Parses and validates a scenario document.
-    pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
-        let scenario: Scenario =
-            serde_json::from_str(text).map_err(|e| ScenarioError::Syntax(e.to_string()))?;
-        scenario.validate()?;
-        Ok(scenario)
+impl World {
+    /// Parses and validates a world document.
+    pub fn from_json(text: &str) -> Result<Self, WorldError> {
+        let world: World =
+            serde_json::from_str(text).map_err(|e| WorldError::Syntax(e.to_string()))?;
+        world.validate()?;
+        Ok(world)
     }
 
     /// Checks that every number is finite and every size positive.
-    pub fn validate(&self) -> Result<(), ScenarioError> {
+    pub fn validate(&self) -> Result<(), WorldError> {
         let s = &self.start;
         if !(s.position.iter().all(|x| x.is_finite()) && s.yaw.is_finite()) {
-            return Err(ScenarioError::InvalidStart(
+            return Err(WorldError::InvalidStart(
                 "position and yaw must be finite numbers".into(),
             ));
         }
         for (index, o) in self.obstacles.iter().enumerate() {
-            o.check().map_err(|problem| ScenarioError::Invalid {
+            o.check().map_err(|problem| WorldError::Invalid {
                 index,
                 kind: o.kind(),
                 problem,
@@ -230,19 +230,19 @@ impl Scenario {
         Ok(())
     }
 
-    /// The scenario as pretty JSON (round-trips through [`Scenario::from_json`]).
+    /// The world as pretty JSON (round-trips through [`World::from_json`]).
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).unwrap_or_default()
     }
 
-    /// The default scenario ([`DEFAULT_SCENARIO_JSON`]).
-    pub fn default_scenario() -> Result<Self, ScenarioError> {
-        Self::from_json(DEFAULT_SCENARIO_JSON)
+    /// The default world ([`DEFAULT_WORLD_JSON`]).
+    pub fn default_world() -> Result<Self, WorldError> {
+        Self::from_json(DEFAULT_WORLD_JSON)
     }
 
-    /// The scenario named by a `scenario` parameter ([`Spec`] gives the rule); `resources` is the
+    /// The world named by a `world` parameter ([`Spec`] gives the rule); `resources` is the
     /// FMU's unpacked resources/ directory, `None` when driven outside an importer.
-    pub fn resolve(spec: &str, resources: Option<&Path>) -> Result<Self, ScenarioError> {
+    pub fn resolve(spec: &str, resources: Option<&Path>) -> Result<Self, WorldError> {
         match Spec::parse(spec) {
             Spec::None => Ok(Self::empty(Start::default())),
             Spec::Inline(json) => Self::from_json(json),
@@ -250,32 +250,32 @@ impl Scenario {
         }
     }
 
-    /// A scenario file: absolute, inside `resources`, or (no resources) a shipped one.
-    fn load(name: &Path, resources: Option<&Path>) -> Result<Self, ScenarioError> {
+    /// A world file: absolute, inside `resources`, or (no resources) a shipped one.
+    fn load(name: &Path, resources: Option<&Path>) -> Result<Self, WorldError> {
         let path = match resources {
             _ if name.is_absolute() => name.to_path_buf(),
             Some(dir) => dir.join(name),
             None => {
-                let json = SHIPPED_SCENARIOS
+                let json = SHIPPED_WORLDS
                     .iter()
                     .find(|(shipped, _)| Path::new(shipped) == name)
                     .map(|(_, json)| *json)
-                    .ok_or_else(|| ScenarioError::NoResources {
+                    .ok_or_else(|| WorldError::NoResources {
                         name: name.to_path_buf(),
                     })?;
                 return Self::from_json(json).map_err(|e| in_file(name.to_path_buf(), e));
             }
         };
-        let text = std::fs::read_to_string(&path).map_err(|e| ScenarioError::Unreadable {
+        let text = std::fs::read_to_string(&path).map_err(|e| WorldError::Unreadable {
             path: path.clone(),
             message: e.to_string(),
         })?;
         Self::from_json(&text).map_err(|e| in_file(path, e))
     }
 
-    /// A scenario without obstacles, starting at `start`.
+    /// A world without obstacles, starting at `start`.
     pub fn empty(start: Start) -> Self {
-        Scenario {
+        World {
             description: "no obstacles".into(),
             start,
             obstacles: Vec::new(),
@@ -283,8 +283,8 @@ impl Scenario {
     }
 }
 
-fn in_file(path: PathBuf, error: ScenarioError) -> ScenarioError {
-    ScenarioError::InFile {
+fn in_file(path: PathBuf, error: WorldError) -> WorldError {
+    WorldError::InFile {
         path,
         error: Box::new(error),
     }
@@ -305,8 +305,7 @@ mod resolve_tests {
 
     impl TempDir {
         fn new(tag: &str) -> Self {
-            let dir =
-                std::env::temp_dir().join(format!("acts-scenario-{tag}-{}", std::process::id()));
+            let dir = std::env::temp_dir().join(format!("acts-world-{tag}-{}", std::process::id()));
             std::fs::create_dir_all(&dir).unwrap();
             TempDir(dir)
         }
@@ -324,7 +323,7 @@ mod resolve_tests {
     #[test]
     fn empty_is_no_obstacles_at_the_default_start() {
         for spec in ["", "  \n\t"] {
-            let s = Scenario::resolve(spec, None).unwrap();
+            let s = World::resolve(spec, None).unwrap();
             assert!(s.obstacles.is_empty());
             assert_eq!(s.start, Start::default());
             assert_eq!(Spec::parse(spec), Spec::None);
@@ -333,22 +332,22 @@ mod resolve_tests {
 
     #[test]
     fn inline_json_starts_with_a_brace() {
-        let s = Scenario::resolve(&format!("  {ONE_SPHERE}\n"), None).unwrap();
+        let s = World::resolve(&format!("  {ONE_SPHERE}\n"), None).unwrap();
         assert_eq!(s.start.position, [1.0, 2.0, 3.0]);
         assert_eq!(s.obstacles.len(), 1);
-        let e = Scenario::resolve("{\"obstacles\": [", None).unwrap_err();
-        assert!(matches!(e, ScenarioError::Syntax(_)), "{e}");
+        let e = World::resolve("{\"obstacles\": [", None).unwrap_err();
+        assert!(matches!(e, WorldError::Syntax(_)), "{e}");
     }
 
     #[test]
     fn relative_names_are_read_inside_resources() {
         let dir = TempDir::new("relative");
         std::fs::write(dir.0.join("one.json"), ONE_SPHERE).unwrap();
-        let s = Scenario::resolve("one.json", Some(&dir.0)).unwrap();
+        let s = World::resolve("one.json", Some(&dir.0)).unwrap();
         assert_eq!(s.obstacles.len(), 1);
         // A shipped name is read from resources too when they are known, not from the embedded copy.
-        std::fs::write(dir.0.join(DEFAULT_SCENARIO), ONE_SPHERE).unwrap();
-        let s = Scenario::resolve(DEFAULT_SCENARIO, Some(&dir.0)).unwrap();
+        std::fs::write(dir.0.join(DEFAULT_WORLD), ONE_SPHERE).unwrap();
+        let s = World::resolve(DEFAULT_WORLD, Some(&dir.0)).unwrap();
         assert_eq!(s.start.position, [1.0, 2.0, 3.0]);
     }
 
@@ -359,47 +358,38 @@ mod resolve_tests {
         std::fs::write(&path, ONE_SPHERE).unwrap();
         let spec = path.to_str().unwrap();
         for resources in [None, Some(Path::new("/nonexistent"))] {
-            assert_eq!(
-                Scenario::resolve(spec, resources).unwrap().obstacles.len(),
-                1
-            );
+            assert_eq!(World::resolve(spec, resources).unwrap().obstacles.len(), 1);
         }
     }
 
     #[test]
     fn shipped_names_fall_back_to_the_embedded_copies_without_resources() {
-        for (name, json) in SHIPPED_SCENARIOS {
+        for (name, json) in SHIPPED_WORLDS {
             assert_eq!(
-                Scenario::resolve(name, None).unwrap(),
-                Scenario::from_json(json).unwrap()
+                World::resolve(name, None).unwrap(),
+                World::from_json(json).unwrap()
             );
         }
-        let d = Scenario::resolve(DEFAULT_SCENARIO, None).unwrap();
+        let d = World::resolve(DEFAULT_WORLD, None).unwrap();
         assert_eq!(d.start.position, [15.0, 0.0, 4.0]);
     }
 
     #[test]
     fn the_embedded_copies_are_the_shipped_files() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("worlds");
         let mut names: Vec<String> = std::fs::read_dir(&dir)
             .unwrap()
             .map(|e| e.unwrap().file_name().into_string().unwrap())
             .collect();
         names.sort();
-        let mut shipped: Vec<String> = SHIPPED_SCENARIOS
-            .iter()
-            .map(|(n, _)| n.to_string())
-            .collect();
+        let mut shipped: Vec<String> = SHIPPED_WORLDS.iter().map(|(n, _)| n.to_string()).collect();
         shipped.sort();
-        assert_eq!(
-            names, shipped,
-            "every file of interface/scenarios is embedded"
-        );
-        for (name, json) in SHIPPED_SCENARIOS {
+        assert_eq!(names, shipped, "every file of interface/worlds is embedded");
+        for (name, json) in SHIPPED_WORLDS {
             assert_eq!(std::fs::read_to_string(dir.join(name)).unwrap(), json);
             assert_eq!(
-                Scenario::resolve(name, Some(&dir)).unwrap(),
-                Scenario::resolve(name, None).unwrap()
+                World::resolve(name, Some(&dir)).unwrap(),
+                World::resolve(name, None).unwrap()
             );
         }
     }
@@ -407,24 +397,24 @@ mod resolve_tests {
     #[test]
     fn a_missing_file_names_its_path() {
         let dir = TempDir::new("missing");
-        let e = Scenario::resolve("missing.json", Some(&dir.0)).unwrap_err();
+        let e = World::resolve("missing.json", Some(&dir.0)).unwrap_err();
         let path = dir.0.join("missing.json");
         assert!(
-            matches!(&e, ScenarioError::Unreadable { path: p, .. } if *p == path),
+            matches!(&e, WorldError::Unreadable { path: p, .. } if *p == path),
             "{e}"
         );
         assert!(e.to_string().contains(&path.display().to_string()), "{e}");
         // Even a shipped name, when the resources lack it: a packaging error, not a silent default.
-        let e = Scenario::resolve(DEFAULT_SCENARIO, Some(&dir.0)).unwrap_err();
+        let e = World::resolve(DEFAULT_WORLD, Some(&dir.0)).unwrap_err();
         assert!(e.to_string().contains("default.json"), "{e}");
     }
 
     #[test]
     fn an_unknown_name_without_resources_is_refused() {
-        let e = Scenario::resolve("mine.json", None).unwrap_err();
+        let e = World::resolve("mine.json", None).unwrap_err();
         assert_eq!(
             e,
-            ScenarioError::NoResources {
+            WorldError::NoResources {
                 name: PathBuf::from("mine.json")
             }
         );
@@ -443,7 +433,7 @@ mod resolve_tests {
             r#"{"obstacles": [{"type": "sphere", "centre": [0, 0, 0], "radius": -1}]}"#,
         )
         .unwrap();
-        let e = Scenario::resolve("bad.json", Some(&dir.0)).unwrap_err();
+        let e = World::resolve("bad.json", Some(&dir.0)).unwrap_err();
         let text = e.to_string();
         assert!(
             text.contains("bad.json") && text.contains("obstacle 0") && text.contains("radius"),

@@ -5,23 +5,23 @@
     clippy::panic
 )]
 
-use acts_interface::scenario::*;
+use acts_interface::world::*;
 
 #[test]
-fn shipped_scenarios_parse_and_round_trip() {
-    for text in [DEFAULT_SCENARIO_JSON, COLUMNS_SCENARIO_JSON] {
-        let s = Scenario::from_json(text).unwrap();
+fn shipped_worlds_parse_and_round_trip() {
+    for text in [DEFAULT_WORLD_JSON, COLUMNS_WORLD_JSON] {
+        let s = World::from_json(text).unwrap();
         assert!(!s.obstacles.is_empty());
-        assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
+        assert_eq!(World::from_json(&s.to_json()).unwrap(), s);
     }
-    let d = Scenario::default_scenario().unwrap();
+    let d = World::default_world().unwrap();
     assert_eq!(d.start.position, [15.0, 0.0, 4.0]);
     assert_eq!(d.obstacles.iter().filter(|o| o.kind() == "box").count(), 3);
 }
 
 #[test]
 fn every_shape_and_defaults() {
-    let s = Scenario::from_json(
+    let s = World::from_json(
         r#"{"obstacles":[
             {"type":"box","centre":[0,1,2],"half_extents":[1,2,3]},
             {"type":"cylinder","centre":[0,0,1],"radius":0.5,"height":2},
@@ -47,7 +47,7 @@ fn every_shape_and_defaults() {
 }
 
 fn error_of(text: &str) -> String {
-    Scenario::from_json(text).unwrap_err().to_string()
+    World::from_json(text).unwrap_err().to_string()
 }
 
 #[test]
