@@ -114,15 +114,6 @@ impl Geometry {
         }
     }
 
-    /// Number of cables m.
-    pub fn len(&self) -> usize {
-        self.attachment_points.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.attachment_points.is_empty()
-    }
-
     /// Anchor positions ^P a_i - p in F_P (m) for the payload at rest: b_i + rho_i n_i (Eq. 1).
     pub fn anchors_in_payload_frame(&self) -> Vec<[f64; 3]> {
         self.attachment_points

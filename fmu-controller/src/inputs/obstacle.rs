@@ -162,10 +162,6 @@ impl ObstacleAvoidance {
         &self.params
     }
 
-    pub fn obstacles(&self) -> &[ObstacleShape] {
-        &self.obstacles
-    }
-
     /// Eq. 28 for one cable: omega_obs,i (rad/s) and the smallest clearance of C_i (m).
     /// `xi` is B_i in F_W (m), `n` the unit cable direction, `rho` its length (m).
     pub fn cable_omega(

@@ -76,11 +76,3 @@ pub fn attitude_error(r_ref: &Matrix3<f64>, r: &Matrix3<f64>) -> Vector3<f64> {
     let e = Rotation3::from_matrix_unchecked(r_ref * r.transpose());
     UnitQuaternion::from_rotation_matrix(&e).scaled_axis()
 }
-
-/// Integrates a rotation with a constant world angular velocity over h: R <- exp([omega]_x h) R.
-pub fn integrate_rotation(r: &Matrix3<f64>, omega: &Vector3<f64>, h: f64) -> Matrix3<f64> {
-    let step = Rotation3::new(omega * h);
-    let out = step * Rotation3::from_matrix_unchecked(*r);
-    // Re-orthonormalise so that round-off does not accumulate over long runs.
-    Rotation3::from_matrix(out.matrix()).into_inner()
-}

@@ -103,15 +103,6 @@ impl Dib {
         })
     }
 
-    pub fn params(&self) -> &DibParams {
-        &self.params
-    }
-
-    /// Selects the reading of Eq. 32 (a tunable parameter).
-    pub fn set_reading(&mut self, reading: Reading) {
-        self.params.reading = reading;
-    }
-
     /// f(d, N) (N) or tau(d, N) (N m) in the selected reading; `b` = b_i in F_W (m).
     pub fn attainable(
         &mut self,

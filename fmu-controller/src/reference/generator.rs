@@ -284,8 +284,4 @@ impl ReferenceChain {
         &self.obstacles
     }
 
-    /// The DIB, e.g. to switch the reading of Eq. 32.
-    pub fn dib_mut(&mut self) -> &mut Dib {
-        &mut self.dib
-    }
 }

@@ -227,22 +227,9 @@ impl InternalMotionGenerator {
         })
     }
 
-    pub fn params(&self) -> &InternalMotionParams {
-        &self.params
-    }
-
     /// n_ref,i(k) of the next sample (F_W).
     pub fn n_ref(&self) -> &[Vector3<f64>] {
         &self.n_ref
-    }
-
-    /// Overwrites the state (e.g. at initialisation from the measured cables).
-    pub fn reset(&mut self, n_0: &[Vector3<f64>]) {
-        for (n, n0) in self.n_ref.iter_mut().zip(n_0) {
-            if let Some(u) = n0.try_normalize(1e-9) {
-                *n = u;
-            }
-        }
     }
 
     /// Computes sample k for the payload attitude `att`, the shaped elevation `eta` (F_P, Eq. 49)

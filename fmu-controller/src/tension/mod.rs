@@ -176,16 +176,6 @@ impl TensionDistribution {
         self.solver
     }
 
-    /// Number of cables m.
-    pub fn cables(&self) -> usize {
-        self.problem.m()
-    }
-
-    /// Task dimension n.
-    pub fn task_dim(&self) -> usize {
-        self.problem.n()
-    }
-
     /// The last valid tensions, if any solve succeeded yet.
     pub fn last_valid(&self) -> Option<&[f64]> {
         self.has_valid.then_some(self.t_last.as_slice())
