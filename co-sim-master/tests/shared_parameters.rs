@@ -415,6 +415,12 @@ fn connected_components_must_agree_on_a_shared_parameter() {
     check(dir.path(), &text, &[]).unwrap();
     let e = check(dir.path(), &text, &[("c", "world", "x.json")]).unwrap_err();
     assert!(e.contains("components \"a\" and \"c\" must agree"), "{e}");
+    // Given once for every component that has it ("*"), they agree, whatever the bindings said;
+    // a name no component has is refused.
+    let text = connected(dir.path(), "columns.json", World::Plain);
+    check(dir.path(), &text, &[("*", "world", "x.json")]).unwrap();
+    let e = check(dir.path(), &text, &[("*", "wrold", "x.json")]).unwrap_err();
+    assert!(e.contains("no component has a variable \"wrold\""), "{e}");
     // The cosim CLI refuses the run before it starts (exit code 4).
     let text = connected(dir.path(), "columns.json", World::Absent);
     let (code, stderr, _) = run(dir.path(), &text, &[]);

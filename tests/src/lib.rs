@@ -21,12 +21,11 @@ use co_sim_master::system::System;
 /// Communication step of the packaged loop (s), the controller's sample time.
 pub const STEP: f64 = 0.002;
 
-/// Gives both FMUs of the loop the world `world` (a file of the FMUs' resources, or inline
-/// JSON); the packaged system binds `default.json`.
+/// Gives the loop the world `world` (a file of the FMUs' resources, or inline JSON) once, for every
+/// component that has the parameter (`cosim run --set '*.world=...'`); the packaged system binds
+/// `default.json`.
 pub fn give_world(system: &mut System, world: &str) {
-    for element in ["plant", "controller"] {
-        cosim::set_start(system, element, "world", world);
-    }
+    cosim::set_start(system, "*", "world", world);
 }
 
 /// Runs `system` as the packaged loop runs (Gauss-Seidel at [`STEP`]) with the input table

@@ -136,11 +136,11 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         world,
         coordinates,
     } = *scripted;
-    // Both FMUs must read the same world (docs/interface.md, "World and start").
+    // Both FMUs must read the same world (docs/interface.md, "World and start"): given once, for
+    // every component that has the parameter ("*").
     let world_sets: Vec<String> = world
         .iter()
-        .flat_map(|s| [PLANT, CONTROLLER].map(|e| format!("{e}.world={s}")))
-        .flat_map(|set| ["--set".to_string(), set])
+        .flat_map(|s| ["--set".to_string(), format!("*.world={s}")])
         .collect();
     let cosim = cosim(ws)?;
     let csv = results.join(format!("{name}.csv"));

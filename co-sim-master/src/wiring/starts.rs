@@ -1,7 +1,8 @@
 //! Which start values are set, on which variables, to what? Values are offered for a component
-//! variable ("element.variable"), for a root input connector (passed on to every input it drives),
-//! or through a system parameter connector (see `parameters`); then precedence picks one per
-//! variable:
+//! variable ("element.variable"), for the variable of that name of every component that has one
+//! ("*.variable", [`EVERY_COMPONENT`]), for a root input connector (passed on to every input it
+//! drives), or through a system parameter connector (see `parameters`); then precedence picks one
+//! per variable:
 //!
 //! - a value given on the command line (`--set`, or a program's [`StartValue`] without a file
 //!   origin) wins over what the system description gives; of several, the last one given wins;
@@ -73,6 +74,8 @@ pub(super) fn offers(
         }
         let errors = if s.element.is_empty() {
             root_start(s, wiring, &mut out)
+        } else if s.element == EVERY_COMPONENT {
+            every_component_start(system, fmus, s, &mut out)
         } else {
             match component_start(system, fmus, s) {
                 Ok(offer) => {
@@ -88,6 +91,43 @@ pub(super) fn offers(
         }));
     }
     out
+}
+
+/// The element name of a start value for every component that has the variable
+/// (`--set '*.world=columns.json'`): one value given once for all the components that take it.
+pub const EVERY_COMPONENT: &str = "*";
+
+/// Start value `s` (element [`EVERY_COMPONENT`]) on the variable of that name of every component
+/// that has one; a name no component has is a problem. Returns the problems found.
+fn every_component_start(
+    system: &System,
+    fmus: &[Fmu],
+    s: &StartValue,
+    out: &mut Vec<Offer>,
+) -> Vec<String> {
+    let mut errors = Vec::new();
+    let mut found = false;
+    for (component, fmu) in system.components.iter().zip(fmus) {
+        if fmu.description.variable_by_name(&s.variable).is_none() {
+            continue;
+        }
+        found = true;
+        let one = StartValue {
+            element: component.name.clone(),
+            ..s.clone()
+        };
+        match component_start(system, fmus, &one) {
+            Ok(offer) => out.push(offer),
+            Err(e) => errors.push(e),
+        }
+    }
+    if !found {
+        errors.push(format!(
+            "no component has a variable {:?} (given for every component, {EVERY_COMPONENT:?})",
+            s.variable
+        ));
+    }
+    errors
 }
 
 /// "element.variable", or the bare name of a root connector.
