@@ -71,12 +71,6 @@ impl StateReader<'_> {
         bincode::deserialize_from(&mut self.rest).map_err(|e| format!("restoring the state: {e}"))
     }
 
-    /// A reader over `bytes` without a frame: for models that restore each other's parts
-    /// (composites) and for tests.
-    pub fn over(bytes: &[u8]) -> StateReader<'_> {
-        StateReader { rest: bytes }
-    }
-
     /// `Err` unless every byte was read (a longer state belongs to another layout). A model calls
     /// it after reading its last value and before changing anything; the layer calls it again after.
     pub fn at_end(&self) -> Result<(), String> {

@@ -1,5 +1,7 @@
 //! What a component declares about each of its variables: name, type, causality, variability, unit,
-//! description, output dependencies, and how to read and write it.
+//! description, output dependencies, and how to read and write it. Models state them as a table
+//! ([`crate::table`]); the few builders here are for a variable whose setter does more than store
+//! (`Table::push(Variable::real(..).set_real(..).parameter(..))`).
 //!
 //! Value references are not written by hand: the export layer numbers the variables in declaration
 //! order (0, 1, 2, ...), unique across all types. Start values are read from a freshly constructed
@@ -97,75 +99,9 @@ impl<M: 'static> Variable<M> {
         )
     }
 
-    pub fn integer(
-        name: impl Into<String>,
-        get: impl Fn(&M) -> i32 + Send + Sync + 'static,
-    ) -> Self {
-        let mut v = Self::new(
-            name,
-            Access::Integer {
-                get: Box::new(get),
-                set: None,
-            },
-        );
-        v.variability = Variability::Discrete;
-        v
-    }
-
-    pub fn boolean(
-        name: impl Into<String>,
-        get: impl Fn(&M) -> bool + Send + Sync + 'static,
-    ) -> Self {
-        let mut v = Self::new(
-            name,
-            Access::Boolean {
-                get: Box::new(get),
-                set: None,
-            },
-        );
-        v.variability = Variability::Discrete;
-        v
-    }
-
-    pub fn string(
-        name: impl Into<String>,
-        get: impl Fn(&M) -> String + Send + Sync + 'static,
-    ) -> Self {
-        let mut v = Self::new(
-            name,
-            Access::String {
-                get: Box::new(get),
-                set: None,
-            },
-        );
-        v.variability = Variability::Discrete;
-        v
-    }
-
     /// Makes the variable writable for a Real variable.
     pub fn set_real(mut self, set: impl Fn(&mut M, f64) + Send + Sync + 'static) -> Self {
         if let Access::Real { set: s, .. } = &mut self.access {
-            *s = Some(Box::new(set));
-        }
-        self
-    }
-
-    pub fn set_integer(mut self, set: impl Fn(&mut M, i32) + Send + Sync + 'static) -> Self {
-        if let Access::Integer { set: s, .. } = &mut self.access {
-            *s = Some(Box::new(set));
-        }
-        self
-    }
-
-    pub fn set_boolean(mut self, set: impl Fn(&mut M, bool) + Send + Sync + 'static) -> Self {
-        if let Access::Boolean { set: s, .. } = &mut self.access {
-            *s = Some(Box::new(set));
-        }
-        self
-    }
-
-    pub fn set_string(mut self, set: impl Fn(&mut M, String) + Send + Sync + 'static) -> Self {
-        if let Access::String { set: s, .. } = &mut self.access {
             *s = Some(Box::new(set));
         }
         self
@@ -183,51 +119,10 @@ impl<M: 'static> Variable<M> {
         self
     }
 
-    pub fn display_unit(mut self, unit: impl Into<String>) -> Self {
-        self.display_unit = Some(unit.into());
-        self
-    }
-
-    pub fn bounds(mut self, min: Option<f64>, max: Option<f64>) -> Self {
-        self.min = min;
-        self.max = max;
-        self
-    }
-
     /// causality = parameter with the given variability (fixed or tunable); initial = exact.
     pub fn parameter(mut self, variability: Variability) -> Self {
         self.causality = Causality::Parameter;
         self.variability = variability;
-        self
-    }
-
-    /// causality = input. Reals are continuous, other types discrete.
-    pub fn input(mut self) -> Self {
-        self.causality = Causality::Input;
-        self
-    }
-
-    /// causality = output, depending directly on the named inputs (`&[]`: on none).
-    pub fn output(mut self, depends_on: &[&str]) -> Self {
-        self.causality = Causality::Output;
-        self.depends_on = Some(depends_on.iter().map(|s| (*s).to_string()).collect());
-        self
-    }
-
-    /// causality = output whose direct dependencies are not stated (depends on all inputs).
-    pub fn output_depending_on_all(mut self) -> Self {
-        self.causality = Causality::Output;
-        self.depends_on = None;
-        self
-    }
-
-    pub fn variability(mut self, variability: Variability) -> Self {
-        self.variability = variability;
-        self
-    }
-
-    pub fn initial(mut self, initial: Initial) -> Self {
-        self.initial = Some(initial);
         self
     }
 

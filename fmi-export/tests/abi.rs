@@ -793,6 +793,30 @@ mod harness {
     }
 
     #[test]
+    fn debug_logging_switches_the_call_log_on_and_off() {
+        let mut h = initialized("logging");
+        h.take_log();
+        h.do_step(0.0, 0.1).unwrap();
+        let calls = |h: &mut Harness<M>| {
+            h.take_log()
+                .iter()
+                .filter(|m| m.category == "logCalls")
+                .count()
+        };
+        assert_eq!(calls(&mut h), 0, "no call log unless the importer asks");
+        h.set_debug_logging(true).unwrap();
+        h.do_step(0.1, 0.1).unwrap();
+        assert!(
+            calls(&mut h) >= 1,
+            "fmi2DoStep is logged once logging is on"
+        );
+        h.set_debug_logging(false).unwrap();
+        h.take_log();
+        h.do_step(0.2, 0.1).unwrap();
+        assert_eq!(calls(&mut h), 0);
+    }
+
+    #[test]
     fn errors_carry_what_the_layer_logged() {
         let mut h = Harness::<M>::instantiate("errors", None).unwrap();
         let error = |r: Result<(), String>, needle: &str| {
