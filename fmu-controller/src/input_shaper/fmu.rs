@@ -84,113 +84,54 @@ fn at(v: &Vector3<f64>, i: usize) -> f64 {
 }
 
 /// Parameters of Eq. 48 and the start position; `T` sets the sample time of both shapers.
+// A table reads by rows: rustfmt would break every row over several lines.
+#[rustfmt::skip]
 fn tracking_parameters(t: &mut Table<Fmu>) {
     // k_r, V, A, tau_r, T: zero is caught by TrackingParams::validate, negatives already here.
-    let text = "Eq. 48 tracking gain k_r";
-    t.fixed("k_r", "1/s", text, place!(s.tracking.k_r)).min(0.0);
-    let text = "velocity limit V: ||v_ref|| <= V";
-    t.fixed("V", "m/s", text, place!(s.tracking.v_max)).min(0.0);
-    let text = "acceleration limit A: ||a_ref|| <= A";
-    t.fixed("A", "m/s2", text, place!(s.tracking.a_max))
-        .min(0.0);
-    let text = "time constant of each first-order stage of the v_cmd filter";
-    t.fixed("tau_r", "s", text, place!(s.tracking.tau)).min(0.0);
-    t.push(
-        Variable::real("T", |s: &Fmu| s.tracking.t_s)
-            .set_real(|s, x| {
-                s.tracking.t_s = x;
-                s.range.t_s = x;
-            })
-            .parameter(Variability::Fixed)
-            .unit("s")
-            .describe("internal sample time of both shapers"),
-    )
-    .min(0.0);
-    for i in 0..3 {
-        let text = "initial shaped position x_ref(t_0)";
-        t.fixed(indexed("x_0[#]", &[i]), "m", text, place!(s.x_0[i]));
-    }
+    t.fixed("k_r",   "1/s",  "Eq. 48 tracking gain k_r",                                    place!(s.tracking.k_r)).min(0.0);
+    t.fixed("V",     "m/s",  "velocity limit V: ||v_ref|| <= V",                            place!(s.tracking.v_max)).min(0.0);
+    t.fixed("A",     "m/s2", "acceleration limit A: ||a_ref|| <= A",                        place!(s.tracking.a_max)).min(0.0);
+    t.fixed("tau_r", "s",    "time constant of each first-order stage of the v_cmd filter", place!(s.tracking.tau)).min(0.0);
+    t.push(Variable::real("T", |s: &Fmu| s.tracking.t_s).set_real(set_sample_time).parameter(Variability::Fixed).unit("s").describe("internal sample time of both shapers")).min(0.0);
+    for i in 0..3 { t.fixed(indexed("x_0[#]", &[i]), "m", "initial shaped position x_ref(t_0)", place!(s.x_0[i])); }
+}
+
+/// `T` is the grid of both shapers.
+fn set_sample_time(s: &mut Fmu, x: f64) {
+    s.tracking.t_s = x;
+    s.range.t_s = x;
 }
 
 /// Parameters of Eq. 49 and the start elevation; angles in [0, 90] deg.
+#[rustfmt::skip]
 fn range_parameters(t: &mut Table<Fmu>) {
     use core::f64::consts::FRAC_PI_2 as RIGHT;
-    let text = "Eq. 49 tracking gain k_eta";
-    t.fixed("k_eta", "1/s", text, place!(s.range.k_eta))
-        .min(0.0);
-    let text = "lower elevation limit";
-    t.fixed("eta_min", "rad", text, place!(s.range.eta_min))
-        .shown_in("deg")
-        .min(0.0)
-        .max(RIGHT);
-    let text = "upper elevation limit";
-    t.fixed("eta_max", "rad", text, place!(s.range.eta_max))
-        .shown_in("deg")
-        .min(0.0)
-        .max(RIGHT);
-    let text = "elevation rate limit";
-    t.fixed("eta_dot_max", "rad/s", text, place!(s.range.eta_dot_max))
-        .shown_in("deg/s")
-        .min(0.0);
-    let text = "elevation acceleration limit, also the braking deceleration";
-    t.fixed("eta_ddot_max", "rad/s2", text, place!(s.range.eta_ddot_max))
-        .shown_in("deg/s2")
-        .min(0.0);
-    let text = "time constant of each first-order stage of the eta filter";
-    t.fixed("tau_eta", "s", text, place!(s.range.tau)).min(0.0);
-    let text = "initial desired elevation eta_des(t_0)";
-    t.fixed("eta_0", "rad", text, place!(s.eta_0))
-        .shown_in("deg")
-        .min(0.0)
-        .max(RIGHT);
+    t.fixed("k_eta",        "1/s",    "Eq. 49 tracking gain k_eta",                                 place!(s.range.k_eta)).min(0.0);
+    t.fixed("eta_min",      "rad",    "lower elevation limit",                                      place!(s.range.eta_min)).shown_in("deg").min(0.0).max(RIGHT);
+    t.fixed("eta_max",      "rad",    "upper elevation limit",                                      place!(s.range.eta_max)).shown_in("deg").min(0.0).max(RIGHT);
+    t.fixed("eta_dot_max",  "rad/s",  "elevation rate limit",                                       place!(s.range.eta_dot_max)).shown_in("deg/s").min(0.0);
+    t.fixed("eta_ddot_max", "rad/s2", "elevation acceleration limit, also the braking deceleration", place!(s.range.eta_ddot_max)).shown_in("deg/s2").min(0.0);
+    t.fixed("tau_eta",      "s",      "time constant of each first-order stage of the eta filter",  place!(s.range.tau)).min(0.0);
+    t.fixed("eta_0",        "rad",    "initial desired elevation eta_des(t_0)",                     place!(s.eta_0)).shown_in("deg").min(0.0).max(RIGHT);
 }
 
+#[rustfmt::skip]
 fn inputs(t: &mut Table<Fmu>) {
-    for i in 0..3 {
-        let text = "velocity command (the DIB output), world frame";
-        t.input(indexed("v_cmd[#]", &[i]), "m/s", text, place!(s.v_cmd[i]));
-    }
-    let text = "elevation rate command of the operator";
-    t.input("eta_dot_cmd", "rad/s", text, place!(s.eta_dot_cmd))
-        .shown_in("deg/s");
+    for i in 0..3 { t.input(indexed("v_cmd[#]", &[i]), "m/s", "velocity command (the DIB output), world frame", place!(s.v_cmd[i])); }
+    t.input("eta_dot_cmd", "rad/s", "elevation rate command of the operator", place!(s.eta_dot_cmd)).shown_in("deg/s");
 }
 
 /// The shaped references; none feeds through (see the module docs).
+#[rustfmt::skip]
 fn outputs(t: &mut Table<Fmu>) {
     for i in 0..3 {
-        let (x, v, a) = (
-            indexed("x_ref[#]", &[i]),
-            indexed("v_ref[#]", &[i]),
-            indexed("a_ref[#]", &[i]),
-        );
-        let text = "shaped position";
-        t.output(x, "m", text, NO_INPUTS, move |s: &Fmu| {
-            at(&s.out_track.x_ref, i)
-        });
-        let text = "shaped velocity";
-        t.output(v, "m/s", text, NO_INPUTS, move |s: &Fmu| {
-            at(&s.out_track.v_ref, i)
-        });
-        let text = "shaped acceleration";
-        t.output(a, "m/s2", text, NO_INPUTS, move |s: &Fmu| {
-            at(&s.out_track.a_ref, i)
-        });
+        t.output(indexed("x_ref[#]", &[i]), "m",    "shaped position",     NO_INPUTS, move |s: &Fmu| at(&s.out_track.x_ref, i));
+        t.output(indexed("v_ref[#]", &[i]), "m/s",  "shaped velocity",     NO_INPUTS, move |s: &Fmu| at(&s.out_track.v_ref, i));
+        t.output(indexed("a_ref[#]", &[i]), "m/s2", "shaped acceleration", NO_INPUTS, move |s: &Fmu| at(&s.out_track.a_ref, i));
     }
-    let text = "desired elevation";
-    t.output("eta_des", "rad", text, NO_INPUTS, |s: &Fmu| {
-        s.out_range.eta_des
-    })
-    .shown_in("deg");
-    let text = "desired elevation rate";
-    t.output("eta_dot_des", "rad/s", text, NO_INPUTS, |s: &Fmu| {
-        s.out_range.eta_dot_des
-    })
-    .shown_in("deg/s");
-    let text = "desired elevation acceleration";
-    t.output("eta_ddot_des", "rad/s2", text, NO_INPUTS, |s: &Fmu| {
-        s.out_range.eta_ddot_des
-    })
-    .shown_in("deg/s2");
+    t.output("eta_des",      "rad",    "desired elevation",              NO_INPUTS, |s: &Fmu| s.out_range.eta_des).shown_in("deg");
+    t.output("eta_dot_des",  "rad/s",  "desired elevation rate",         NO_INPUTS, |s: &Fmu| s.out_range.eta_dot_des).shown_in("deg/s");
+    t.output("eta_ddot_des", "rad/s2", "desired elevation acceleration", NO_INPUTS, |s: &Fmu| s.out_range.eta_ddot_des).shown_in("deg/s2");
 }
 
 impl Model for InputShaperFmu {

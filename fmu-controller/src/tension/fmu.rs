@@ -188,24 +188,27 @@ fn at<const R: usize>(x: &SVector<f64, R>, i: usize) -> f64 {
     x.get(i).copied().unwrap_or(f64::NAN)
 }
 
+const ALPHA: &str =
+    "alpha of Eq. 39: t_tilde = t_min + alpha (t_max - t_min); 0.5 is furthest from the bounds";
+const SOLVER: &str = "solver of Eq. 38-42: 0 active set on the reduced form (App. B, exact, \
+                      warm-started), 1 Clarabel on the full form, 2 Clarabel on the reduced form \
+                      (Eq. 51-56)";
+
+// A table reads by rows: rustfmt would break every row over several lines.
+#[rustfmt::skip]
 fn parameters(t: &mut Table<Fmu>) {
-    let text = "lower tension bound of every cable (Eq. 22, 41)";
-    t.fixed("t_min", "N", text, place!(s.state.t_min)).min(0.0);
-    let text = "upper tension bound of every cable (Eq. 22, 42)";
-    t.fixed("t_max", "N", text, place!(s.state.t_max)).min(0.0);
-    let text =
-        "alpha of Eq. 39: t_tilde = t_min + alpha (t_max - t_min); 0.5 is furthest from the bounds";
-    t.fixed("alpha", "1", text, place!(s.state.alpha))
-        .min(0.0)
-        .max(1.0);
-    let text = "solver of Eq. 38-42: 0 active set on the reduced form (App. B, exact, \
-                warm-started), 1 Clarabel on the full form, 2 Clarabel on the reduced form \
-                (Eq. 51-56)";
-    t.fixed("solver", "", text, place!(s.state.solver_code));
+    t.fixed("t_min",  "N", "lower tension bound of every cable (Eq. 22, 41)", place!(s.state.t_min)).min(0.0);
+    t.fixed("t_max",  "N", "upper tension bound of every cable (Eq. 22, 42)", place!(s.state.t_max)).min(0.0);
+    t.fixed("alpha",  "1", ALPHA,                                             place!(s.state.alpha)).min(0.0).max(1.0);
+    t.fixed("solver", "",  SOLVER,                                            place!(s.state.solver_code));
 }
 
 /// Names of the components of a 3-vector, for descriptions.
 const AXES: [&str; 3] = ["x", "y", "z"];
+
+fn axis(k: usize) -> &'static str {
+    AXES.get(k % 3).copied().unwrap_or("?")
+}
 
 /// Input names, in declaration order: `W[r,c]` column by column (cable by cable), then `w_r[k]`.
 fn input_names() -> Vec<String> {
@@ -216,50 +219,67 @@ fn input_names() -> Vec<String> {
     names
 }
 
-fn inputs(t: &mut Table<Fmu>) {
-    for c in 0..M {
-        for r in 0..FULL_POSE {
-            let axis = AXES.get(r % 3).copied().unwrap_or("?");
-            let (unit, row) = if r < 3 {
-                ("", format!("{axis} of n_i (force row, unit-less)"))
-            } else {
-                ("m", format!("{axis} of b_i x n_i (moment row, m)"))
-            };
-            let n = c + 1;
-            let text = format!("wrench matrix W (Eq. 21), column i = {n} (cable {n}): {row}");
-            let name = indexed("W[#,#]", &[r, c]);
-            t.input(name, unit, text, place!(s.state.w[(r, c)]));
-        }
-    }
-    for k in 0..FULL_POSE {
-        let axis = AXES.get(k % 3).copied().unwrap_or("?");
-        let (unit, what) = if k < 3 {
-            ("N", format!("desired force on the payload, {axis}"))
-        } else {
-            let moment = "desired moment on the payload about its centre of mass";
-            ("N.m", format!("{moment}, {axis}"))
-        };
-        let text = format!("{what} (Eq. 36), in the frame of W");
-        t.input(indexed("w_r[#]", &[k]), unit, text, place!(s.state.w_r[k]));
+/// Unit of row r of W: the force rows are unit-less, the moment rows in m.
+fn w_unit(r: usize) -> &'static str {
+    if r < 3 {
+        ""
+    } else {
+        "m"
     }
 }
 
+/// What W[r,c] is (0-based r, c).
+fn w_text(r: usize, c: usize) -> String {
+    let (vector, row) = if r < 3 {
+        ("n_i", "force row, unit-less")
+    } else {
+        ("b_i x n_i", "moment row, m")
+    };
+    let n = c + 1;
+    let axis = axis(r);
+    format!("wrench matrix W (Eq. 21), column i = {n} (cable {n}): {axis} of {vector} ({row})")
+}
+
+/// Unit of component k of w_r: force, then moment.
+fn w_r_unit(k: usize) -> &'static str {
+    if k < 3 {
+        "N"
+    } else {
+        "N.m"
+    }
+}
+
+/// What w_r[k] is (0-based k).
+fn w_r_text(k: usize) -> String {
+    let what = if k < 3 {
+        "desired force on the payload"
+    } else {
+        "desired moment on the payload about its centre of mass"
+    };
+    format!("{what}, {} (Eq. 36), in the frame of W", axis(k))
+}
+
+#[rustfmt::skip]
+fn inputs(t: &mut Table<Fmu>) {
+    for c in 0..M { for r in 0..FULL_POSE { t.input(indexed("W[#,#]", &[r, c]), w_unit(r), w_text(r, c), place!(s.state.w[(r, c)])); } }
+    for k in 0..FULL_POSE { t.input(indexed("w_r[#]", &[k]), w_r_unit(k), w_r_text(k), place!(s.state.w_r[k])); }
+}
+
+const T_R: &str = "tension of cable i (Eq. 38-42); the last valid one unless status = 0";
+const STATUS: &str = "0 optimal, 1 infeasible, 2 W rank deficient, 3 solver failure, 4 invalid \
+                      input; t_r is the last valid one unless 0";
+const ITERATIONS: &str =
+    "active-set changes (solver 0) or interior-point iterations (1, 2) of the last solve";
+const RESIDUAL: &str = "||W t_r - w_r||_2 over forces (N) and moments (N.m): 0 when Eq. 40 holds";
+
 /// Every output depends on every input (the block is static).
+#[rustfmt::skip]
 fn outputs(t: &mut Table<Fmu>) {
     let all = input_names();
-    for i in 0..M {
-        let text = "tension of cable i (Eq. 38-42); the last valid one unless status = 0";
-        let name = indexed("t_r[#]", &[i]);
-        t.output(name, "N", text, &all, move |s: &Fmu| at(&s.state.t_r, i));
-    }
-    let text = "0 optimal, 1 infeasible, 2 W rank deficient, 3 solver failure, 4 invalid input; \
-                t_r is the last valid one unless 0";
-    t.output("status", "", text, &all, |s: &Fmu| s.state.status);
-    let text =
-        "active-set changes (solver 0) or interior-point iterations (1, 2) of the last solve";
-    t.output("iterations", "", text, &all, |s: &Fmu| s.state.iterations);
-    let text = "||W t_r - w_r||_2 over forces (N) and moments (N.m): 0 when Eq. 40 holds";
-    t.output("residual", "", text, &all, |s: &Fmu| s.state.residual);
+    for i in 0..M { t.output(indexed("t_r[#]", &[i]), "N", T_R, &all, move |s: &Fmu| at(&s.state.t_r, i)); }
+    t.output("status",     "", STATUS,     &all, |s: &Fmu| s.state.status);
+    t.output("iterations", "", ITERATIONS, &all, |s: &Fmu| s.state.iterations);
+    t.output("residual",   "", RESIDUAL,   &all, |s: &Fmu| s.state.residual);
 }
 
 // ---- the model ----

@@ -17,7 +17,7 @@ type T = Table<CablePlantFmu>;
 const XYZ: [&str; 3] = ["x", "y", "z"];
 
 /// Component k of an output vector (NaN if there is none).
-fn at<const N: usize>(a: &[f64; N], k: usize) -> f64 {
+fn at(a: &[f64], k: usize) -> f64 {
     a.get(k).copied().unwrap_or(f64::NAN)
 }
 
@@ -35,152 +35,83 @@ pub(super) fn all() -> Vec<Variable<CablePlantFmu>> {
 }
 
 /// The payload box.
+// A table reads by rows: rustfmt would break every row over several lines.
+#[rustfmt::skip]
 fn payload_params(t: &mut T) {
-    let text = "payload mass m_P (uniform box)";
-    t.fixed("payload.mass", "kg", text, place!(s.params.payload_mass))
-        .min(1e-6);
-    for (k, ax) in XYZ.iter().enumerate() {
-        let name = indexed("payload.size[#]", &[k]);
-        let text = format!("payload box edge along {ax} of F_P");
-        t.fixed(name, "m", text, place!(s.params.payload_size[k]))
-            .min(1e-6);
-    }
+    t.fixed("payload.mass", "kg", "payload mass m_P (uniform box)", place!(s.params.payload_mass)).min(1e-6);
+    for (k, ax) in XYZ.iter().enumerate() { t.fixed(indexed("payload.size[#]", &[k]), "m", format!("payload box edge along {ax} of F_P"), place!(s.params.payload_size[k])).min(1e-6); }
 }
 
 /// Per cable: attachment point ^P b_i, length rho_i, initial azimuth and elevation (Eq. 26).
+#[rustfmt::skip]
 fn cable_params(t: &mut T) {
     for i in 0..M {
         let n = i + 1;
-        for (k, ax) in XYZ.iter().enumerate() {
-            let name = indexed("cable[#].b[#]", &[i, k]);
-            let text = format!("cable {n} attachment point B_i, {ax} in F_P");
-            t.fixed(name, "m", text, place!(s.params.cables[i].b[k]));
-        }
-        let name = indexed("cable[#].length", &[i]);
-        let text = format!("cable {n} length rho_i");
-        t.fixed(name, "m", text, place!(s.params.cables[i].length))
-            .min(1e-3);
-        let name = indexed("cable[#].azimuth", &[i]);
-        let text = format!("cable {n} initial azimuth alpha_i in F_P (Eq. 26)");
-        t.fixed(name, "rad", text, place!(s.params.cables[i].azimuth));
-        let name = indexed("cable[#].elevation", &[i]);
-        let text = format!("cable {n} initial elevation eta_i in F_P (Eq. 26)");
-        t.fixed(name, "rad", text, place!(s.params.cables[i].elevation));
+        for (k, ax) in XYZ.iter().enumerate() { t.fixed(indexed("cable[#].b[#]", &[i, k]), "m", format!("cable {n} attachment point B_i, {ax} in F_P"), place!(s.params.cables[i].b[k])); }
+        t.fixed(indexed("cable[#].length", &[i]),    "m",   format!("cable {n} length rho_i"),                            place!(s.params.cables[i].length)).min(1e-3);
+        t.fixed(indexed("cable[#].azimuth", &[i]),   "rad", format!("cable {n} initial azimuth alpha_i in F_P (Eq. 26)"), place!(s.params.cables[i].azimuth));
+        t.fixed(indexed("cable[#].elevation", &[i]), "rad", format!("cable {n} initial elevation eta_i in F_P (Eq. 26)"), place!(s.params.cables[i].elevation));
     }
 }
 
 /// The quadrotor airframe: mass, inertia, anchor, collision shape, saturations.
+#[rustfmt::skip]
 fn airframe_params(t: &mut T) {
-    let text = "quadrotor mass m_i";
-    t.fixed("airframe.mass", "kg", text, place!(s.params.quad.mass))
-        .min(1e-6);
+    t.fixed("airframe.mass", "kg", "quadrotor mass m_i", place!(s.params.quad.mass)).min(1e-6);
     for (k, ax) in XYZ.iter().enumerate() {
-        let name = indexed("airframe.inertia[#]", &[k]);
-        let text = format!("quadrotor principal inertia about body {ax}");
-        t.fixed(name, "kg.m2", text, place!(s.params.quad.inertia[k]))
-            .min(1e-9);
-        let name = indexed("airframe.torque_max[#]", &[k]);
-        let text = format!("quadrotor torque saturation about body {ax}");
-        t.fixed(name, "N.m", text, place!(s.params.quad.torque_max[k]))
-            .min(0.0);
+        t.fixed(indexed("airframe.inertia[#]", &[k]),    "kg.m2", format!("quadrotor principal inertia about body {ax}"), place!(s.params.quad.inertia[k])).min(1e-9);
+        t.fixed(indexed("airframe.torque_max[#]", &[k]), "N.m",   format!("quadrotor torque saturation about body {ax}"), place!(s.params.quad.torque_max[k])).min(0.0);
     }
-    let name = "airframe.anchor_offset";
-    let text = "cable anchor distance below the centre of mass (body -z)";
-    t.fixed(name, "m", text, place!(s.params.quad.anchor_offset));
-    let name = "airframe.radius";
-    let text = "quadrotor collision cylinder radius";
-    t.fixed(name, "m", text, place!(s.params.quad.radius))
-        .min(1e-6);
-    let name = "airframe.half_height";
-    let text = "quadrotor collision cylinder half height";
-    t.fixed(name, "m", text, place!(s.params.quad.half_height))
-        .min(1e-6);
-    let name = "airframe.thrust_min";
-    let text = "thrust saturation, lower";
-    t.fixed(name, "N", text, place!(s.params.quad.thrust_min));
-    let name = "airframe.thrust_max";
-    let text = "thrust saturation, upper";
-    t.fixed(name, "N", text, place!(s.params.quad.thrust_max));
+    t.fixed("airframe.anchor_offset", "m", "cable anchor distance below the centre of mass (body -z)", place!(s.params.quad.anchor_offset));
+    t.fixed("airframe.radius",        "m", "quadrotor collision cylinder radius",                      place!(s.params.quad.radius)).min(1e-6);
+    t.fixed("airframe.half_height",   "m", "quadrotor collision cylinder half height",                 place!(s.params.quad.half_height)).min(1e-6);
+    t.fixed("airframe.thrust_min",    "N", "thrust saturation, lower",                                 place!(s.params.quad.thrust_min));
+    t.fixed("airframe.thrust_max",    "N", "thrust saturation, upper",                                 place!(s.params.quad.thrust_max));
 }
 
+const HOVER_ATTITUDE: &str = "start the quadrotors tilted along their static hover thrust, the \
+                              system in equilibrium (default); false: level";
+const WORLD: &str =
+    "obstacles and start pose, the same world as the controller's: a file in the FMU's \
+                     resources (default.json, columns.json) or an absolute path, inline JSON \
+                     starting with {, or empty for none (docs/interface.md)";
+
 /// Gravity, noise, start pose, stepping, seed and world.
+#[rustfmt::skip]
 fn run_params(t: &mut T) {
-    let text = "gravitational acceleration g (along -z of F_W)";
-    t.fixed("gravity", "m/s2", text, place!(s.params.gravity));
-    let name = "noise.position";
-    let text = "std dev of the position noise";
-    t.fixed(name, "m", text, place!(s.params.noise.position))
-        .min(0.0);
-    let name = "noise.angle";
-    let text = "std dev of the roll-pitch-yaw noise";
-    t.fixed(name, "rad", text, place!(s.params.noise.angle))
-        .min(0.0);
-    let name = "noise.velocity";
-    let text = "std dev of the linear velocity noise";
-    t.fixed(name, "m/s", text, place!(s.params.noise.velocity))
-        .min(0.0);
-    let name = "noise.angular_velocity";
-    let text = "std dev of the angular velocity noise";
-    t.fixed(name, "rad/s", text, place!(s.params.noise.angular_velocity))
-        .min(0.0);
-    for (k, ax) in XYZ.iter().enumerate() {
-        let name = indexed("start.p[#]", &[k]);
-        let text = format!("initial payload position {ax} (used when world is empty)");
-        t.fixed(name, "m", text, place!(s.params.start.position[k]));
-    }
-    let text = "initial payload yaw (used when world is empty)";
-    t.fixed("start.yaw", "rad", text, place!(s.params.start.yaw));
-    let text = "rapier steps per communication step";
-    t.fixed("substeps", "", text, place!(s.params.substeps));
-    let name = "solver_iterations";
-    let text = "rapier solver substeps per rapier step";
-    t.fixed(name, "", text, place!(s.params.solver_iterations));
-    let name = "pgs_iterations";
-    let text = "rapier Gauss-Seidel sweeps per solver substep";
-    t.fixed(name, "", text, place!(s.params.pgs_iterations));
-    let text = "seed of the measurement noise";
-    t.fixed("seed", "", text, place!(s.params.seed));
-    let name = "start.hover_attitude";
-    let text = "start the quadrotors tilted along their static hover thrust, the system in \
-                equilibrium (default); false: level";
-    t.fixed(name, "", text, place!(s.params.hover_attitude));
-    let text = "obstacles and start pose, the same world as the controller's: a file in the \
-                FMU's resources (default.json, columns.json) or an absolute path, inline JSON \
-                starting with {, or empty for none (docs/interface.md)";
-    t.fixed("world", "", text, place!(s.params.world))
-        .shared_with_peers();
+    t.fixed("gravity",                "m/s2",  "gravitational acceleration g (along -z of F_W)", place!(s.params.gravity));
+    t.fixed("noise.position",         "m",     "std dev of the position noise",                  place!(s.params.noise.position)).min(0.0);
+    t.fixed("noise.angle",            "rad",   "std dev of the roll-pitch-yaw noise",            place!(s.params.noise.angle)).min(0.0);
+    t.fixed("noise.velocity",         "m/s",   "std dev of the linear velocity noise",           place!(s.params.noise.velocity)).min(0.0);
+    t.fixed("noise.angular_velocity", "rad/s", "std dev of the angular velocity noise",          place!(s.params.noise.angular_velocity)).min(0.0);
+    for (k, ax) in XYZ.iter().enumerate() { t.fixed(indexed("start.p[#]", &[k]), "m", format!("initial payload position {ax} (used when world is empty)"), place!(s.params.start.position[k])); }
+    t.fixed("start.yaw",            "rad", "initial payload yaw (used when world is empty)", place!(s.params.start.yaw));
+    t.fixed("substeps",             "",    "rapier steps per communication step",            place!(s.params.substeps));
+    t.fixed("solver_iterations",    "",    "rapier solver substeps per rapier step",         place!(s.params.solver_iterations));
+    t.fixed("pgs_iterations",       "",    "rapier Gauss-Seidel sweeps per solver substep",  place!(s.params.pgs_iterations));
+    t.fixed("seed",                 "",    "seed of the measurement noise",                  place!(s.params.seed));
+    t.fixed("start.hover_attitude", "",    HOVER_ATTITUDE,                                   place!(s.params.hover_attitude));
+    t.fixed("world",                "",    WORLD,                                            place!(s.params.world)).shared_with_peers();
 }
 
 /// Thrust tau_i and torque zeta_i (Eq. 23, 24), disturbance forces.
+#[rustfmt::skip]
 fn inputs(t: &mut T) {
     for i in 0..M {
         let n = i + 1;
-        let name = sig::quad_thrust(i);
-        let text = format!("quadrotor {n} thrust tau_i along body +z (Eq. 23)");
-        t.input(name, "N", text, place!(s.inputs.thrust[i]));
-        for (k, ax) in XYZ.iter().enumerate() {
-            let name = sig::quad_torque(i, k);
-            let text = format!("quadrotor {n} body torque zeta_i about body {ax} (Eq. 24)");
-            t.input(name, "N.m", text, place!(s.inputs.torque[i][k]));
-        }
+        t.input(sig::quad_thrust(i), "N", format!("quadrotor {n} thrust tau_i along body +z (Eq. 23)"), place!(s.inputs.thrust[i]));
+        for (k, ax) in XYZ.iter().enumerate() { t.input(sig::quad_torque(i, k), "N.m", format!("quadrotor {n} body torque zeta_i about body {ax} (Eq. 24)"), place!(s.inputs.torque[i][k])); }
     }
-    for (k, ax) in XYZ.iter().enumerate() {
-        let name = sig::payload_disturbance(k);
-        let text = format!("disturbance force on the payload, {ax} in F_W");
-        t.input(name, "N", text, place!(s.inputs.f_payload[k]));
-    }
+    for (k, ax) in XYZ.iter().enumerate() { t.input(sig::payload_disturbance(k), "N", format!("disturbance force on the payload, {ax} in F_W"), place!(s.inputs.f_payload[k])); }
     for i in 0..M {
-        for (k, ax) in XYZ.iter().enumerate() {
-            let name = sig::quad_disturbance(i, k);
-            let text = format!("disturbance force on quadrotor {}, {ax} in F_W", i + 1);
-            t.input(name, "N", text, place!(s.inputs.f_quad[i][k]));
-        }
+        for (k, ax) in XYZ.iter().enumerate() { t.input(sig::quad_disturbance(i, k), "N", format!("disturbance force on quadrotor {}, {ax} in F_W", i + 1), place!(s.inputs.f_quad[i][k])); }
     }
 }
 
 /// One body's outputs under `base` (the interface's name of the body, e.g. `quad[3]`): its p, q,
 /// v, omega (F_W for the payload, body rates for a quadrotor) and our roll-pitch-yaw, under
 /// `prefix` ("" measured, "truth." noise-free).
+#[rustfmt::skip]
 fn body(
     t: &mut T,
     prefix: &str,
@@ -188,140 +119,54 @@ fn body(
     body_rates: bool,
     sel: impl Fn(&CablePlantFmu) -> &BodyState + Copy + Send + Sync + 'static,
 ) {
-    let what = if prefix.is_empty() {
-        "measured"
-    } else {
-        "true"
-    };
+    let what = if prefix.is_empty() { "measured" } else { "true" };
+    let (frame, omega): (&str, fn(&BodyState) -> &[f64; 3]) = if body_rates { ("body frame", |b| &b.omega_body) } else { ("F_W", |b| &b.omega) };
     let name = |part: &str, k: usize| indexed(&format!("{prefix}{base}.{part}[#]"), &[k]);
-    for k in 0..3 {
-        let text = format!("{what} {base} position, F_W");
-        t.output(name("p", k), "m", text, NO_INPUTS, move |s| {
-            at(&sel(s).p, k)
-        });
-    }
-    for k in 0..4 {
-        let text = format!("{what} {base} attitude quaternion (w,x,y,z), body -> F_W");
-        t.output(name("q", k), "1", text, NO_INPUTS, move |s| {
-            at(&sel(s).q, k)
-        });
-    }
-    for k in 0..3 {
-        let text = format!("{what} {base} velocity, F_W");
-        t.output(name("v", k), "m/s", text, NO_INPUTS, move |s| {
-            at(&sel(s).v, k)
-        });
-    }
-    let (frame, omega): (&str, fn(&BodyState) -> &[f64; 3]) = if body_rates {
-        ("body frame", |b| &b.omega_body)
-    } else {
-        ("F_W", |b| &b.omega)
-    };
-    for k in 0..3 {
-        let text = format!("{what} {base} angular velocity, {frame}");
-        let get = move |s: &CablePlantFmu| at(omega(sel(s)), k);
-        t.output(name("omega", k), "rad/s", text, NO_INPUTS, get);
-    }
-    for k in 0..3 {
-        let text = format!("{what} {base} roll-pitch-yaw (Z-Y-X)");
-        t.output(name("rpy", k), "rad", text, NO_INPUTS, move |s| {
-            at(&sel(s).rpy, k)
-        });
-    }
+    for k in 0..3 { t.output(name("p", k),     "m",     format!("{what} {base} position, F_W"),                              NO_INPUTS, move |s| at(&sel(s).p, k)); }
+    for k in 0..4 { t.output(name("q", k),     "1",     format!("{what} {base} attitude quaternion (w,x,y,z), body -> F_W"), NO_INPUTS, move |s| at(&sel(s).q, k)); }
+    for k in 0..3 { t.output(name("v", k),     "m/s",   format!("{what} {base} velocity, F_W"),                              NO_INPUTS, move |s| at(&sel(s).v, k)); }
+    for k in 0..3 { t.output(name("omega", k), "rad/s", format!("{what} {base} angular velocity, {frame}"),                  NO_INPUTS, move |s| at(omega(sel(s)), k)); }
+    for k in 0..3 { t.output(name("rpy", k),   "rad",   format!("{what} {base} roll-pitch-yaw (Z-Y-X)"),                     NO_INPUTS, move |s| at(&sel(s).rpy, k)); }
 }
 
 /// The payload's and every quadrotor's outputs, measured (`prefix` "") or true ("truth.").
+#[rustfmt::skip]
 fn measured(t: &mut T, prefix: &str) {
     let truth = !prefix.is_empty();
     let base = |name: String| name.trim_end_matches(".p[1]").to_string();
-    let payload = base(sig::payload_position(0));
-    body(t, prefix, &payload, false, move |s| {
-        if truth {
-            &s.out.payload_truth
-        } else {
-            &s.out.payload
-        }
-    });
+    body(t, prefix, &base(sig::payload_position(0)), false, move |s| if truth { &s.out.payload_truth } else { &s.out.payload });
     for i in 0..M {
-        body(t, prefix, &base(sig::quad_position(i, 0)), true, move |s| {
-            let b = if truth {
-                &s.out.quads_truth
-            } else {
-                &s.out.quads
-            };
-            b.get(i).unwrap_or(&s.out.payload)
-        });
+        body(t, prefix, &base(sig::quad_position(i, 0)), true, move |s| (if truth { &s.out.quads_truth } else { &s.out.quads }).get(i).unwrap_or(&s.out.payload));
     }
 }
 
+/// A contact count as an FMI Integer (saturated).
+fn contacts(s: &CablePlantFmu, count: fn(&ContactCounts) -> u64) -> i32 {
+    i32::try_from(count(&s.out.contacts)).unwrap_or(i32::MAX)
+}
+
 /// Cable tensions and slack, clearances to the obstacles, contact counts.
+#[rustfmt::skip]
 fn diagnostics(t: &mut T) {
     for i in 0..M {
         let n = i + 1;
         let c = move |s: &CablePlantFmu| s.out.cables.get(i).copied().unwrap_or_default();
-        let text = format!("cable {n} tension, mean over the last step (0 when slack)");
-        t.output(sig::cable_tension(i), "N", text, NO_INPUTS, move |s| {
-            c(s).tension
-        });
-        let name = indexed("cable[#].tension_peak", &[i]);
-        let text = format!("cable {n} peak tension in the last step");
-        t.output(name, "N", text, NO_INPUTS, move |s| c(s).tension_peak);
-        let name = indexed("cable[#].stretch", &[i]);
-        let text = format!("cable {n} length minus rho_i (negative: sagging)");
-        t.output(name, "m", text, NO_INPUTS, move |s| c(s).stretch);
-        let name = indexed("cable[#].slack", &[i]);
-        let text = format!("cable {n} slack");
-        t.output(name, "", text, NO_INPUTS, move |s| c(s).slack);
+        t.output(sig::cable_tension(i),                  "N", format!("cable {n} tension, mean over the last step (0 when slack)"), NO_INPUTS, move |s| c(s).tension);
+        t.output(indexed("cable[#].tension_peak", &[i]), "N", format!("cable {n} peak tension in the last step"),                   NO_INPUTS, move |s| c(s).tension_peak);
+        t.output(indexed("cable[#].stretch", &[i]),      "m", format!("cable {n} length minus rho_i (negative: sagging)"),          NO_INPUTS, move |s| c(s).stretch);
+        t.output(indexed("cable[#].slack", &[i]),        "",  format!("cable {n} slack"),                                           NO_INPUTS, move |s| c(s).slack);
     }
-    let text = "minimum distance payload <-> obstacles";
-    t.output("clearance.payload", "m", text, NO_INPUTS, |s| {
-        s.out.clearance.payload
-    });
+    t.output("clearance.payload", "m", "minimum distance payload <-> obstacles", NO_INPUTS, |s| s.out.clearance.payload);
     for i in 0..M {
         let n = i + 1;
-        let name = indexed("clearance.quad[#]", &[i]);
-        let text = format!("minimum distance quadrotor {n} <-> obstacles");
-        t.output(name, "m", text, NO_INPUTS, move |s| {
-            s.out.clearance.quads.get(i).copied().unwrap_or(f64::NAN)
-        });
-        let name = indexed("clearance.cable[#]", &[i]);
-        let text = format!("minimum distance cable {n} (segment) <-> obstacles");
-        t.output(name, "m", text, NO_INPUTS, move |s| {
-            s.out.clearance.cables.get(i).copied().unwrap_or(f64::NAN)
-        });
+        t.output(indexed("clearance.quad[#]", &[i]),  "m", format!("minimum distance quadrotor {n} <-> obstacles"),       NO_INPUTS, move |s| at(&s.out.clearance.quads, i));
+        t.output(indexed("clearance.cable[#]", &[i]), "m", format!("minimum distance cable {n} (segment) <-> obstacles"), NO_INPUTS, move |s| at(&s.out.clearance.cables, i));
     }
-    let text = "minimum distance system <-> obstacles (1000 without obstacles)";
-    t.output("clearance.min", "m", text, NO_INPUTS, |s| {
-        s.out.clearance.min
-    });
-    type Count = fn(&ContactCounts) -> u64;
-    let counts: [(&str, &str, Count); 4] = [
-        (
-            "contacts",
-            "contacts started so far (payload, quadrotors, obstacles)",
-            |c| c.total,
-        ),
-        (
-            "contacts_with_obstacles",
-            "contacts started so far between the payload or a quadrotor and an obstacle",
-            |c| c.obstacles,
-        ),
-        (
-            "contacts_between_quadrotors",
-            "contacts started so far between two quadrotors",
-            |c| c.quadrotors,
-        ),
-        (
-            "contacts_quadrotor_payload",
-            "contacts started so far between a quadrotor and the payload",
-            |c| c.payload_quadrotor,
-        ),
-    ];
-    for (name, text, count) in counts {
-        t.output(name, "", text, NO_INPUTS, move |s| {
-            i32::try_from(count(&s.out.contacts)).unwrap_or(i32::MAX)
-        });
-    }
+    t.output("clearance.min",               "m", "minimum distance system <-> obstacles (1000 without obstacles)",              NO_INPUTS, |s| s.out.clearance.min);
+    t.output("contacts",                    "",  "contacts started so far (payload, quadrotors, obstacles)",                    NO_INPUTS, |s| contacts(s, |c| c.total));
+    t.output("contacts_with_obstacles",     "",  "contacts started so far between the payload or a quadrotor and an obstacle", NO_INPUTS, |s| contacts(s, |c| c.obstacles));
+    t.output("contacts_between_quadrotors", "",  "contacts started so far between two quadrotors",                              NO_INPUTS, |s| contacts(s, |c| c.quadrotors));
+    t.output("contacts_quadrotor_payload",  "",  "contacts started so far between a quadrotor and the payload",                 NO_INPUTS, |s| contacts(s, |c| c.payload_quadrotor));
 }
 
 #[cfg(test)]

@@ -31,61 +31,30 @@ where
 
 /// The measured state: payload pose (p, quaternion w x y z) and twist (v, omega) in F_W; per
 /// quadrotor its anchor's position and velocity (F_W), attitude quaternion and body rates.
+// A table reads by rows: rustfmt would break every row over several lines.
+#[rustfmt::skip]
 pub(super) fn measured(t: &mut Table<Fmu>) {
     let known = catalogue();
-    for k in 0..3 {
-        let name = sig::payload_position(k);
-        input(t, &known, name, place!(s.measured.payload.p[k]));
-    }
-    for k in 0..4 {
-        let name = sig::payload_quaternion(k);
-        input(t, &known, name, place!(s.payload_q[k]));
-    }
-    for k in 0..6 {
-        let name = if k < 3 {
-            sig::payload_velocity(k)
-        } else {
-            sig::payload_angular_velocity(k - 3)
-        };
-        input(t, &known, name, place!(s.measured.payload.x_dot[k]));
-    }
+    for k in 0..3 { input(t, &known, sig::payload_position(k),         place!(s.measured.payload.p[k])); }
+    for k in 0..4 { input(t, &known, sig::payload_quaternion(k),       place!(s.payload_q[k])); }
+    for k in 0..3 { input(t, &known, sig::payload_velocity(k),         place!(s.measured.payload.x_dot[k])); }
+    for k in 0..3 { input(t, &known, sig::payload_angular_velocity(k), place!(s.measured.payload.x_dot[k + 3])); }
     for i in 0..M {
-        for k in 0..3 {
-            let name = sig::quad_position(i, k);
-            input(t, &known, name, place!(s.measured.quads[i].a[k]));
-        }
-        for k in 0..3 {
-            let name = sig::quad_velocity(i, k);
-            input(t, &known, name, place!(s.measured.quads[i].a_dot[k]));
-        }
-        for k in 0..4 {
-            let name = sig::quad_quaternion(i, k);
-            input(t, &known, name, place!(s.quad_q[i][k]));
-        }
-        for k in 0..3 {
-            let name = sig::quad_body_rates(i, k);
-            input(t, &known, name, place!(s.measured.quads[i].omega_b[k]));
-        }
+        for k in 0..3 { input(t, &known, sig::quad_position(i, k),   place!(s.measured.quads[i].a[k])); }
+        for k in 0..3 { input(t, &known, sig::quad_velocity(i, k),   place!(s.measured.quads[i].a_dot[k])); }
+        for k in 0..4 { input(t, &known, sig::quad_quaternion(i, k), place!(s.quad_q[i][k])); }
+        for k in 0..3 { input(t, &known, sig::quad_body_rates(i, k), place!(s.measured.quads[i].omega_b[k])); }
     }
 }
 
 /// The operator's commands (Section 4.1.1) and the haptic device's velocity q_dot (Eq. 47).
+#[rustfmt::skip]
 pub(super) fn operator(t: &mut Table<Fmu>) {
     let known = catalogue();
-    for k in 0..3 {
-        let name = sig::hmn_velocity(k);
-        input(t, &known, name, place!(s.operator.p_dot[k]));
-    }
-    for k in 0..3 {
-        let name = sig::hmn_rpy_rate(k);
-        input(t, &known, name, place!(s.operator.rpy_rate[k]));
-    }
-    let name = sig::HMN_ELEVATION_RATE.to_string();
-    input(t, &known, name, place!(s.operator.eta_rate));
-    for k in 0..6 {
-        let name = sig::haptic_q_dot(k);
-        input(t, &known, name, place!(s.operator.q_dot[k]));
-    }
+    for k in 0..3 { input(t, &known, sig::hmn_velocity(k), place!(s.operator.p_dot[k])); }
+    for k in 0..3 { input(t, &known, sig::hmn_rpy_rate(k), place!(s.operator.rpy_rate[k])); }
+    input(t, &known, sig::HMN_ELEVATION_RATE.to_string(), place!(s.operator.eta_rate));
+    for k in 0..6 { input(t, &known, sig::haptic_q_dot(k), place!(s.operator.q_dot[k])); }
 }
 
 /// Names of the measured payload inputs: pose (p, q) and twist (v, omega).
@@ -109,32 +78,47 @@ pub(super) fn tension_inputs() -> Vec<String> {
     out
 }
 
+/// The unit of component k of a wrench: force (N), then moment (N.m).
+pub(super) fn wrench_unit(k: usize) -> &'static str {
+    if k < 3 {
+        "N"
+    } else {
+        "N.m"
+    }
+}
+
+/// What quadrotor i's thrust reads: t_r's inputs and its own velocity and attitude (Eq. 43).
+fn thrust_inputs(i: usize) -> Vec<String> {
+    let mut out = tension_inputs();
+    out.extend((0..3).map(|k| sig::quad_velocity(i, k)));
+    out.extend((0..4).map(|k| sig::quad_quaternion(i, k)));
+    out
+}
+
+/// What quadrotor i's torque reads: its thrust's inputs and its body rates (Eq. 44).
+fn torque_inputs(i: usize) -> Vec<String> {
+    let mut out = thrust_inputs(i);
+    out.extend((0..3).map(|k| sig::quad_body_rates(i, k)));
+    out
+}
+
+/// What the haptic wrench reads: q_dot, the operator's commands and the payload twist (Eq. 47).
+fn haptic_inputs() -> Vec<String> {
+    let mut out: Vec<String> = (0..6).map(sig::haptic_q_dot).collect();
+    out.extend((0..3).map(sig::hmn_velocity));
+    out.extend((0..3).map(sig::hmn_rpy_rate));
+    out.extend(payload_inputs(false, true));
+    out
+}
+
 /// Thrust and torques of every quadrotor (Eq. 43-44), the haptic wrench (Eq. 47).
+#[rustfmt::skip]
 pub(super) fn commands(t: &mut Table<Fmu>) {
-    let tension_deps = tension_inputs();
     for i in 0..M {
-        let mut thrust_deps = tension_deps.clone();
-        thrust_deps.extend((0..3).map(|k| sig::quad_velocity(i, k)));
-        thrust_deps.extend((0..4).map(|k| sig::quad_quaternion(i, k)));
-        let mut torque_deps = thrust_deps.clone();
-        torque_deps.extend((0..3).map(|k| sig::quad_body_rates(i, k)));
-        let text = "thrust tau_i along body +z (Eq. 43)";
-        let thrust = read(place!(s.controller.out.commands[i].thrust));
-        t.output(sig::quad_thrust(i), "N", text, &thrust_deps, thrust);
-        for k in 0..3 {
-            let text = "body torque zeta_i (Eq. 44), NWU body frame";
-            let torque = read(place!(s.controller.out.commands[i].torque[k]));
-            t.output(sig::quad_torque(i, k), "N.m", text, &torque_deps, torque);
-        }
+        let (thrust_deps, torque_deps) = (thrust_inputs(i), torque_inputs(i));
+        t.output(sig::quad_thrust(i), "N", "thrust tau_i along body +z (Eq. 43)", &thrust_deps, read(place!(s.controller.out.commands[i].thrust)));
+        for k in 0..3 { t.output(sig::quad_torque(i, k), "N.m", "body torque zeta_i (Eq. 44), NWU body frame", &torque_deps, read(place!(s.controller.out.commands[i].torque[k]))); }
     }
-    let mut haptic_deps: Vec<String> = (0..6).map(sig::haptic_q_dot).collect();
-    haptic_deps.extend((0..3).map(sig::hmn_velocity));
-    haptic_deps.extend((0..3).map(sig::hmn_rpy_rate));
-    haptic_deps.extend(payload_inputs(false, true));
-    for k in 0..6 {
-        let unit = if k < 3 { "N" } else { "N.m" };
-        let text = "haptic wrench tau_HD (Eq. 47)";
-        let tau_hd = read(place!(s.controller.out.haptic[k]));
-        t.output(sig::haptic_force(k), unit, text, &haptic_deps, tau_hd);
-    }
+    let haptic_deps = haptic_inputs();
+    for k in 0..6 { t.output(sig::haptic_force(k), wrench_unit(k), "haptic wrench tau_HD (Eq. 47)", &haptic_deps, read(place!(s.controller.out.haptic[k]))); }
 }
