@@ -12,55 +12,27 @@
     clippy::panic
 )]
 
-use std::alloc::{GlobalAlloc, Layout, System};
+#[path = "../tests/common/measured.rs"]
+mod measured;
+
 use std::hint::black_box;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use acts_interface::world::COLUMNS_WORLD_JSON;
-use acts_interface::Geometry;
 use acts_interface::World;
+use acts_test_support::alloc::Counting;
 use criterion::{BenchmarkId, Criterion};
 use fmu_controller::shared::{Measured, Operator, SharedController, SharedParams};
-use nalgebra::{Rotation3, Vector3};
+use measured::{at_rest, follow};
+use nalgebra::Vector3;
 
-/// Counts every allocation of the process (the benchmark is single-threaded while counting).
-struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
+// Counted for the whole process: the benchmark is single-threaded while counting.
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static A: Counting = Counting;
 
-/// The nominal formation at (0, 0, 4) among the columns of the paper's rotation task.
-fn start(m: usize) -> Measured {
-    let mut measured = Measured::at_rest(m);
-    let p = Vector3::new(0.0, 0.0, 4.0);
-    measured.payload.p = p;
-    for (quad, a) in measured
-        .quads
-        .iter_mut()
-        .zip(Geometry::nominal(m).anchors_in_payload_frame())
-    {
-        quad.a = p + Vector3::from(a);
-    }
-    measured
-}
-
+/// The controller of `m` quadrotors, the nominal formation at rest at (0, 0, 4) among the columns
+/// of the paper's rotation task.
 fn setup(m: usize) -> (SharedController, Measured, Operator) {
-    let measured = start(m);
+    let measured = at_rest(m, Vector3::new(0.0, 0.0, 4.0), 0.0);
     let obstacles = World::from_json(COLUMNS_WORLD_JSON).unwrap().obstacles;
     let controller =
         SharedController::new(SharedParams::nominal(m), &obstacles, 0.0, &measured).unwrap();
@@ -71,17 +43,8 @@ fn setup(m: usize) -> (SharedController, Measured, Operator) {
 /// non-trivial problem), and the operator pushes back and forth (translation and yaw, 0.5 Hz
 /// square wave) so the DIB, the shapers and the obstacle avoidance all work.
 fn sense(c: &SharedController, measured: &mut Measured, operator: &mut Operator, t: f64) {
-    let reference = &c.references;
-    let wobble = 0.01 * (7.0 * t).sin();
-    measured.payload.p = reference.payload.p + Vector3::new(0.02, -0.01, 0.01) * (1.0 + wobble);
-    measured.payload.r =
-        Rotation3::from_euler_angles(0.01, -0.01, 0.02).into_inner() * reference.payload.r;
-    measured.payload.x_dot = reference.payload.x_dot * 0.9;
-    for (i, (quad, cable)) in measured.quads.iter_mut().zip(&reference.cables).enumerate() {
-        let e = 0.01 * (i as f64 + t).sin();
-        quad.a = cable.uav.a + Vector3::new(e, -e, 0.5 * e);
-        quad.a_dot = cable.uav.a_dot;
-        quad.r = Rotation3::from_euler_angles(0.05 * e, -0.1, cable.uav.yaw).into_inner();
+    follow(measured, c, t);
+    for quad in &mut measured.quads {
         quad.omega_b = Vector3::new(0.01, 0.0, -0.02);
     }
     let sign = if (t * std::f64::consts::PI / 2.0).sin() >= 0.0 {
@@ -125,13 +88,13 @@ fn count_allocations() {
             period(&mut c, &mut measured, &mut operator, &mut t);
         }
         let steps = 10_000;
-        let before = ALLOCATIONS.load(Ordering::Relaxed);
         let mut optimal = 0;
-        for _ in 0..steps {
-            period(&mut c, &mut measured, &mut operator, &mut t);
-            optimal += usize::from(c.out.status == 0);
-        }
-        let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
+        let allocations = Counting::count_global(|| {
+            for _ in 0..steps {
+                period(&mut c, &mut measured, &mut operator, &mut t);
+                optimal += usize::from(c.out.status == 0);
+            }
+        });
         println!(
             "m = {m}: {allocations} heap allocations in {steps} controller periods; {optimal} optimal tension solves; min clearance {:.2} m",
             c.references.diagnostics.min_clearance

@@ -11,28 +11,19 @@
     clippy::panic
 )]
 
+#[path = "../tests/common/random.rs"]
+mod random;
+
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{BenchmarkId, Criterion};
 use fmu_controller::tension::{Solver, Status, TensionDistribution};
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DMatrix, DVector};
+use random::{random_wrench_matrix, Rng};
 
 const SOLVERS: [Solver; 3] = [Solver::ActiveSet, Solver::Clarabel, Solver::ClarabelReduced];
 const PROBLEMS: usize = 64;
-
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
 
 struct Case {
     w: DMatrix<f64>,
@@ -44,19 +35,7 @@ struct Case {
 /// Random upward cables on a 1 x 1 x 0.4 m payload, bounds 0.1..10 N (paper Section 5), and
 /// w_r = W t* for t* in the box with some entries on the bounds (so bounds are active).
 fn random_case(rng: &mut Rng, m: usize) -> Case {
-    let mut w = DMatrix::zeros(6, m);
-    for i in 0..m {
-        let el = rng.uniform(20f64.to_radians(), 80f64.to_radians());
-        let az = rng.uniform(0.0, std::f64::consts::TAU);
-        let n_i = Vector3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
-        let b_i = Vector3::new(
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.2, 0.2),
-        );
-        w.fixed_view_mut::<3, 1>(0, i).copy_from(&n_i);
-        w.fixed_view_mut::<3, 1>(3, i).copy_from(&b_i.cross(&n_i));
-    }
+    let w = random_wrench_matrix(rng, m);
     let (t_min, t_max) = (vec![0.1; m], vec![10.0; m]);
     let t_star = DVector::from_iterator(
         m,

@@ -1,7 +1,7 @@
 //! Tests of the input shaper (paper Appendix A): the equations' guarantees (limits, range, C2
 //! smoothness with a jerk bound that follows from the filter, convergence) checked over many random
 //! inputs, and the FMU model driven directly through `fmi_export::Model` and, for its saved states,
-//! through the export layer's FMI functions.
+//! through the export layer's FMI functions (`fmi_export::harness`).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -9,12 +9,11 @@
     clippy::panic
 )]
 
-use std::ffi::{c_char, CString};
+mod common;
 
-use fmi_export::abi;
-use fmi_export::ffi::{
-    Fmi2CallbackFunctions, Fmi2Component, Fmi2FmuState, Fmi2Status, FMI2_CO_SIMULATION,
-};
+use common::random::Rng;
+use common::{reframed, refused, restore, serialized_state, step};
+use fmi_export::harness::Harness;
 use fmi_export::{Access, Causality, Context, LogLevel, Model, StepOutcome, Variable};
 use fmu_controller::input_shaper::lowpass::{v_ddot_bound, v_dot_bound};
 use fmu_controller::input_shaper::range_limit::max_next_rate;
@@ -22,40 +21,8 @@ use fmu_controller::input_shaper::{
     InputShaperFmu, RangeActivity, RangeLimiter, RangeParams, RangeState, Saturation, Tracker,
     TrackingParams, TrackingState,
 };
+use fmu_controller::tension::TensionDistributionFmu;
 use nalgebra::Vector3;
-
-/// splitmix64: a small seeded generator, so every failure is reproducible from its seed.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn pick<T: Copy>(&mut self, xs: &[T]) -> T {
-        xs[(self.next_u64() % xs.len() as u64) as usize]
-    }
-    fn unit_vector(&mut self) -> Vector3<f64> {
-        loop {
-            let v = Vector3::new(
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            );
-            let n = v.norm();
-            if n > 0.1 && n <= 1.0 {
-                return v / n;
-            }
-        }
-    }
-}
 
 /// A piecewise-constant command: random hold times, magnitudes up to 3 x `limit`, some zero, some
 /// absurdly large (the DIB output is not bounded).
@@ -589,191 +556,76 @@ fn fmu_step_size_does_not_change_the_trajectory() {
 
 // ---- The FMU through the export layer's FMI functions, as an importer drives it ----
 
-/// One instance behind the FMI functions of `M`, its variables by name.
-struct Fmu<M: Model> {
-    c: Fmi2Component,
-    vars: Vec<Variable<M>>,
+/// Every output, in value-reference order.
+fn outputs(h: &mut Harness<InputShaperFmu>) -> Vec<f64> {
+    let names: Vec<String> = InputShaperFmu::variables()
+        .into_iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.name)
+        .collect();
+    let vrs = h.value_references(&names).unwrap();
+    let mut out = vec![f64::NAN; vrs.len()];
+    h.get_reals(&vrs, &mut out).unwrap();
+    out
 }
 
-impl<M: Model> Fmu<M> {
-    fn new() -> Self {
-        let guid = fmi_export::describe::model_description::<M>().unwrap().guid;
-        let guid = CString::new(guid).unwrap();
-        let callbacks = Fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: std::ptr::null_mut(),
-        };
-        let c = unsafe {
-            abi::instantiate::<M>(
-                c"test".as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &callbacks,
-                0,
-                0,
-                std::ptr::null(),
-            )
-        };
-        assert!(!c.is_null());
-        Fmu {
-            c,
-            vars: M::variables(),
-        }
-    }
-    fn vr(&self, name: &str) -> u32 {
-        let i = self.vars.iter().position(|v| v.name == name);
-        i.unwrap_or_else(|| panic!("no variable {name}")) as u32
-    }
-    fn set(&self, name: &str, x: f64) {
-        let vr = self.vr(name);
-        assert_eq!(
-            unsafe { abi::set_real::<M>(self.c, &vr, 1, &x) },
-            Fmi2Status::Ok
-        );
-    }
-    fn get(&self, name: &str) -> f64 {
-        let (vr, mut x) = (self.vr(name), f64::NAN);
-        assert_eq!(
-            unsafe { abi::get_real::<M>(self.c, &vr, 1, &mut x) },
-            Fmi2Status::Ok
-        );
-        x
-    }
-    fn outputs(&self) -> Vec<f64> {
-        let vrs: Vec<u32> = (0..self.vars.len() as u32)
-            .filter(|vr| self.vars[*vr as usize].causality == Causality::Output)
-            .collect();
-        let mut out = vec![f64::NAN; vrs.len()];
-        let status =
-            unsafe { abi::get_real::<M>(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        assert_eq!(status, Fmi2Status::Ok);
-        out
-    }
-    fn initialize(&self) {
-        unsafe {
-            assert_eq!(
-                abi::setup_experiment::<M>(self.c, 0, 0.0, 0.0, 0, 0.0),
-                Fmi2Status::Ok
-            );
-            assert_eq!(abi::enter_initialization_mode::<M>(self.c), Fmi2Status::Ok);
-            assert_eq!(abi::exit_initialization_mode::<M>(self.c), Fmi2Status::Ok);
-        }
-    }
-    fn step(&self, t: f64, h: f64) {
-        assert_eq!(
-            unsafe { abi::do_step::<M>(self.c, t, h, 1) },
-            Fmi2Status::Ok
-        );
-    }
-    /// fmi2GetFMUstate, then fmi2SerializeFMUstate.
-    fn save(&self) -> Vec<u8> {
-        unsafe {
-            let mut s: Fmi2FmuState = std::ptr::null_mut();
-            assert_eq!(abi::get_fmu_state::<M>(self.c, &mut s), Fmi2Status::Ok);
-            let mut size = 0;
-            assert_eq!(
-                abi::serialized_fmu_state_size::<M>(self.c, s, &mut size),
-                Fmi2Status::Ok
-            );
-            let mut bytes = vec![0u8; size];
-            let buffer = bytes.as_mut_ptr().cast::<c_char>();
-            assert_eq!(
-                abi::serialize_fmu_state::<M>(self.c, s, buffer, size),
-                Fmi2Status::Ok
-            );
-            assert_eq!(abi::free_fmu_state::<M>(self.c, &mut s), Fmi2Status::Ok);
-            bytes
-        }
-    }
-    /// fmi2DeSerializeFMUstate, then fmi2SetFMUstate: the first status that is not fmi2OK.
-    fn restore(&self, bytes: &[u8]) -> Fmi2Status {
-        unsafe {
-            let mut s: Fmi2FmuState = std::ptr::null_mut();
-            let buffer = bytes.as_ptr().cast::<c_char>();
-            let mut status = abi::deserialize_fmu_state::<M>(self.c, buffer, bytes.len(), &mut s);
-            if status == Fmi2Status::Ok {
-                status = abi::set_fmu_state::<M>(self.c, s);
-            }
-            assert_eq!(abi::free_fmu_state::<M>(self.c, &mut s), Fmi2Status::Ok);
-            status
-        }
-    }
-}
-
-impl<M: Model> Drop for Fmu<M> {
-    fn drop(&mut self) {
-        unsafe { abi::free_instance::<M>(self.c) }
-    }
-}
-
-/// `bytes` with every f64 `from` replaced by `to`, the frame's checksum made valid again: a state
-/// the layer accepts, so that only the model can refuse what it holds.
-fn reframed(bytes: &[u8], from: f64, to: f64) -> Vec<u8> {
-    let mut v = bytes.to_vec();
-    let n = v.len() - 8;
+/// Every f64 `from` in a state's model part replaced by `to`.
+fn replace_f64(body: &mut [u8], from: f64, to: f64) {
     let mut replaced = 0;
-    for at in 0..n - 7 {
-        if v[at..at + 8] == from.to_le_bytes() {
-            v[at..at + 8].copy_from_slice(&to.to_le_bytes());
+    for at in 0..body.len() - 7 {
+        if body[at..at + 8] == from.to_le_bytes() {
+            body[at..at + 8].copy_from_slice(&to.to_le_bytes());
             replaced += 1;
         }
     }
     assert!(replaced > 0, "{from} is not in the state");
-    let sum = fmi_export::fmu_state::checksum(&v[..n]);
-    v[n..].copy_from_slice(&sum.to_le_bytes());
-    v
 }
 
 #[test]
 fn fmu_state_round_trips() {
-    let d = Fmu::<InputShaperFmu>::new();
-    d.set("V", 0.8);
-    d.initialize();
-    d.set("v_cmd[1]", 1.0);
-    d.set("eta_dot_cmd", -0.3);
+    let mut d = Harness::<InputShaperFmu>::instantiate("test", None).unwrap();
+    d.set_real("V", 0.8).unwrap();
+    d.initialize(0.0, None).unwrap();
+    d.set_real("v_cmd[1]", 1.0).unwrap();
+    d.set_real("eta_dot_cmd", -0.3).unwrap();
     for k in 0..50 {
-        d.step(k as f64 * 0.02, 0.02);
+        step(&mut d, k as f64 * 0.02, 0.02);
     }
-    let saved = d.save();
-    let run_on = |d: &Fmu<InputShaperFmu>| {
-        d.set("v_cmd[2]", -0.5);
+    let saved = serialized_state(&mut d);
+    let run_on = |d: &mut Harness<InputShaperFmu>| {
+        d.set_real("v_cmd[2]", -0.5).unwrap();
         for k in 50..100 {
-            d.step(k as f64 * 0.02, 0.02);
+            step(d, k as f64 * 0.02, 0.02);
         }
-        d.outputs()
+        outputs(d)
     };
-    let first = run_on(&d);
-    assert_eq!(d.restore(&saved), Fmi2Status::Ok);
-    d.set("v_cmd[2]", 0.0);
-    let second = run_on(&d);
+    let first = run_on(&mut d);
+    restore(&mut d, &saved).unwrap();
+    d.set_real("v_cmd[2]", 0.0).unwrap();
+    let second = run_on(&mut d);
     assert_eq!(first, second);
-    assert_eq!(d.get("V"), 0.8);
+    assert_eq!(d.real("V").unwrap(), 0.8);
     // Into a fresh instance too.
-    let fresh = Fmu::<InputShaperFmu>::new();
-    assert_eq!(fresh.restore(&saved), Fmi2Status::Ok);
-    fresh.set("v_cmd[2]", 0.0);
-    assert_eq!(run_on(&fresh), first);
+    let mut fresh = Harness::<InputShaperFmu>::instantiate("test", None).unwrap();
+    restore(&mut fresh, &saved).unwrap();
+    fresh.set_real("v_cmd[2]", 0.0).unwrap();
+    assert_eq!(run_on(&mut fresh), first);
     // Foreign, short and long buffers are refused and leave the state alone.
-    let before = d.outputs();
-    assert_eq!(d.restore(&saved[..saved.len() - 1]), Fmi2Status::Error);
-    assert_eq!(
-        d.restore(&[saved.as_slice(), &[0u8]].concat()),
-        Fmi2Status::Error
-    );
-    assert_eq!(d.restore(b"not a state at all"), Fmi2Status::Error);
-    let other = Fmu::<fmu_controller::tension::TensionDistributionFmu>::new();
-    assert_eq!(d.restore(&other.save()), Fmi2Status::Error);
+    let before = outputs(&mut d);
+    refused(&mut d, &saved[..saved.len() - 1], "truncated");
+    refused(&mut d, &[saved.as_slice(), &[0u8]].concat(), "extended");
+    refused(&mut d, b"not a state at all", "foreign");
+    let mut other = Harness::<TensionDistributionFmu>::instantiate("test", None).unwrap();
+    refused(&mut d, &serialized_state(&mut other), "other model's");
     // A well-framed state whose shapers the checked constructors refuse (T = -1 s; 2 ms restores).
     let t_s = TrackingParams::default().t_s;
-    assert_eq!(d.restore(&reframed(&saved, t_s, -1.0)), Fmi2Status::Error);
-    assert_eq!(before, d.outputs());
-    assert_eq!(d.get("T"), t_s);
-    assert_eq!(fresh.restore(&reframed(&saved, t_s, 2e-3)), Fmi2Status::Ok);
-    assert_eq!(fresh.get("T"), 2e-3);
+    let negative = reframed(&saved, |b| replace_f64(b, t_s, -1.0));
+    let said = refused(&mut d, &negative, "negative T");
+    assert!(said.contains("T must be finite and > 0"), "{said}");
+    assert_eq!(before, outputs(&mut d));
+    assert_eq!(d.real("T").unwrap(), t_s);
+    restore(&mut fresh, &reframed(&saved, |b| replace_f64(b, t_s, 2e-3))).unwrap();
+    assert_eq!(fresh.real("T").unwrap(), 2e-3);
 }
 
 #[test]

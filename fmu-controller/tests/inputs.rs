@@ -7,7 +7,10 @@
     clippy::panic
 )]
 
+mod common;
+
 use acts_interface::Obstacle;
+use common::random::Lcg;
 use fmu_controller::inputs::distance::ObstacleShape;
 use fmu_controller::inputs::human::broadcast_elevation_rate;
 use fmu_controller::inputs::{
@@ -15,21 +18,6 @@ use fmu_controller::inputs::{
 };
 use fmu_controller::model::rotation::rotation_from_rpy;
 use nalgebra::{Matrix3, Rotation3, Vector3};
-
-/// Deterministic pseudo-random numbers in [-1, 1).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-    fn vec3(&mut self, s: f64) -> Vector3<f64> {
-        Vector3::new(self.next(), self.next(), self.next()) * s
-    }
-}
 
 #[test]
 fn rpy_rates_give_the_world_angular_velocity() {

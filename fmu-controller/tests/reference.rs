@@ -7,7 +7,11 @@
     clippy::panic
 )]
 
+mod common;
+
 use acts_interface::geometry;
+use acts_test_support::alloc::Counting;
+use common::random::Lcg;
 use fmu_controller::input_shaper::{RangeLimiter, RangeParams, RangeSample, RangeState};
 use fmu_controller::model::SystemParams;
 use fmu_controller::reference::attainable::box_value;
@@ -19,28 +23,6 @@ use fmu_controller::reference::{
     PayloadReference, PayloadTrajectory, PayloadTrajectoryParams, Reading, ReferenceChain,
 };
 use nalgebra::{Matrix3, Rotation3, Vector3, Vector6};
-
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
-    fn vec3(&mut self, s: f64) -> Vector3<f64> {
-        Vector3::new(self.next(), self.next(), self.next()) * s
-    }
-    fn unit(&mut self) -> Vector3<f64> {
-        loop {
-            let v = self.vec3(1.0);
-            if v.norm() > 0.1 && v.norm() <= 1.0 {
-                return v.normalize();
-            }
-        }
-    }
-}
 
 fn nominal_alpha(m: usize) -> Vec<f64> {
     (0..m).map(|i| geometry::nominal_azimuth(i, m)).collect()
@@ -311,6 +293,14 @@ fn lp_value_matches_the_analytic_optimum_of_a_symmetric_formation() {
     assert!(f < boxed);
 }
 
+/// The cable directions at the nominal elevation and the azimuths `alpha` (rad), F_P.
+fn nominal_directions(alpha: &[f64]) -> Vec<Vector3<f64>> {
+    alpha
+        .iter()
+        .map(|a| direction(geometry::ELEVATION_NOMINAL, *a))
+        .collect()
+}
+
 fn dib_params(reading: Reading) -> DibParams {
     DibParams {
         reading,
@@ -325,10 +315,7 @@ fn dib_blocks_below_eps_and_passes_above() {
     let m = 8;
     let sys = SystemParams::nominal(m);
     let alpha = nominal_alpha(m);
-    let n_des: Vec<_> = alpha
-        .iter()
-        .map(|a| direction(geometry::ELEVATION_NOMINAL, *a))
-        .collect();
+    let n_des = nominal_directions(&alpha);
     for reading in [Reading::Box, Reading::Lp] {
         let mut dib = Dib::new(dib_params(reading), m).unwrap();
         // Same configuration: everything passes with ratio 1.
@@ -382,10 +369,7 @@ fn dib_blocks_rotations_when_the_torque_drops() {
     let m = 8;
     let sys = SystemParams::nominal(m);
     let alpha = nominal_alpha(m);
-    let n_des: Vec<_> = alpha
-        .iter()
-        .map(|a| direction(geometry::ELEVATION_NOMINAL, *a))
-        .collect();
+    let n_des = nominal_directions(&alpha);
     // All cables nearly vertical: little yaw moment is left.
     let n_ref: Vec<_> = alpha
         .iter()
@@ -496,74 +480,51 @@ fn anchor_references_match_finite_differences() {
     }
 }
 
-/// Counts heap allocations of the current thread (other tests run on other threads).
-mod counting {
-    use std::alloc::{GlobalAlloc, Layout, System};
-    use std::cell::Cell;
-
-    thread_local! {
-        static COUNT: Cell<usize> = const { Cell::new(0) };
-    }
-
-    pub struct Counting;
-
-    // SAFETY: forwards to the system allocator; only counts.
-    unsafe impl GlobalAlloc for Counting {
-        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-            COUNT.with(|c| c.set(c.get() + 1));
-            // SAFETY: same contract as the caller's.
-            unsafe { System.alloc(layout) }
-        }
-        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-            // SAFETY: same contract as the caller's.
-            unsafe { System.dealloc(ptr, layout) }
-        }
-        unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-            COUNT.with(|c| c.set(c.get() + 1));
-            // SAFETY: same contract as the caller's.
-            unsafe { System.realloc(ptr, layout, new_size) }
-        }
-    }
-
-    pub fn allocations() -> usize {
-        COUNT.with(|c| c.get())
-    }
-}
-
+// Counted per thread: the other tests of this binary run at the same time.
 #[global_allocator]
-static ALLOCATOR: counting::Counting = counting::Counting;
+static A: Counting = Counting;
+
+/// The nominal generator parameters and formation of `m` quadrotors, and the formation at rest
+/// with the payload at `p` (m, F_W), unturned, the cables at the nominal elevation.
+fn nominal_start(m: usize, p: Vector3<f64>) -> (GeneratorParams, Formation, InitialState) {
+    let params = GeneratorParams::nominal(&SystemParams::nominal(m));
+    let formation = Formation::nominal(m);
+    let start = InitialState::at_rest(&formation, p, 0.0, geometry::ELEVATION_NOMINAL);
+    (params, formation, start)
+}
 
 /// The chain of Fig. 5 in the default world, beside the end of a wall (avoidance active).
 fn chain(m: usize, reading: Reading) -> ReferenceChain {
-    let sys = SystemParams::nominal(m);
-    let mut params = GeneratorParams::nominal(&sys);
+    let (mut params, formation, start) = nominal_start(m, Vector3::new(4.6, 0.3, 4.0));
     params.dib.reading = reading;
-    let formation = Formation::nominal(m);
-    let start = InitialState::at_rest(
-        &formation,
-        Vector3::new(4.6, 0.3, 4.0),
-        0.0,
-        geometry::ELEVATION_NOMINAL,
-    );
     let world = acts_interface::World::default_world().unwrap();
     ReferenceChain::new(&params, formation, &world.obstacles, &start).unwrap()
+}
+
+/// The chain of [`chain`] (m = 8) with `reading` after its first sample, and the heap allocations
+/// of its next `n` samples, the operator commanding p_dot = (-0.3, 0.05, 0) m/s, a yaw rate of
+/// 0.1 rad/s and the elevation rate `eta_dot` (rad/s).
+fn sample_allocations(reading: Reading, eta_dot: f64, n: usize) -> (ReferenceChain, usize) {
+    let cmd = fmu_controller::inputs::HumanCommand {
+        p_dot: Vector3::new(-0.3, 0.05, 0.0),
+        v_dot: Vector3::new(0.0, 0.0, 0.1),
+        eta_dot,
+    };
+    let mut chain = chain(8, reading);
+    chain.sample(&cmd, ObstacleSource::Reference);
+    let allocations = Counting::count_on_this_thread(|| {
+        for _ in 0..n {
+            chain.sample(&cmd, ObstacleSource::Reference);
+        }
+    });
+    (chain, allocations)
 }
 
 /// No heap allocation per sample in the whole reference chain (box reading), after the first.
 #[test]
 fn the_reference_chain_does_not_allocate_per_sample() {
-    let cmd = fmu_controller::inputs::HumanCommand {
-        p_dot: Vector3::new(-0.3, 0.05, 0.0),
-        v_dot: Vector3::new(0.0, 0.0, 0.1),
-        eta_dot: 0.1,
-    };
-    let mut chain = chain(8, Reading::Box);
-    chain.sample(&cmd, ObstacleSource::Reference);
-    let before = counting::allocations();
-    for _ in 0..500 {
-        chain.sample(&cmd, ObstacleSource::Reference);
-    }
-    assert_eq!(counting::allocations() - before, 0);
+    let (chain, allocations) = sample_allocations(Reading::Box, 0.1, 500);
+    assert_eq!(allocations, 0);
     assert!(
         chain.obstacles().min_clearance() < 1.0,
         "{}",
@@ -576,18 +537,8 @@ fn the_reference_chain_does_not_allocate_per_sample() {
 /// allocations): Clarabel itself makes one small allocation per solve, four solves per sample.
 #[test]
 fn the_lp_reading_reuses_its_solvers() {
-    let cmd = fmu_controller::inputs::HumanCommand {
-        p_dot: Vector3::new(-0.3, 0.05, 0.0),
-        v_dot: Vector3::new(0.0, 0.0, 0.1),
-        eta_dot: 0.0,
-    };
-    let mut chain = chain(8, Reading::Lp);
-    chain.sample(&cmd, ObstacleSource::Reference);
-    let first = counting::allocations();
-    for _ in 0..50 {
-        chain.sample(&cmd, ObstacleSource::Reference);
-    }
-    let per_sample = (counting::allocations() - first) / 50;
+    let (_, allocations) = sample_allocations(Reading::Lp, 0.0, 50);
+    let per_sample = allocations / 50;
     println!("LP reading: {per_sample} allocations per sample");
     assert!(per_sample <= 4, "{per_sample}");
 }
@@ -598,16 +549,7 @@ fn the_lp_reading_reuses_its_solvers() {
 /// consistent: anchors at rho_i from B_i along n_ref,i, N_ref unit.
 #[test]
 fn the_chain_stops_the_reference_payload_before_a_wall() {
-    let m = 8;
-    let sys = SystemParams::nominal(m);
-    let params = GeneratorParams::nominal(&sys);
-    let formation = Formation::nominal(m);
-    let start = InitialState::at_rest(
-        &formation,
-        Vector3::new(0.0, 0.0, 2.0),
-        0.0,
-        geometry::ELEVATION_NOMINAL,
-    );
+    let (params, formation, start) = nominal_start(8, Vector3::new(0.0, 0.0, 2.0));
     // A wall across +x, its face at x = 4 (far above and below the system).
     let wall = acts_interface::Obstacle::Box {
         centre: [4.5, 0.0, 2.0],
@@ -653,16 +595,7 @@ fn the_chain_stops_the_reference_payload_before_a_wall() {
 /// With a measured source the avoidance reacts to the measured system, not to the reference.
 #[test]
 fn the_chain_can_avoid_with_the_measured_system() {
-    let m = 8;
-    let sys = SystemParams::nominal(m);
-    let params = GeneratorParams::nominal(&sys);
-    let formation = Formation::nominal(m);
-    let start = InitialState::at_rest(
-        &formation,
-        Vector3::zeros(),
-        0.0,
-        geometry::ELEVATION_NOMINAL,
-    );
+    let (params, formation, start) = nominal_start(8, Vector3::zeros());
     let ball = acts_interface::Obstacle::Sphere {
         centre: [10.0, 0.0, 0.0],
         radius: 0.5,

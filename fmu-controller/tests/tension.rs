@@ -10,9 +10,10 @@
     clippy::needless_range_loop
 )]
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+mod common;
 
+use acts_test_support::alloc::Counting;
+use common::random::{random_wrench_matrix, Rng};
 use fmu_controller::tension::{InputError, Solver, Status, TensionDistribution, DEFAULT_ALPHA};
 use nalgebra::{DMatrix, DVector, SMatrix, Vector3};
 
@@ -20,72 +21,11 @@ use nalgebra::{DMatrix, DVector, SMatrix, Vector3};
 const MATCH_TOL: f64 = 1e-6;
 const SOLVERS: [Solver; 3] = [Solver::ActiveSet, Solver::Clarabel, Solver::ClarabelReduced];
 
-// ---- allocation counter (per thread, so parallel tests do not disturb each other) ----
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
+// Counted per thread: the other tests of this binary run at the same time.
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
+static A: Counting = Counting;
 
 // ---- random problems ----
-
-/// SplitMix64: small, deterministic, good enough for test data.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [lo, hi).
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
-
-/// A random cable formation: unit directions n_i pointing upwards (elevation 20..80 deg, any
-/// azimuth) and attachment points b_i on a 1 x 1 x 0.4 m box. W column i = [n_i; b_i x n_i] (Eq. 21).
-fn random_wrench_matrix(rng: &mut Rng, m: usize) -> DMatrix<f64> {
-    let mut w = DMatrix::zeros(6, m);
-    for i in 0..m {
-        let el = rng.uniform(20f64.to_radians(), 80f64.to_radians());
-        let az = rng.uniform(0.0, std::f64::consts::TAU);
-        let n_i = Vector3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
-        let b_i = Vector3::new(
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.5, 0.5),
-            rng.uniform(-0.2, 0.2),
-        );
-        w.fixed_view_mut::<3, 1>(0, i).copy_from(&n_i);
-        w.fixed_view_mut::<3, 1>(3, i).copy_from(&b_i.cross(&n_i));
-    }
-    w
-}
 
 struct Case {
     w: DMatrix<f64>,
@@ -600,14 +540,15 @@ fn active_set_solve_does_not_allocate() {
         let cases: Vec<Case> = (0..50).map(|_| random_feasible(&mut rng, m)).collect();
         let bad = random_infeasible(&mut rng, m, 0.5);
         let mut td = TensionDistribution::new(m, Solver::ActiveSet).unwrap();
-        let before = allocations();
-        for c in &cases {
-            let r = td.solve(&c.w, &c.w_r, &c.t_min, &c.t_max, c.alpha);
-            assert_eq!(r.status, Status::Optimal);
-        }
-        let r = td.solve(&bad.w, &bad.w_r, &bad.t_min, &bad.t_max, 0.5);
-        assert_eq!(r.status, Status::Infeasible);
-        assert_eq!(allocations() - before, 0, "m = {m}: allocations in solve");
+        let allocations = Counting::count_on_this_thread(|| {
+            for c in &cases {
+                let r = td.solve(&c.w, &c.w_r, &c.t_min, &c.t_max, c.alpha);
+                assert_eq!(r.status, Status::Optimal);
+            }
+            let r = td.solve(&bad.w, &bad.w_r, &bad.t_min, &bad.t_max, 0.5);
+            assert_eq!(r.status, Status::Infeasible);
+        });
+        assert_eq!(allocations, 0, "m = {m}: allocations in solve");
     }
 }
 
@@ -621,12 +562,13 @@ fn clarabel_allocations_per_solve_after_the_first() {
         let first = random_feasible(&mut rng, 8);
         solve(&mut td, &first);
         let cases: Vec<Case> = (0..20).map(|_| random_feasible(&mut rng, 8)).collect();
-        let before = allocations();
-        for c in &cases {
-            let r = td.solve(&c.w, &c.w_r, &c.t_min, &c.t_max, c.alpha);
-            assert_eq!(r.status, Status::Optimal);
-        }
-        let per_solve = (allocations() - before) as f64 / cases.len() as f64;
+        let allocations = Counting::count_on_this_thread(|| {
+            for c in &cases {
+                let r = td.solve(&c.w, &c.w_r, &c.t_min, &c.t_max, c.alpha);
+                assert_eq!(r.status, Status::Optimal);
+            }
+        });
+        let per_solve = allocations as f64 / cases.len() as f64;
         eprintln!("{solver:?}: {per_solve} heap allocations per solve (m = 8)");
     }
 }

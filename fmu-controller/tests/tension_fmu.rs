@@ -10,51 +10,23 @@
     clippy::panic
 )]
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::ffi::{c_char, CString};
+mod common;
 
 use acts_interface::geometry::{
     attachment_point, cable_direction, nominal_azimuth, ELEVATION_NOMINAL, GRAVITY, PAYLOAD_MASS,
     TENSION_MAX, TENSION_MIN,
 };
 use acts_interface::M;
-use fmi_export::abi;
-use fmi_export::ffi::{
-    Fmi2CallbackFunctions, Fmi2Component, Fmi2FmuState, Fmi2Status, FMI2_CO_SIMULATION,
-};
+use acts_test_support::alloc::Counting;
+use common::{reframed, refused, restore, serialized_state, step};
+use fmi_export::harness::Harness;
 use fmi_export::{Access, Causality, Context, LogLevel, Model, StepOutcome, Variable};
 use fmu_controller::tension::{Solver, TensionDistribution, TensionDistributionFmu, DEFAULT_ALPHA};
 use nalgebra::{DMatrix, Vector3};
 
-// ---- allocation counter (per thread, so parallel tests do not disturb each other) ----
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
+// Counted per thread: the other tests of this binary run at the same time.
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations() -> usize {
-    ALLOCATIONS.with(|c| c.get())
-}
+static A: Counting = Counting;
 
 // ---- the FMU through the Model trait ----
 
@@ -387,221 +359,89 @@ fn bad_parameters_are_refused_at_initialization() {
 
 type F = TensionDistributionFmu;
 
-/// One instance behind the FMI functions, its variables by name.
-struct Fmu {
-    c: Fmi2Component,
-    vars: Vec<Variable<F>>,
+/// An instance behind the export layer's FMI functions, initialized at t = 0 with its start values.
+fn initialized() -> Harness<F> {
+    let mut h = Harness::<F>::instantiate("test", None).unwrap();
+    h.initialize(0.0, None).unwrap();
+    h
 }
 
-impl Fmu {
-    fn new() -> Self {
-        let guid = fmi_export::describe::model_description::<F>().unwrap().guid;
-        let guid = CString::new(guid).unwrap();
-        let callbacks = Fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: std::ptr::null_mut(),
-        };
-        let c = unsafe {
-            abi::instantiate::<F>(
-                c"test".as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &callbacks,
-                0,
-                0,
-                std::ptr::null(),
-            )
-        };
-        assert!(!c.is_null());
-        Fmu {
-            c,
-            vars: F::variables(),
-        }
-    }
-    fn vr(&self, name: &str) -> u32 {
-        let i = self.vars.iter().position(|v| v.name == name);
-        i.unwrap_or_else(|| panic!("no variable {name}")) as u32
-    }
-    fn set(&self, name: &str, x: f64) {
-        let vr = self.vr(name);
-        assert_eq!(
-            unsafe { abi::set_real::<F>(self.c, &vr, 1, &x) },
-            Fmi2Status::Ok
-        );
-    }
-    fn set_int(&self, name: &str, x: i32) {
-        let vr = self.vr(name);
-        assert_eq!(
-            unsafe { abi::set_integer::<F>(self.c, &vr, 1, &x) },
-            Fmi2Status::Ok
-        );
-    }
-    fn get(&self, name: &str) -> f64 {
-        let (vr, mut x) = (self.vr(name), f64::NAN);
-        assert_eq!(
-            unsafe { abi::get_real::<F>(self.c, &vr, 1, &mut x) },
-            Fmi2Status::Ok
-        );
-        x
-    }
-    fn get_int(&self, name: &str) -> i32 {
-        let (vr, mut x) = (self.vr(name), -1);
-        assert_eq!(
-            unsafe { abi::get_integer::<F>(self.c, &vr, 1, &mut x) },
-            Fmi2Status::Ok
-        );
-        x
-    }
-    fn tensions(&self) -> Vec<f64> {
-        (1..=M).map(|i| self.get(&format!("t_r[{i}]"))).collect()
-    }
-    fn initialize(&self) {
-        unsafe {
-            assert_eq!(
-                abi::setup_experiment::<F>(self.c, 0, 0.0, 0.0, 0, 0.0),
-                Fmi2Status::Ok
-            );
-            assert_eq!(abi::enter_initialization_mode::<F>(self.c), Fmi2Status::Ok);
-            assert_eq!(abi::exit_initialization_mode::<F>(self.c), Fmi2Status::Ok);
-        }
-    }
-    fn step(&self, t: f64, h: f64) {
-        assert_eq!(
-            unsafe { abi::do_step::<F>(self.c, t, h, 1) },
-            Fmi2Status::Ok
-        );
-    }
-    /// fmi2GetFMUstate, then fmi2SerializeFMUstate.
-    fn save(&self) -> Vec<u8> {
-        unsafe {
-            let mut s: Fmi2FmuState = std::ptr::null_mut();
-            assert_eq!(abi::get_fmu_state::<F>(self.c, &mut s), Fmi2Status::Ok);
-            let mut size = 0;
-            assert_eq!(
-                abi::serialized_fmu_state_size::<F>(self.c, s, &mut size),
-                Fmi2Status::Ok
-            );
-            let mut bytes = vec![0u8; size];
-            let buffer = bytes.as_mut_ptr().cast::<c_char>();
-            assert_eq!(
-                abi::serialize_fmu_state::<F>(self.c, s, buffer, size),
-                Fmi2Status::Ok
-            );
-            assert_eq!(abi::free_fmu_state::<F>(self.c, &mut s), Fmi2Status::Ok);
-            bytes
-        }
-    }
-    /// fmi2DeSerializeFMUstate, then fmi2SetFMUstate: the first status that is not fmi2OK.
-    fn restore(&self, bytes: &[u8]) -> Fmi2Status {
-        unsafe {
-            let mut s: Fmi2FmuState = std::ptr::null_mut();
-            let buffer = bytes.as_ptr().cast::<c_char>();
-            let mut status = abi::deserialize_fmu_state::<F>(self.c, buffer, bytes.len(), &mut s);
-            if status == Fmi2Status::Ok {
-                status = abi::set_fmu_state::<F>(self.c, s);
-            }
-            assert_eq!(abi::free_fmu_state::<F>(self.c, &mut s), Fmi2Status::Ok);
-            status
-        }
-    }
+fn tensions_of(h: &mut Harness<F>) -> Vec<f64> {
+    (1..=M)
+        .map(|i| h.real(&format!("t_r[{i}]")).unwrap())
+        .collect()
 }
 
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { abi::free_instance::<F>(self.c) }
-    }
-}
-
-/// `bytes` with the solver code (the i32 after t_min, t_max, alpha at their start values) set to
-/// `code` and the frame's checksum made valid again: a state only the model can refuse.
-fn with_solver_code(bytes: &[u8], code: i32) -> Vec<u8> {
+/// A state's model part with the solver code (the i32 after t_min, t_max, alpha at their start
+/// values) set to `code`.
+fn set_solver_code(body: &mut [u8], code: i32) {
     let parameters: Vec<u8> = [TENSION_MIN, TENSION_MAX, DEFAULT_ALPHA]
         .iter()
         .flat_map(|x| x.to_le_bytes())
         .collect();
-    let at = bytes
+    let at = body
         .windows(parameters.len())
         .position(|w| w == parameters.as_slice())
         .expect("the parameters in the state")
         + parameters.len();
-    let mut v = bytes.to_vec();
-    v[at..at + 4].copy_from_slice(&code.to_le_bytes());
-    let n = v.len() - 8;
-    let sum = fmi_export::fmu_state::checksum(&v[..n]);
-    v[n..].copy_from_slice(&sum.to_le_bytes());
-    v
+    body[at..at + 4].copy_from_slice(&code.to_le_bytes());
 }
 
 #[test]
 fn state_round_trips_and_restores_the_last_valid_tensions() {
-    let d = Fmu::new();
-    d.initialize();
-    d.set("w_r[1]", 0.8);
-    d.step(0.0, 0.01);
-    let at_save = d.tensions();
-    let saved = d.save();
+    let mut d = initialized();
+    d.set_real("w_r[1]", 0.8).unwrap();
+    step(&mut d, 0.0, 0.01);
+    let at_save = tensions_of(&mut d);
+    let saved = serialized_state(&mut d);
     // Move on to other valid tensions, then restore and ask for the impossible: the tensions of
     // the saved state are kept, not the newer ones.
-    d.set("w_r[2]", -0.7);
-    d.step(0.01, 0.01);
-    assert!(d.tensions() != at_save);
-    assert_eq!(d.restore(&saved), Fmi2Status::Ok);
-    assert_eq!(d.tensions(), at_save);
-    assert_eq!(d.get("w_r[2]"), 0.0);
-    d.set("w_r[3]", 1000.0);
-    assert_eq!(d.get_int("status"), 1);
-    assert_eq!(d.tensions(), at_save);
+    d.set_real("w_r[2]", -0.7).unwrap();
+    step(&mut d, 0.01, 0.01);
+    assert!(tensions_of(&mut d) != at_save);
+    restore(&mut d, &saved).unwrap();
+    assert_eq!(tensions_of(&mut d), at_save);
+    assert_eq!(d.real("w_r[2]").unwrap(), 0.0);
+    d.set_real("w_r[3]", 1000.0).unwrap();
+    assert_eq!(d.integer("status").unwrap(), 1);
+    assert_eq!(tensions_of(&mut d), at_save);
     // Into a fresh instance with another solver: the saved solver comes back.
-    let fresh = Fmu::new();
-    fresh.set_int("solver", 1);
-    assert_eq!(fresh.restore(&saved), Fmi2Status::Ok);
-    assert_eq!(fresh.get_int("solver"), 0);
-    assert_eq!(fresh.tensions(), at_save);
-    fresh.step(0.01, 0.01);
-    assert_close(&fresh.tensions(), &at_save, 1e-12);
+    let mut fresh = Harness::<F>::instantiate("test", None).unwrap();
+    fresh.set_integer("solver", 1).unwrap();
+    restore(&mut fresh, &saved).unwrap();
+    assert_eq!(fresh.integer("solver").unwrap(), 0);
+    assert_eq!(tensions_of(&mut fresh), at_save);
+    step(&mut fresh, 0.01, 0.01);
+    assert_close(&tensions_of(&mut fresh), &at_save, 1e-12);
     // Short, long and foreign buffers are refused and leave the state alone.
-    let before = d.tensions();
-    assert_eq!(d.restore(&saved[..saved.len() - 1]), Fmi2Status::Error);
-    assert_eq!(
-        d.restore(&[saved.as_slice(), &[0u8]].concat()),
-        Fmi2Status::Error
-    );
-    assert_eq!(d.restore(b"not a state at all"), Fmi2Status::Error);
+    let before = tensions_of(&mut d);
+    refused(&mut d, &saved[..saved.len() - 1], "truncated");
+    refused(&mut d, &[saved.as_slice(), &[0u8]].concat(), "extended");
+    refused(&mut d, b"not a state at all", "foreign");
     // A well-framed state naming a solver this FMU does not have (another one restores).
-    assert_eq!(d.restore(&with_solver_code(&saved, 3)), Fmi2Status::Error);
-    assert_eq!(fresh.restore(&with_solver_code(&saved, 2)), Fmi2Status::Ok);
-    assert_eq!(fresh.get_int("solver"), 2);
-    assert_eq!(before, d.tensions());
+    let unknown = reframed(&saved, |b| set_solver_code(b, 3));
+    let said = refused(&mut d, &unknown, "unknown solver's");
+    assert!(said.contains("solver = 3"), "{said}");
+    restore(&mut fresh, &reframed(&saved, |b| set_solver_code(b, 2))).unwrap();
+    assert_eq!(fresh.integer("solver").unwrap(), 2);
+    assert_eq!(before, tensions_of(&mut d));
 }
 
 #[test]
 fn saving_over_a_saved_state_does_not_allocate() {
-    let d = Fmu::new();
-    d.initialize();
-    let mut s: Fmi2FmuState = std::ptr::null_mut();
-    assert_eq!(
-        unsafe { abi::get_fmu_state::<F>(d.c, &mut s) },
-        Fmi2Status::Ok
-    );
-    let w_r1 = d.vr("w_r[1]");
-    let before = allocations();
-    for k in 0..200 {
-        let t = k as f64 * 0.01;
-        unsafe {
-            assert_eq!(abi::get_fmu_state::<F>(d.c, &mut s), Fmi2Status::Ok);
-            abi::set_real::<F>(d.c, &w_r1, 1, &(0.01 * k as f64));
-            assert_eq!(abi::do_step::<F>(d.c, t, 0.01, 1), Fmi2Status::Ok);
+    let mut d = initialized();
+    let mut s = d.get_state().unwrap();
+    let w_r1 = d.value_references(&["w_r[1]"]).unwrap();
+    let allocations = Counting::count_on_this_thread(|| {
+        for k in 0..200 {
+            let t = k as f64 * 0.01;
+            d.get_state_into(&mut s).unwrap();
+            d.set_reals(&w_r1, &[0.01 * k as f64]).unwrap();
+            step(&mut d, t, 0.01);
         }
-    }
-    assert_eq!(allocations() - before, 0);
-    assert_eq!(
-        unsafe { abi::free_fmu_state::<F>(d.c, &mut s) },
-        Fmi2Status::Ok
-    );
+    });
+    assert_eq!(allocations, 0);
+    d.free_state(s).unwrap();
 }
 
 #[test]
@@ -610,21 +450,22 @@ fn steps_do_not_allocate() {
     d.initialize().unwrap();
     d.step(0.01);
     let ctx = Context::new("test", None, &ignore);
-    let before = allocations();
-    for k in 0..200 {
-        // A slowly turning sideways force: the active set changes, nothing is allocated.
-        let phase = 0.05 * k as f64;
-        let (vars, model) = (&d.vars, &mut d.model);
-        for (name, x) in [("w_r[1]", 2.0 * phase.cos()), ("w_r[2]", 2.0 * phase.sin())] {
-            let v = vars.iter().find(|v| v.name == name).unwrap();
-            if let Access::Real { set: Some(set), .. } = &v.access {
-                set(model, x);
+    let allocations = Counting::count_on_this_thread(|| {
+        for k in 0..200 {
+            // A slowly turning sideways force: the active set changes, nothing is allocated.
+            let phase = 0.05 * k as f64;
+            let (vars, model) = (&d.vars, &mut d.model);
+            for (name, x) in [("w_r[1]", 2.0 * phase.cos()), ("w_r[2]", 2.0 * phase.sin())] {
+                let v = vars.iter().find(|v| v.name == name).unwrap();
+                if let Access::Real { set: Some(set), .. } = &v.access {
+                    set(model, x);
+                }
             }
+            model.update_outputs(d.t).unwrap();
+            model.do_step(&ctx, d.t, 0.01).unwrap();
+            d.t += 0.01;
         }
-        model.update_outputs(d.t).unwrap();
-        model.do_step(&ctx, d.t, 0.01).unwrap();
-        d.t += 0.01;
-    }
-    assert_eq!(allocations() - before, 0);
+    });
+    assert_eq!(allocations, 0);
     assert_eq!(d.get_int("status"), 0);
 }

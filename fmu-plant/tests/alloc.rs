@@ -10,9 +10,7 @@
     clippy::panic
 )]
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
+use acts_test_support::alloc::Counting;
 use fmi_export::harness::{Harness, Step};
 use fmu_plant::hover::{static_tensions, Hover};
 use fmu_plant::outputs::{Noise, Outputs};
@@ -20,40 +18,10 @@ use fmu_plant::params::Params;
 use fmu_plant::sensors::Gaussian;
 use fmu_plant::{CablePlantFmu, Inputs};
 
-struct Counting;
-
-thread_local! {
-    // Per thread: the test harness's own threads allocate at any time. `const` and without a
-    // destructor, so that reading it never allocates.
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-fn count() {
-    let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-}
-
-// SAFETY: forwards to the system allocator; only counts.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        count();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        count();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
+// Counted per thread (the plant's world steps on the calling thread): the test runner's own
+// threads allocate at any time.
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// Allocations on this thread so far (the plant's world steps on the calling thread).
-fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
-}
+static A: Counting = Counting;
 
 /// The FMU at its defaults (default world, hover attitude), hovering at its statics.
 fn hovering_fmu() -> (CablePlantFmu, Hover) {
@@ -63,24 +31,24 @@ fn hovering_fmu() -> (CablePlantFmu, Hover) {
     (f, hover)
 }
 
-fn steps(f: &mut CablePlantFmu, hover: &Hover, u: &mut Inputs, n: usize) -> u64 {
-    let a0 = allocations();
-    for _ in 0..n {
-        hover.inputs(f.plant(), u);
-        // Field by field: the derived clone_from of `Inputs` would clone its vectors anew.
-        let x = f.inputs_mut();
-        x.thrust.copy_from_slice(&u.thrust);
-        x.torque.copy_from_slice(&u.torque);
-        x.f_quad.copy_from_slice(&u.f_quad);
-        x.f_payload = u.f_payload;
-        f.advance(0.002).unwrap();
-    }
-    allocations() - a0
+fn steps(f: &mut CablePlantFmu, hover: &Hover, u: &mut Inputs, n: usize) -> usize {
+    Counting::count_on_this_thread(|| {
+        for _ in 0..n {
+            hover.inputs(f.plant(), u);
+            // Field by field: the derived clone_from of `Inputs` would clone its vectors anew.
+            let x = f.inputs_mut();
+            x.thrust.copy_from_slice(&u.thrust);
+            x.torque.copy_from_slice(&u.torque);
+            x.f_quad.copy_from_slice(&u.f_quad);
+            x.f_payload = u.f_payload;
+            f.advance(0.002).unwrap();
+        }
+    })
 }
 
 /// Allocations of `n` fmi2GetFMUstate calls over a state saved before, through the export layer,
 /// on an instance at its defaults (the default world's obstacles) after a few steps.
-fn state_saves(n: usize) -> u64 {
+fn state_saves(n: usize) -> usize {
     let mut f = Harness::<CablePlantFmu>::instantiate("alloc", None).unwrap();
     f.initialize(0.0, None).unwrap();
     let mut state = f.get_state().unwrap();
@@ -88,11 +56,11 @@ fn state_saves(n: usize) -> u64 {
         assert_eq!(f.do_step(k as f64 * 0.002, 0.002).unwrap(), Step::Completed);
         f.get_state_into(&mut state).unwrap();
     }
-    let a0 = allocations();
-    for _ in 0..n {
-        f.get_state_into(&mut state).unwrap();
-    }
-    allocations() - a0
+    Counting::count_on_this_thread(|| {
+        for _ in 0..n {
+            f.get_state_into(&mut state).unwrap();
+        }
+    })
 }
 
 // One test: its parts share the hovering plant.
@@ -107,12 +75,13 @@ fn allocations_per_step() {
     let mut out = Outputs::default();
     let noise = Noise::sample(&mut g, &f.plant().cfg.noise);
     out.update(f.plant(), &noise).unwrap();
-    let a0 = allocations();
-    for _ in 0..500 {
-        let noise = Noise::sample(&mut g, &f.plant().cfg.noise);
-        out.update(f.plant(), &noise).unwrap();
-    }
-    assert_eq!(allocations() - a0, 0, "noise and outputs allocated");
+    let allocations = Counting::count_on_this_thread(|| {
+        for _ in 0..500 {
+            let noise = Noise::sample(&mut g, &f.plant().cfg.noise);
+            out.update(f.plant(), &noise).unwrap();
+        }
+    });
+    assert_eq!(allocations, 0, "noise and outputs allocated");
     assert!(out.clearance.min < 1e3, "the default world has obstacles");
 
     // The whole step: rapier's fixed few, the same in every step once its buffers have grown.
