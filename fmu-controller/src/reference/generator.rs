@@ -283,5 +283,4 @@ impl ReferenceChain {
     pub fn obstacles(&self) -> &ObstacleAvoidance {
         &self.obstacles
     }
-
 }
