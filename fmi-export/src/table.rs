@@ -147,6 +147,29 @@ pub fn indexed(pattern: &str, indices: &[usize]) -> String {
     out
 }
 
+/// One method of [`Table`] per kind of writable variable: the same signature (the place is the
+/// pair [`place!`](crate::place) writes), `$kind` setting causality and variability.
+macro_rules! writable_kind {
+    ($(#[$doc:meta])* $name:ident, |$v:ident| $kind:expr) => {
+        $(#[$doc])*
+        pub fn $name<T: Scalar, G, S>(
+            &mut self,
+            name: impl Into<String>,
+            unit: &str,
+            text: impl Into<String>,
+            (get, set): (G, S),
+        ) -> &mut Variable<M>
+        where
+            G: for<'a> Fn(&'a M) -> Option<&'a T> + Send + Sync + 'static,
+            S: for<'a> Fn(&'a mut M) -> Option<&'a mut T> + Send + Sync + 'static,
+        {
+            let $v = self.writable(name.into(), unit, text.into(), Place::at(get, set));
+            $kind;
+            $v
+        }
+    };
+}
+
 /// The variables of a model in value-reference order, stated a line each.
 pub struct Table<M> {
     vars: Vec<Variable<M>>,
@@ -192,58 +215,29 @@ impl<M: 'static> Table<M> {
         self.push(v.unit(unit))
     }
 
-    /// A fixed parameter: set before initialization only; changing one rebuilds the model.
-    pub fn fixed<T: Scalar, G, S>(
-        &mut self,
-        name: impl Into<String>,
-        unit: &str,
-        text: impl Into<String>,
-        (get, set): (G, S),
-    ) -> &mut Variable<M>
-    where
-        G: for<'a> Fn(&'a M) -> Option<&'a T> + Send + Sync + 'static,
-        S: for<'a> Fn(&'a mut M) -> Option<&'a mut T> + Send + Sync + 'static,
-    {
-        let v = self.writable(name.into(), unit, text.into(), Place::at(get, set));
-        v.causality = crate::Causality::Parameter;
-        v.variability = Variability::Fixed;
-        v
-    }
+    writable_kind!(
+        /// A fixed parameter: set before initialization only; changing one rebuilds the model.
+        fixed,
+        |v| {
+            v.causality = crate::Causality::Parameter;
+            v.variability = Variability::Fixed;
+        }
+    );
 
-    /// A tunable parameter: may change between steps; changing one retunes the model.
-    pub fn tunable<T: Scalar, G, S>(
-        &mut self,
-        name: impl Into<String>,
-        unit: &str,
-        text: impl Into<String>,
-        (get, set): (G, S),
-    ) -> &mut Variable<M>
-    where
-        G: for<'a> Fn(&'a M) -> Option<&'a T> + Send + Sync + 'static,
-        S: for<'a> Fn(&'a mut M) -> Option<&'a mut T> + Send + Sync + 'static,
-    {
-        let v = self.writable(name.into(), unit, text.into(), Place::at(get, set));
-        v.causality = crate::Causality::Parameter;
-        v.variability = Variability::Tunable;
-        v
-    }
+    writable_kind!(
+        /// A tunable parameter: may change between steps; changing one retunes the model.
+        tunable,
+        |v| {
+            v.causality = crate::Causality::Parameter;
+            v.variability = Variability::Tunable;
+        }
+    );
 
-    /// An input (Reals continuous, other types discrete).
-    pub fn input<T: Scalar, G, S>(
-        &mut self,
-        name: impl Into<String>,
-        unit: &str,
-        text: impl Into<String>,
-        (get, set): (G, S),
-    ) -> &mut Variable<M>
-    where
-        G: for<'a> Fn(&'a M) -> Option<&'a T> + Send + Sync + 'static,
-        S: for<'a> Fn(&'a mut M) -> Option<&'a mut T> + Send + Sync + 'static,
-    {
-        let v = self.writable(name.into(), unit, text.into(), Place::at(get, set));
-        v.causality = crate::Causality::Input;
-        v
-    }
+    writable_kind!(
+        /// An input (Reals continuous, other types discrete).
+        input,
+        |v| v.causality = crate::Causality::Input
+    );
 
     /// An output depending directly on the named inputs (`NO_INPUTS`: on none).
     pub fn output<T: Scalar, D: AsRef<str>>(
