@@ -40,6 +40,26 @@ pub struct Provenance {
     pub copyright: String,
 }
 
+/// The [`ModelInfo`] of most models: `model_info!(name, description, step)` with
+/// `modelIdentifier` = `name`, a default experiment of 0-10 s at `step` (s), any communication step
+/// accepted, and the calling crate's [`Provenance`]. Change a field with struct update syntax:
+/// `ModelInfo { default_stop_time: 1.0, ..model_info!(...) }`.
+#[macro_export]
+macro_rules! model_info {
+    ($name:expr, $description:expr, $step:expr) => {
+        $crate::ModelInfo {
+            model_name: ::std::string::String::from($name),
+            model_identifier: ::std::string::String::from($name),
+            description: ::std::string::String::from($description),
+            default_start_time: 0.0,
+            default_stop_time: 10.0,
+            default_step_size: $step,
+            variable_step: true,
+            provenance: $crate::provenance!(),
+        }
+    };
+}
+
 /// The [`Provenance`] of the calling crate, from its Cargo manifest (`version`, `authors`,
 /// `license`; the workspace's for every crate of this project).
 #[macro_export]

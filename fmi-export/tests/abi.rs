@@ -37,14 +37,8 @@ struct Integrator {
 impl Model for Integrator {
     fn info() -> ModelInfo {
         ModelInfo {
-            model_name: "Integrator".into(),
-            model_identifier: "Integrator".into(),
-            description: "test model".into(),
-            default_start_time: 0.0,
             default_stop_time: 1.0,
-            default_step_size: 0.1,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
+            ..fmi_export::model_info!("Integrator", "test model", 0.1)
         }
     }
 

@@ -18,14 +18,8 @@ struct Pendulums {
 impl Model for Pendulums {
     fn info() -> ModelInfo {
         ModelInfo {
-            model_name: "Pendulums".into(),
-            model_identifier: "Pendulums".into(),
-            description: "test model".into(),
-            default_start_time: 0.0,
             default_stop_time: 1.0,
-            default_step_size: 0.1,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
+            ..fmi_export::model_info!("Pendulums", "test model", 0.1)
         }
     }
 

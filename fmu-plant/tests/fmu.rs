@@ -358,14 +358,8 @@ struct Other {
 impl Model for Other {
     fn info() -> ModelInfo {
         ModelInfo {
-            model_name: "Other".into(),
-            model_identifier: "Other".into(),
-            description: "one number".into(),
-            default_start_time: 0.0,
             default_stop_time: 1.0,
-            default_step_size: 0.1,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
+            ..fmi_export::model_info!("Other", "one number", 0.1)
         }
     }
 

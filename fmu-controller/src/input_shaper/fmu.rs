@@ -136,19 +136,12 @@ fn outputs(t: &mut Table<Fmu>) {
 
 impl Model for InputShaperFmu {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "InputShaper".into(),
-            model_identifier: "InputShaper".into(),
-            description:
-                "Input shaper of Masone & Stegagno (JIRS 2021), Appendix A: double low-pass \
-                          filter, saturated tracking (Eq. 48) and bang-bang range limit (Eq. 49)"
-                    .into(),
-            default_start_time: 0.0,
-            default_stop_time: 10.0,
-            default_step_size: 0.01,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
-        }
+        fmi_export::model_info!(
+            "InputShaper",
+            "Input shaper of Masone & Stegagno (JIRS 2021), Appendix A: double low-pass \
+                          filter, saturated tracking (Eq. 48) and bang-bang range limit (Eq. 49)",
+            0.01
+        )
     }
 
     fn variables() -> Vec<Variable<Self>> {

@@ -286,19 +286,10 @@ fn outputs(t: &mut Table<Fmu>) {
 
 impl Model for TensionDistributionFmu {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "TensionDistribution".into(),
-            model_identifier: "TensionDistribution".into(),
-            description: format!(
+        fmi_export::model_info!("TensionDistribution", format!(
                 "Tension distribution of Masone & Stegagno (JIRS 2021), Eq. 38-42 and Appendix B, for \
                  {M} cables: the tensions t_r closest to t_tilde(alpha) with W t_r = w_r within the bounds"
-            ),
-            default_start_time: 0.0,
-            default_stop_time: 10.0,
-            default_step_size: 0.01,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
-        }
+            ), 0.01)
     }
 
     fn variables() -> Vec<Variable<Self>> {

@@ -96,19 +96,14 @@ impl CablePlantFmu {
 
 impl Model for CablePlantFmu {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "CablePlant".into(),
-            model_identifier: "CablePlant".into(),
-            description: format!(
+        fmi_export::model_info!(
+            "CablePlant",
+            format!(
                 "Rigid-body plant (rapier, f64) of the aerial cable transportation system of \
                  Masone & Stegagno (JIRS 2021): box payload, {M} quadrotors, rope cables, obstacles"
             ),
-            default_start_time: 0.0,
-            default_stop_time: 10.0,
-            default_step_size: 0.002,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
-        }
+            0.002
+        )
     }
 
     fn variables() -> Vec<Variable<Self>> {

@@ -126,20 +126,13 @@ impl SharedControllerFmu {
 
 impl Model for SharedControllerFmu {
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "SharedController".into(),
-            model_identifier: "SharedController".into(),
-            description: format!(
-                "Shared controller of Masone & Stegagno (JIRS 2021) for {M} quadrotors: reference generation, \
-                 task-space control (Eq. 35), tension distribution (Eq. 38-42), joint-space control (Eq. 43-44), \
-                 haptic feedback (Eq. 47)"
-            ),
-            default_start_time: 0.0,
-            default_stop_time: 10.0,
-            default_step_size: super::params::DEFAULT_SAMPLE_TIME,
-            variable_step: true,
-            provenance: fmi_export::provenance!(),
-        }
+        let description = format!(
+            "Shared controller of Masone & Stegagno (JIRS 2021) for {M} quadrotors: reference \
+             generation, task-space control (Eq. 35), tension distribution (Eq. 38-42), joint-space \
+             control (Eq. 43-44), haptic feedback (Eq. 47)"
+        );
+        let h = super::params::DEFAULT_SAMPLE_TIME;
+        fmi_export::model_info!("SharedController", description, h)
     }
 
     fn variables() -> Vec<Variable<Self>> {
