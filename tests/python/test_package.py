@@ -3,6 +3,7 @@ metadata, and a modelDescription.xml that is byte for byte what the packaged lib
 
 import ctypes
 import html
+import re
 import zipfile
 
 import fmpy
@@ -49,10 +50,16 @@ def test_the_description_is_the_one_the_library_serves(fmu, tmp_path):
     describe.restype = ctypes.c_size_t
     describe.argtypes = [ctypes.c_char_p, ctypes.c_size_t]
     n = describe(None, 0)
-    assert n == len(packaged) + 1
     buffer = ctypes.create_string_buffer(n)
     assert describe(buffer, n) == n
-    assert buffer.raw == packaged + b"\0"
+    served = buffer.raw
+    assert served.endswith(b"\0") and b"\0" not in served[:-1]
+    # The archive is the served description stamped with when it was packaged (the commit's time),
+    # which the library cannot know; not a byte more or less.
+    stamp = re.search(rb' generationDateAndTime="[^"]*"', packaged)
+    assert stamp, "the packaged description carries its packaging time"
+    assert stamp.group(0) not in served
+    assert packaged[: stamp.start()] + packaged[stamp.end() :] + b"\0" == served
     # Too small a buffer is left alone and the needed length still comes back.
     small = ctypes.create_string_buffer(b"x" * 8, 8)
     assert describe(small, 8) == n
