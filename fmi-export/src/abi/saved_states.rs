@@ -25,6 +25,39 @@ fn new_state(bytes: Vec<u8>) -> Fmi2FmuState {
     .cast()
 }
 
+type Refusal = (Fmi2Status, String);
+
+/// `*state_ptr`, the importer's slot for a state; refused when `state_ptr` is NULL.
+///
+/// # Safety
+/// `state_ptr` is NULL or valid for writes.
+unsafe fn slot<'a>(
+    state_ptr: *mut Fmi2FmuState,
+    function: &str,
+) -> Result<&'a mut Fmi2FmuState, Refusal> {
+    // SAFETY: the caller's contract.
+    unsafe { state_ptr.as_mut() }
+        .ok_or_else(|| (Fmi2Status::Error, format!("{function}: FMUstate is NULL")))
+}
+
+/// The state behind `s`, refused (naming `what` the importer passed) when it is not one of ours.
+///
+/// # Safety
+/// As [`saved`].
+unsafe fn ours<'a>(
+    s: Fmi2FmuState,
+    function: &str,
+    what: &str,
+) -> Result<&'a mut SavedState, Refusal> {
+    // SAFETY: the caller's contract.
+    unsafe { saved(s) }.ok_or_else(|| {
+        (
+            Fmi2Status::Error,
+            format!("{function}: {what} is not a state of this FMU"),
+        )
+    })
+}
+
 /// # Safety
 /// `state` is NULL or points to NULL or to a state of this library.
 pub unsafe fn get_fmu_state<M: Model>(
@@ -34,9 +67,7 @@ pub unsafe fn get_fmu_state<M: Model>(
     const F: &str = "fmi2GetFMUstate";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |inst| {
-            let slot = state_ptr
-                .as_mut()
-                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
+            let slot = slot(state_ptr, F)?;
             if slot.is_null() {
                 let mut bytes = Vec::new();
                 inst.save_state(&mut bytes)
@@ -44,12 +75,7 @@ pub unsafe fn get_fmu_state<M: Model>(
                 *slot = new_state(bytes);
             } else {
                 // Saving over a state saved before reuses its buffer: no allocation per step.
-                let st = saved(*slot).ok_or_else(|| {
-                    (
-                        Fmi2Status::Error,
-                        format!("{F}: *FMUstate is not a state of this FMU"),
-                    )
-                })?;
+                let st = ours(*slot, F, "*FMUstate")?;
                 inst.save_state(&mut st.bytes)
                     .map_err(|m| (Fmi2Status::Error, m))?;
             }
@@ -64,12 +90,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, s: Fmi2FmuState) -> Fmi2
     const F: &str = "fmi2SetFMUstate";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |inst| {
-            let st = saved(s).ok_or_else(|| {
-                (
-                    Fmi2Status::Error,
-                    format!("{F}: FMUstate is NULL or not a state of this FMU"),
-                )
-            })?;
+            let st = ours(s, F, "FMUstate (NULL or foreign)")?;
             ok(inst.load_state(&st.bytes))
         })
     }
@@ -84,18 +105,11 @@ pub unsafe fn free_fmu_state<M: Model>(
     const F: &str = "fmi2FreeFMUstate";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |_| {
-            let slot = state_ptr
-                .as_mut()
-                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
+            let slot = slot(state_ptr, F)?;
             if slot.is_null() {
                 return Ok(Fmi2Status::Ok);
             }
-            let st = saved(*slot).ok_or_else(|| {
-                (
-                    Fmi2Status::Error,
-                    format!("{F}: *FMUstate is not a state of this FMU"),
-                )
-            })?;
+            let st = ours(*slot, F, "*FMUstate")?;
             st.magic = 0;
             drop(Box::from_raw(slot.cast::<SavedState>()));
             *slot = std::ptr::null_mut();
@@ -114,12 +128,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     const F: &str = "fmi2SerializedFMUstateSize";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |_| {
-            let st = saved(s).ok_or_else(|| {
-                (
-                    Fmi2Status::Error,
-                    format!("{F}: FMUstate is NULL or not a state of this FMU"),
-                )
-            })?;
+            let st = ours(s, F, "FMUstate (NULL or foreign)")?;
             let out = size
                 .as_mut()
                 .ok_or_else(|| (Fmi2Status::Error, format!("{F}: size is NULL")))?;
@@ -140,12 +149,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     const F: &str = "fmi2SerializeFMUstate";
     unsafe {
         with_instance::<M>(c, F, state::FMU_STATE, |_| {
-            let st = saved(s).ok_or_else(|| {
-                (
-                    Fmi2Status::Error,
-                    format!("{F}: FMUstate is NULL or not a state of this FMU"),
-                )
-            })?;
+            let st = ours(s, F, "FMUstate (NULL or foreign)")?;
             if size < st.bytes.len() {
                 return Err((
                     Fmi2Status::Error,
@@ -185,18 +189,11 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             // Refuse garbage now rather than at fmi2SetFMUstate.
             inst.check_state(bytes)
                 .map_err(|m| (Fmi2Status::Error, format!("{F}: {m}")))?;
-            let slot = state_ptr
-                .as_mut()
-                .ok_or_else(|| (Fmi2Status::Error, format!("{F}: FMUstate is NULL")))?;
+            let slot = slot(state_ptr, F)?;
             if slot.is_null() {
                 *slot = new_state(bytes.to_vec());
             } else {
-                let st = saved(*slot).ok_or_else(|| {
-                    (
-                        Fmi2Status::Error,
-                        format!("{F}: *FMUstate is not a state of this FMU"),
-                    )
-                })?;
+                let st = ours(*slot, F, "*FMUstate")?;
                 st.bytes = bytes.to_vec();
             }
             Ok(Fmi2Status::Ok)
