@@ -10,7 +10,8 @@
 //!   is exact as well;
 //! - a truncated, corrupted, extended or foreign buffer is refused, and so is a well-framed state
 //!   whose model part is cut, without changing the instance;
-//! - update_outputs and do_step allocate nothing, before and after a restore;
+//! - update_outputs, do_step and saving over a saved state (a master's rollback state) allocate
+//!   nothing, before and after a restore;
 //! - the tension distribution's state carries the ActiveSet warm start;
 //! - Initialization Mode restarts the controller at the measured pose instead of rebuilding it:
 //!   `SharedController::restart` is `SharedController::new` bit for bit, and the outputs read
@@ -28,7 +29,7 @@ use acts_interface::{signals as sig, World, M};
 use acts_test_support::alloc::Counting;
 use common::measured::{at_rest, follow};
 use common::{reframed, refused, restore, serialized_state};
-use fmi_export::harness::{Harness, Step, Type};
+use fmi_export::harness::{FmuState, Harness, Step, Type};
 use fmi_export::{Access, Causality, Context, LogLevel, Model};
 use fmu_controller::reference::Reading;
 use fmu_controller::shared::{
@@ -335,17 +336,48 @@ fn truncated_corrupted_or_foreign_buffers_are_refused() {
     assert_eq!(first_difference(&first, &h.run(20)), None);
 }
 
+/// fmi2GetFMUstate over `state` after every one of `steps` steps, as a master keeping a rollback
+/// state does: the heap allocations of each save.
+fn saves_over(h: &mut Loop, state: &mut FmuState, steps: usize) -> Vec<usize> {
+    (0..steps)
+        .map(|_| {
+            h.step();
+            Counting::count_on_this_thread(|| h.fmu.get_state_into(state).unwrap())
+        })
+        .collect()
+}
+
 #[test]
-fn steps_allocate_nothing_before_or_after_a_restore() {
-    let mut h = running(SAVE_AT, false);
-    assert_eq!(h.allocated, 0, "update_outputs/do_step allocated");
-    let saved = h.save();
-    h.restore(&saved);
-    h.run(100);
-    assert_eq!(
-        h.allocated, 0,
-        "update_outputs/do_step allocated after a restore"
-    );
+fn steps_and_saves_over_a_saved_state_allocate_nothing_before_or_after_a_restore() {
+    // Clarabel's solves allocate (its steps are not checked), its saves must not.
+    for clarabel in [false, true] {
+        let mut h = running(SAVE_AT, clarabel);
+        let steps_checked = !clarabel;
+        assert!(
+            !steps_checked || h.allocated == 0,
+            "update_outputs/do_step allocated"
+        );
+        // The ActiveSet warm start is not empty by SAVE_AT: its slice is saved too.
+        let mut state = h.fmu.get_state().unwrap();
+        let per_save = saves_over(&mut h, &mut state, 100);
+        assert!(
+            per_save.iter().all(|&n| n == 0),
+            "allocations per save: {per_save:?}"
+        );
+        let saved = h.save();
+        h.restore(&saved);
+        h.run(100);
+        let per_save = saves_over(&mut h, &mut state, 100);
+        assert!(
+            per_save.iter().all(|&n| n == 0),
+            "allocations per save after a restore: {per_save:?}"
+        );
+        assert!(
+            !steps_checked || h.allocated == 0,
+            "update_outputs/do_step allocated after a restore"
+        );
+        h.fmu.free_state(state).unwrap();
+    }
 }
 
 #[test]
@@ -360,7 +392,7 @@ fn the_tension_state_carries_the_active_set_warm_start() {
     }
     assert_eq!(a.active_set().len(), 2);
     let mut b = TensionDistribution::with_task_dim(1, 3, Solver::ActiveSet).unwrap();
-    b.set_state(a.state()).unwrap();
+    b.set_state(a.state().owned()).unwrap();
     assert_eq!(b.state(), a.state());
     assert_eq!(b.active_set(), a.active_set());
     let next = |d: &mut TensionDistribution| {
@@ -373,7 +405,7 @@ fn the_tension_state_carries_the_active_set_warm_start() {
     assert_eq!(next(&mut a), next(&mut b));
     // A state for more cables is refused.
     let four = TensionDistribution::with_task_dim(1, 4, Solver::ActiveSet).unwrap();
-    assert!(b.set_state(four.state()).is_err());
+    assert!(b.set_state(four.state().owned()).is_err());
 }
 
 /// One controller period at t (s): the measurement follows the references with small errors, the

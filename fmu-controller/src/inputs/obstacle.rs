@@ -73,7 +73,8 @@ impl FilteredDerivative {
 }
 
 /// What [`ObstacleAvoidance`] carries between samples: the derivative filters' memories and the
-/// last outputs (p_dot_obs, omega_obs,i and their filtered derivatives, clearance), for FMU states.
+/// last outputs (p_dot_obs, omega_obs,i and their filtered derivatives, clearance), for FMU states,
+/// read back: the owned twin of [`ObstacleStateRef`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ObstacleState {
     p_dot: Vector3<f64>,
@@ -82,6 +83,19 @@ pub struct ObstacleState {
     omega: Vec<Vector3<f64>>,
     omega_dot: Vec<Vector3<f64>>,
     omega_filters: Vec<FilteredDerivative>,
+    min_clearance: f64,
+}
+
+/// [`ObstacleState`] borrowed from the running block, so that saving allocates nothing: same
+/// fields, same order, so the same bincode (a `&T` serializes as `T`, a slice as a `Vec`).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct ObstacleStateRef<'a> {
+    p_dot: &'a Vector3<f64>,
+    p_ddot: &'a Vector3<f64>,
+    p_filter: &'a FilteredDerivative,
+    omega: &'a [Vector3<f64>],
+    omega_dot: &'a [Vector3<f64>],
+    omega_filters: &'a [FilteredDerivative],
     min_clearance: f64,
 }
 
@@ -225,15 +239,15 @@ impl ObstacleAvoidance {
         self.min_clearance = min;
     }
 
-    /// The state carried between samples (allocates: for saving an FMU state).
-    pub fn state(&self) -> ObstacleState {
-        ObstacleState {
-            p_dot: self.p_dot,
-            p_ddot: self.p_ddot,
-            p_filter: self.p_filter,
-            omega: self.omega.clone(),
-            omega_dot: self.omega_dot.clone(),
-            omega_filters: self.omega_filters.clone(),
+    /// The state carried between samples, borrowed (for saving an FMU state without allocating).
+    pub fn state(&self) -> ObstacleStateRef<'_> {
+        ObstacleStateRef {
+            p_dot: &self.p_dot,
+            p_ddot: &self.p_ddot,
+            p_filter: &self.p_filter,
+            omega: &self.omega,
+            omega_dot: &self.omega_dot,
+            omega_filters: &self.omega_filters,
             min_clearance: self.min_clearance,
         }
     }

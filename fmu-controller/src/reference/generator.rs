@@ -29,6 +29,7 @@ use super::internal_motion::{
 use super::payload_trajectory::{PayloadReference, PayloadTrajectory, PayloadTrajectoryParams};
 use super::spherical::direction;
 use crate::input_shaper::{RangeLimiter, RangeParams, RangeSample, RangeState};
+use crate::inputs::obstacle::ObstacleStateRef;
 use crate::inputs::{HumanCommand, HumanInputs, ObstacleAvoidance, ObstacleParams, ObstacleState};
 use crate::model::rotation::{rotation_from_rpy, rpy_from_rotation};
 use crate::model::SystemParams;
@@ -139,6 +140,7 @@ pub struct ChainSample {
 /// filters, the payload trajectory integrator (both input shapers, attitude), the elevation shaper,
 /// N_ref with its derivatives, and the anchor references of the last sample. The DIB keeps nothing
 /// between samples (its LPs are solved from scratch); b_world and n_des are work space.
+/// Read back: the owned twin of [`ChainStateRef`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ChainState {
     obstacles: ObstacleState,
@@ -146,6 +148,17 @@ pub struct ChainState {
     elevation: RangeLimiter,
     internal: (Vec<Vector3<f64>>, Vec<CableReference>),
     anchors: Vec<AnchorReference>,
+}
+
+/// [`ChainState`] borrowed from the running chain, so that saving allocates nothing: same fields,
+/// same order, so the same bincode (a `&T` serializes as `T`, a slice as a `Vec`).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct ChainStateRef<'a> {
+    obstacles: ObstacleStateRef<'a>,
+    payload: &'a PayloadTrajectory,
+    elevation: &'a RangeLimiter,
+    internal: (&'a [Vector3<f64>], &'a [CableReference]),
+    anchors: &'a [AnchorReference],
 }
 
 /// Fig. 5 (with the inputs provider) for m cables.
@@ -247,14 +260,14 @@ impl ReferenceChain {
         }
     }
 
-    /// The state carried between samples (allocates: for saving an FMU state).
-    pub fn state(&self) -> ChainState {
-        ChainState {
+    /// The state carried between samples, borrowed (for saving an FMU state without allocating).
+    pub fn state(&self) -> ChainStateRef<'_> {
+        ChainStateRef {
             obstacles: self.obstacles.state(),
-            payload: self.payload,
-            elevation: self.elevation,
+            payload: &self.payload,
+            elevation: &self.elevation,
             internal: self.internal.state(),
-            anchors: self.anchors.clone(),
+            anchors: &self.anchors,
         }
     }
 

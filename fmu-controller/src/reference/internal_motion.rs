@@ -275,9 +275,10 @@ impl InternalMotionGenerator {
         &self.out
     }
 
-    /// N_ref of the next sample and the cables of the last one (allocates: for FMU states).
-    pub fn state(&self) -> (Vec<Vector3<f64>>, Vec<CableReference>) {
-        (self.n_ref.clone(), self.out.clone())
+    /// N_ref of the next sample and the cables of the last one, borrowed (for FMU states: the
+    /// same bincode as the owned pair [`InternalMotionGenerator::set_state`] takes).
+    pub fn state(&self) -> (&[Vector3<f64>], &[CableReference]) {
+        (&self.n_ref, &self.out)
     }
 
     /// Restores an [`InternalMotionGenerator::state`] of a generator with as many cables.

@@ -24,8 +24,8 @@ pub use anchors::{anchor_reference, anchors_into, AnchorReference};
 pub use attainable::{AttainableLp, Axis, Reading};
 pub use dib::{Dib, DibOutput, DibParams};
 pub use generator::{
-    ChainSample, ChainState, Formation, GeneratorParams, InitialState, ObstacleSource,
-    ReferenceChain,
+    ChainSample, ChainState, ChainStateRef, Formation, GeneratorParams, InitialState,
+    ObstacleSource, ReferenceChain,
 };
 pub use internal_motion::{CableReference, InternalMotionGenerator, InternalMotionParams};
 pub use payload_trajectory::{PayloadReference, PayloadTrajectory, PayloadTrajectoryParams};

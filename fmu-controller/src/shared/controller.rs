@@ -20,7 +20,7 @@ use crate::control::{
 };
 use crate::inputs::HumanCommand;
 use crate::model::kinematics::{cable_from_anchor, wrench_matrix_into};
-use crate::tension::{Solver, TensionDistribution, TensionState};
+use crate::tension::{Solver, TensionDistribution, TensionState, TensionStateRef};
 
 /// The measured state (plant outputs), one entry per quadrotor.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -81,13 +81,13 @@ pub struct Outputs {
 
 /// What a [`SharedController`] carries between steps, for FMU states: its parameters (the blocks
 /// are built from them), the references, the tension distribution's memory and the outputs.
-/// Borrowed where the blocks allow it, since saving runs every step; [`ControllerState`] is the
+/// Borrowed, since saving runs every step and must not allocate; [`ControllerState`] is the
 /// owned twin it is read back as (same fields, same order, so the same bincode).
 #[derive(Serialize)]
 pub struct ControllerStateRef<'a> {
     params: &'a SharedParams,
     references: GeneratorStateRef<'a>,
-    tension: TensionState,
+    tension: TensionStateRef<'a>,
     out: &'a Outputs,
 }
 
@@ -184,7 +184,7 @@ impl SharedController {
             references,
             task,
             joint,
-            tension_at_rest: tension.state(),
+            tension_at_rest: tension.state().owned(),
             tension,
             b_world: vec![Vector3::zeros(); m],
             w: DMatrix::zeros(6, m),
@@ -223,8 +223,7 @@ impl SharedController {
         &self.obstacles
     }
 
-    /// The state carried between steps, for saving an FMU state (the reference chain and the
-    /// tension distribution hand theirs out by value; the rest is borrowed).
+    /// The state carried between steps, borrowed: saving an FMU state allocates nothing.
     pub fn state(&self) -> ControllerStateRef<'_> {
         ControllerStateRef {
             params: &self.params,

@@ -18,7 +18,7 @@ use crate::control::{PayloadReference, UavReference};
 use crate::inputs::HumanCommand;
 use crate::model::rotation::{rpy_from_rotation, world_omega_from_rpy_rates};
 use crate::reference::{
-    ChainSample, ChainState, Formation, InitialState, ObstacleSource, ReferenceChain,
+    ChainSample, ChainState, ChainStateRef, Formation, InitialState, ObstacleSource, ReferenceChain,
 };
 
 /// A step longer than this many samples is refused.
@@ -53,12 +53,12 @@ pub struct Diagnostics {
 }
 
 /// What a [`ReferenceGenerator`] carries between steps, for FMU states: the chain, the grid
-/// (t_0, samples done), the last sample and the outputs at the current time. Borrowed but for the
-/// chain's state, which the chain hands out by value; [`GeneratorState`] is the owned twin it is
-/// read back as (same fields, same order: a slice and a Vec, a `&T` and a `T` give the same bincode).
+/// (t_0, samples done), the last sample and the outputs at the current time. Borrowed, so that
+/// saving allocates nothing; [`GeneratorState`] is the owned twin it is read back as (same fields,
+/// same order: a slice and a Vec, a `&T` and a `T` give the same bincode).
 #[derive(Serialize)]
 pub struct GeneratorStateRef<'a> {
-    chain: ChainState,
+    chain: ChainStateRef<'a>,
     t_0: f64,
     done: u64,
     last: &'a Option<ChainSample>,

@@ -109,12 +109,33 @@ enum Backend {
     ClarabelReduced(Box<(NullSpace, ClarabelReduced)>),
 }
 
-/// The state of a [`TensionDistribution`] between solves (see [`TensionDistribution::state`]).
+/// The state of a [`TensionDistribution`] between solves, read back (see
+/// [`TensionDistribution::state`], whose view [`TensionStateRef`] it is the owned twin of).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TensionState {
     t_last: Vec<f64>,
     has_valid: bool,
     warm: Vec<usize>,
+}
+
+/// [`TensionState`] borrowed from the running distribution, so that saving allocates nothing:
+/// same fields, same order, so the same bincode (a slice serializes as a `Vec`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TensionStateRef<'a> {
+    t_last: &'a [f64],
+    has_valid: bool,
+    warm: &'a [usize],
+}
+
+impl TensionStateRef<'_> {
+    /// The owned twin (allocates): what [`TensionDistribution::set_state`] takes.
+    pub fn owned(&self) -> TensionState {
+        TensionState {
+            t_last: self.t_last.to_vec(),
+            has_valid: self.has_valid,
+            warm: self.warm.to_vec(),
+        }
+    }
 }
 
 /// Tension distribution for a fixed task dimension n and number of cables m.
@@ -193,11 +214,12 @@ impl TensionDistribution {
     /// What a solve carries to the next, for FMU states: the last valid tensions (N), whether
     /// there are any, and the ActiveSet warm start. The rest is work space: every solve starts
     /// from the data (Clarabel keeps only its equilibration of the first problem, not saved).
-    pub fn state(&self) -> TensionState {
-        TensionState {
-            t_last: self.t_last.clone(),
+    /// Borrowed: saving it allocates nothing; [`TensionStateRef::owned`] makes the owned twin.
+    pub fn state(&self) -> TensionStateRef<'_> {
+        TensionStateRef {
+            t_last: &self.t_last,
             has_valid: self.has_valid,
-            warm: self.active_set().to_vec(),
+            warm: self.active_set(),
         }
     }
 
