@@ -1,6 +1,7 @@
 //! The shared controller component library (paper Sections 3-4, Appendices A-B).
 pub mod control;
 pub mod haptic;
+pub mod haptic_device;
 pub mod input_shaper;
 pub mod inputs;
 pub mod model;
