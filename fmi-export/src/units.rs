@@ -26,6 +26,7 @@ pub fn base_unit(name: &str) -> Option<BaseUnit> {
         "kg.m2" => (1, 2, 0, 0),
         "N.s/rad" => (1, 1, -1, -1),
         "N/rad" => (1, 1, -2, -1),
+        "rad/(m.s)" => (0, -1, -1, 1),
         _ => return None,
     };
     let nz = |e: i32| (e != 0).then_some(e);
