@@ -483,8 +483,8 @@ fn the_checker_catches_typos_and_gaps() {
         ("kinematics.rs::", "kinematic.rs::", "kinematic.rs"),
         ("| Eq. 12 |", "| Eq. 13 |", "Eq. 12 has no row"),
         (
-            "not implemented: there",
-            "unclear: there",
+            "| haptic device dynamics | `",
+            "| haptic device dynamics | unclear `",
             "must start with an item",
         ),
         (
