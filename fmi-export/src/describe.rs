@@ -6,12 +6,12 @@ use std::collections::BTreeMap;
 use model_description::{
     guid::interface_guid, Causality, CoSimulation, CommonCapabilities, DefaultExperiment, Initial,
     IntegerAttributes, LogCategory, ModelDescription, ModelStructure, NamingConvention,
-    RealAttributes, ScalarVariable, ToolAnnotation, Unit, Unknown, VariableKind,
+    RealAttributes, ScalarVariable, Unit, Unknown, VariableKind,
 };
 
 use crate::model::{Context, Model};
 use crate::units;
-use crate::variable::{Access, Variable, SHARED_PARAMETER_CONTENT, SHARED_PARAMETER_TOOL};
+use crate::variable::{Access, Variable};
 
 /// The log categories every FMU of this project offers (fmi2SetDebugLogging).
 pub const LOG_CATEGORIES: [(&str, &str); 5] = [
@@ -126,10 +126,7 @@ fn scalar_variable<M>(instance: &M, v: &Variable<M>, vr: usize) -> Result<Scalar
             start: None,
         },
         annotations: if v.shared_with_peers {
-            vec![ToolAnnotation {
-                name: SHARED_PARAMETER_TOOL.into(),
-                content: SHARED_PARAMETER_CONTENT.into(),
-            }]
+            vec![model_description::shared_parameter::annotation()]
         } else {
             Vec::new()
         },

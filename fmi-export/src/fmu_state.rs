@@ -86,14 +86,7 @@ impl StateReader<'_> {
 
     /// As [`StateReader::at_end`], consuming the reader.
     pub fn finish(self) -> Result<(), String> {
-        if self.rest.is_empty() {
-            Ok(())
-        } else {
-            Err(format!(
-                "the FMU state has {} bytes the model did not read",
-                self.rest.len()
-            ))
-        }
+        self.at_end()
     }
 }
 

@@ -273,7 +273,7 @@ impl<M> Variable<M> {
     }
 
     /// Marks a parameter that every connected peer with a parameter of the same name must be given
-    /// the same value of ([`crate::variable::SHARED_PARAMETER_TOOL`]).
+    /// the same value of ([`model_description::shared_parameter`]).
     pub fn shared_with_peers(&mut self) -> &mut Self {
         self.shared_with_peers = true;
         self

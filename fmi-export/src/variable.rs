@@ -54,16 +54,10 @@ pub struct Variable<M> {
     pub depends_on: Option<Vec<String>>,
     /// A parameter every connected peer that has one of the same name must be given the same
     /// value (the obstacle world of the closed loop): declared in modelDescription.xml as the tool
-    /// annotation [`SHARED_PARAMETER_TOOL`] so that a master can check it.
+    /// annotation of [`model_description::shared_parameter`] so that a master can check it.
     pub shared_with_peers: bool,
     pub access: Access<M>,
 }
-
-/// The tool annotation (`<Tool name="acts-cosim"><SharedParameter/></Tool>` in a ScalarVariable's
-/// `<Annotations>`) that marks a parameter connected peers must agree on.
-pub const SHARED_PARAMETER_TOOL: &str = "acts-cosim";
-/// Its content.
-pub const SHARED_PARAMETER_CONTENT: &str = "<SharedParameter/>";
 
 /// The unit a variable declares for `unit`: none for a dimensionless quantity ("1" or "").
 pub fn declared_unit(unit: &str) -> Option<String> {

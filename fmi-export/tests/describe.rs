@@ -4,7 +4,6 @@
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)]
 
 use fmi_export::table::{indexed, Table, NO_INPUTS};
-use fmi_export::variable::{SHARED_PARAMETER_CONTENT, SHARED_PARAMETER_TOOL};
 use fmi_export::{place, Context, Model, ModelInfo, StepOutcome, Variable};
 
 struct Pendulums {
@@ -85,8 +84,8 @@ fn a_table_describes_itself_completely_and_validly() {
     // The shared parameter carries the annotation a master reads; no other variable does.
     let world = &md.model_variables[0].annotations;
     assert_eq!(world.len(), 1);
-    assert_eq!(world[0].name, SHARED_PARAMETER_TOOL);
-    assert_eq!(world[0].content, SHARED_PARAMETER_CONTENT);
+    assert_eq!(world[0].name, "acts-cosim");
+    assert_eq!(world[0].content, "<SharedParameter/>");
     assert!(md.model_variables[1..]
         .iter()
         .all(|v| v.annotations.is_empty()));

@@ -6,6 +6,7 @@
 pub mod guid;
 pub mod model;
 pub mod read;
+pub mod shared_parameter;
 pub mod validate;
 pub mod write;
 

@@ -20,10 +20,7 @@ use crate::system::System;
 use model_description::{Causality, ScalarVariable, VariableKind};
 use std::collections::BTreeSet;
 
-/// The `<Tool name>` of the annotation.
-pub const TOOL: &str = "acts-cosim";
-/// The element inside it that declares the parameter shared.
-pub const ELEMENT: &str = "SharedParameter";
+pub use model_description::shared_parameter::{ELEMENT, TOOL};
 
 /// Whether `v` is a parameter declared shared.
 pub fn is_shared(v: &ScalarVariable) -> bool {
