@@ -166,6 +166,31 @@ fn mode_0_commands_translation_and_mode_1_rotation() {
         assert_eq!(real(&mut hd, &format!("hmn.v[{}]", k + 1)), 0.0);
         assert_eq!(real(&mut hd, &format!("hmn.rpy_rate[{}]", k + 1)), 2.5 * q);
     }
+    // The feedback and Eq. 47's q_dot follow the mode: the rotational part in mode 1.
+    hd.set_real("haptic.tau[1]", 0.5).unwrap();
+    hd.set_real("haptic.tau[4]", -0.25).unwrap();
+    assert_eq!(real(&mut hd, "tau_rendered[1]"), -0.25);
+    hd.set_integer("mode", 0).unwrap();
+    assert_eq!(real(&mut hd, "tau_rendered[1]"), 0.5);
+    hd.set_real("hand.f[1]", 1.0).unwrap();
+    hd.do_step(0.0, H).unwrap();
+    let v = real(&mut hd, "q_dot[1]");
+    assert!(v > 0.0);
+    assert_eq!(
+        (
+            real(&mut hd, "haptic.q_dot[1]"),
+            real(&mut hd, "haptic.q_dot[4]")
+        ),
+        (v, 0.0)
+    );
+    hd.set_integer("mode", 1).unwrap();
+    assert_eq!(
+        (
+            real(&mut hd, "haptic.q_dot[1]"),
+            real(&mut hd, "haptic.q_dot[4]")
+        ),
+        (0.0, v)
+    );
     hd.set_real("lambda_rot[2]", 1.0).unwrap();
     assert_eq!(real(&mut hd, "hmn.rpy_rate[2]"), -0.01);
     // Neither mode: refused.

@@ -4,7 +4,8 @@
 //! - [`M`]: the number of quadrotors of this build (`ACTS_QUADROTORS`, default 8, 6..=12).
 //! - [`geometry`]: nominal physical parameters (paper Section 5) and the default cable formation.
 //! - [`signals`]: FMI structured variable names with units and frames of every exchanged signal.
-//! - [`world`]: the obstacle world file format (JSON) and its parser.
+//! - [`world`]: the obstacle world file format (JSON) and its parser; [`task`]: the operator's
+//!   waypoints and goal in a world.
 //! - [`disturbances`]: the external forces of the paper's robustness test (Section 5.2, D1-D4).
 //!
 //! Conventions (see docs/interface.md): world frame F_W with z up and gravity along -z; payload frame
@@ -17,8 +18,10 @@ include!(concat!(env!("OUT_DIR"), "/quadrotors.rs"));
 pub mod disturbances;
 pub mod geometry;
 pub mod signals;
+pub mod task;
 pub mod world;
 
 pub use geometry::Geometry;
 pub use signals::Signal;
+pub use task::{Task, Waypoint};
 pub use world::{Obstacle, Start, World, WorldError};

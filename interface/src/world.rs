@@ -7,8 +7,10 @@
 //!   "obstacles": [
 //!     { "type": "box", "centre": [0, 2, 1], "half_extents": [3, 0.2, 1], "yaw": 0.0 },
 //!     { "type": "cylinder", "centre": [2, 0, 1.5], "radius": 0.3, "height": 3.0 },
-//!     { "type": "sphere", "centre": [0, 0, 5], "radius": 0.5 } ] }
+//!     { "type": "sphere", "centre": [0, 0, 5], "radius": 0.5 } ],
+//!   "task": { "goal": { "position": [4, 0, 2], "half_extents": [0.5, 0.5, 0.3] } } }
 //! ```
+//! The optional `task` is what the operator intends (waypoints, goal: [`crate::task`]).
 //! A box's yaw rotates it about the vertical axis through its centre; a cylinder is vertical with
 //! its centre at mid-height. Unknown fields are errors, so that typos are not silently ignored.
 //!
@@ -18,6 +20,8 @@
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
+
+use crate::task::Task;
 
 /// The default world: the paper's translation task (Section 5.1.1), a narrow passage.
 pub const DEFAULT_WORLD_JSON: &str = include_str!("../worlds/default.json");
@@ -86,6 +90,10 @@ pub struct World {
     #[serde(default)]
     pub start: Start,
     pub obstacles: Vec<Obstacle>,
+    /// What the operator means to do here (the Operator FMU's intention); absent in a world that
+    /// only places obstacles.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub task: Option<Task>,
 }
 
 /// Why a world was refused.
@@ -103,6 +111,9 @@ pub enum WorldError {
     },
     #[error("world start pose: {0}")]
     InvalidStart(String),
+    /// The operator's task names an impossible waypoint.
+    #[error("world task: {0}")]
+    InvalidTask(String),
     /// A world file could not be read.
     #[error("world file {}: {message}", path.display())]
     Unreadable { path: PathBuf, message: String },
@@ -227,6 +238,9 @@ impl World {
                 problem,
             })?;
         }
+        if let Some(task) = &self.task {
+            task.validate().map_err(WorldError::InvalidTask)?;
+        }
         Ok(())
     }
 
@@ -279,6 +293,7 @@ impl World {
             description: "no obstacles".into(),
             start,
             obstacles: Vec::new(),
+            task: None,
         }
     }
 }

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use model_description::ModelDescription;
 
 use crate::archive::Entries;
+use crate::person_loop;
 use crate::process::{cargo, run};
 use crate::workspace::{FmuCrate, Workspace};
 use crate::{closed_loop, describe, docs_html, files, packaged_at, Result};
@@ -42,6 +43,8 @@ pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
     println!("{}", closed_loop::write(&dist_dir)?.display());
     // The paper's disturbance test (D1-D4) as the plant's input script for the same system.
     println!("{}", closed_loop::write_disturbances(&dist_dir)?.display());
+    // The same loop with the modelled person on the haptic device instead of a script.
+    println!("{}", person_loop::write(&dist_dir)?.display());
     if !failures.is_empty() {
         let n = failures.len();
         return Err(format!("{n} FMU(s) not packaged:\n{}", failures.join("\n")).into());

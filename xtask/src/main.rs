@@ -18,6 +18,7 @@ mod files;
 mod loop_plot;
 mod loop_summary;
 mod packaged_at;
+mod person_loop;
 mod process;
 mod python;
 mod roundtrip;

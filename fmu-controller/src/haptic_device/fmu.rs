@@ -6,8 +6,12 @@
 //! `dt_max`), so `q`, `q_dot` and the Eq. 46 commands do not feed through from any input. The
 //! button rate and the rendered force are functions of the inputs at the same instant: they do.
 //!
+//! The mode is an input (the person switches it, Section 5): the three axes command translation
+//! (mode 0) or rotation (mode 1), and the device renders the matching part of Eq. 47 and reports
+//! its velocity as the matching part of Eq. 47's `q_dot`.
+//!
 //! FMU state: parameters, scaling, inputs and the device state as serde values; a restore checks
-//! the parameters and the mode before it changes anything.
+//! the parameters before it changes anything.
 
 use acts_interface::signals::{
     haptic_force, haptic_q_dot, hmn_rpy_rate, hmn_velocity, HMN_ELEVATION_RATE,
@@ -34,6 +38,8 @@ pub struct DeviceInputs {
     pub f_hand: Vector3<f64>,
     /// The controller's feedback command `tau_HD` of Eq. 47, translational part (N), `F_HD`.
     pub tau_cmd: Vector3<f64>,
+    /// Its rotational part (N.m), rendered on the same three axes in rotation mode.
+    pub tau_cmd_rot: Vector3<f64>,
     /// Stylus buttons.
     pub up: bool,
     pub down: bool,
@@ -70,34 +76,44 @@ fn device_parameters(t: &mut Table<Fmu>) {
 fn scaling_parameters(t: &mut Table<Fmu>) {
     for k in 0..3 { t.tunable(indexed("lambda_trn[#]", &[k]), "1/s", "Eq. 46 translation scaling: hmn.v = lambda_trn q (mode 0)", place!(s.scaling.lambda_trn[k])); }
     for k in 0..3 { t.tunable(indexed("lambda_rot[#]", &[k]), "rad/(m.s)", "Eq. 46 rotation scaling: hmn.rpy_rate = lambda_rot q (mode 1)", place!(s.scaling.lambda_rot[k])); }
-    t.tunable("mode", "1", "what the three axes command: 0 = payload translation, 1 = payload rotation (Section 5)", place!(s.scaling.mode));
     t.tunable("eta_rate_button", "rad/s", "elevation rate of a pressed stylus button (the paper's Section 5: 0.1 rad/s)", place!(s.scaling.eta_rate_button)).shown_in("deg/s");
 }
 
 #[rustfmt::skip]
 fn inputs(t: &mut Table<Fmu>) {
     for k in 0..3 { t.input(indexed("hand.f[#]", &[k]), "N", "the operator's hand force on the stylus f_HD, F_HD", place!(s.inputs.f_hand[k])); }
-    for k in 0..3 { t.input(haptic_force(k), "N", "Eq. 47 feedback command tau_HD, F_HD (4..6 not rendered: passive wrist)", place!(s.inputs.tau_cmd[k])); }
+    for k in 0..3 { t.input(haptic_force(k), "N", "Eq. 47 feedback command tau_HD, translational part: rendered on the three axes in mode 0", place!(s.inputs.tau_cmd[k])); }
+    for k in 3..6 { t.input(haptic_force(k), "N.m", "Eq. 47 feedback command tau_HD, rotational part: rendered on the three axes in mode 1 (1 N per N.m)", place!(s.inputs.tau_cmd_rot[k - 3])); }
+    t.input("mode", "", "what the three axes command: 0 = payload translation, 1 = payload rotation (Section 5); another value commands nothing and its step is refused", place!(s.scaling.mode));
     t.input(BUTTON_UP, "", "stylus button: elevation up", place!(s.inputs.up));
     t.input(BUTTON_DOWN, "", "stylus button: elevation down", place!(s.inputs.down));
 }
 
 #[rustfmt::skip]
 fn outputs(t: &mut Table<Fmu>) {
-    let tau_in: Vec<String> = (0..3).map(haptic_force).collect();
+    let mut tau_in: Vec<String> = (0..6).map(haptic_force).collect();
+    tau_in.push("mode".into());
     for k in 0..3 { t.output(indexed("q[#]", &[k]), "m", "tip position, F_HD", NO_INPUTS, move |s: &Fmu| at(&s.state.q, k)); }
-    for k in 0..3 { t.output(haptic_q_dot(k), "m/s", "tip velocity, F_HD", NO_INPUTS, move |s: &Fmu| at(&s.state.q_dot, k)); }
-    for k in 3..6 { t.output(haptic_q_dot(k), "rad/s", "wrist rate: 0, the Omni's wrist is passive", NO_INPUTS, |_: &Fmu| 0.0); }
-    for k in 0..3 { t.output(hmn_velocity(k), "m/s", "Eq. 46 p_dot_hmn = lambda_trn q in mode 0, else 0", NO_INPUTS, move |s: &Fmu| at(&s.scaling.command(&s.state.q).0, k)); }
-    for k in 0..3 { t.output(hmn_rpy_rate(k), "rad/s", "Eq. 46 nu_dot_hmn = lambda_rot q in mode 1, else 0", NO_INPUTS, move |s: &Fmu| at(&s.scaling.command(&s.state.q).1, k)); }
+    for k in 0..3 { t.output(indexed("q_dot[#]", &[k]), "m/s", "tip velocity, F_HD", NO_INPUTS, move |s: &Fmu| at(&s.state.q_dot, k)); }
+    for k in 0..3 { t.output(haptic_q_dot(k), "m/s", "Eq. 47 q_dot, translational part: the tip velocity in mode 0, else 0", &["mode"], move |s: &Fmu| if s.scaling.mode == 0 { at(&s.state.q_dot, k) } else { 0.0 }); }
+    for k in 3..6 { t.output(haptic_q_dot(k), "rad/s", "Eq. 47 q_dot, rotational part: in mode 1 the tip velocity, 1 rad/s per m/s (the three axes stand for the rotation; the Omni's wrist is passive), else 0", &["mode"], move |s: &Fmu| if s.scaling.mode == 1 { at(&s.state.q_dot, k - 3) } else { 0.0 }); }
+    for k in 0..3 { t.output(hmn_velocity(k), "m/s", "Eq. 46 p_dot_hmn = lambda_trn q in mode 0, else 0", &["mode"], move |s: &Fmu| at(&s.scaling.command(&s.state.q).0, k)); }
+    for k in 0..3 { t.output(hmn_rpy_rate(k), "rad/s", "Eq. 46 nu_dot_hmn = lambda_rot q in mode 1, else 0", &["mode"], move |s: &Fmu| at(&s.scaling.command(&s.state.q).1, k)); }
     t.output(HMN_ELEVATION_RATE, "rad/s", "^P eta_dot_hmn of the buttons: +-eta_rate_button, both or none 0", &[BUTTON_UP, BUTTON_DOWN], |s: &Fmu| s.scaling.eta_rate(s.inputs.up, s.inputs.down)).shown_in("deg/s");
     for k in 0..3 { t.output(indexed("tau_rendered[#]", &[k]), "N", "feedback force rendered: tau_HD clamped to +-tau_peak, F_HD", &tau_in, move |s: &Fmu| at(&s.rendered().0, k)); }
     t.output("tau_clamped", "", "whether the peak force clamped tau_HD on any axis", &tau_in, |s: &Fmu| s.rendered().1);
 }
 
 impl HapticDeviceFmu {
+    /// The part of Eq. 47 that matches what the axes command (Section 5: "receiving back the
+    /// corresponding feedback"), clamped to the peak force.
     fn rendered(&self) -> (Vector3<f64>, bool) {
-        rendered_force(&self.inputs.tau_cmd, self.params.tau_peak)
+        let tau = match self.scaling.mode {
+            0 => self.inputs.tau_cmd,
+            1 => self.inputs.tau_cmd_rot,
+            _ => Vector3::zeros(),
+        };
+        rendered_force(&tau, self.params.tau_peak)
     }
 }
 
@@ -138,10 +154,6 @@ impl Model for HapticDeviceFmu {
         Ok(())
     }
 
-    fn retune(&mut self) -> Result<(), String> {
-        Mode::from_index(self.scaling.mode).map(|_| ())
-    }
-
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {
         self.params.validate()?;
         self.state = DeviceState::at_rest(self.params.q_0);
@@ -150,6 +162,7 @@ impl Model for HapticDeviceFmu {
 
     /// Eq. 45 under the hand force and the rendered feedback, both held over the step.
     fn do_step(&mut self, _ctx: &Context, _t: f64, h: f64) -> Result<StepOutcome, String> {
+        Mode::from_index(self.scaling.mode)?;
         let f = self.inputs.f_hand + self.rendered().0;
         advance(&self.params, &mut self.state, &f, h)?;
         Ok(StepOutcome::Completed)
@@ -166,7 +179,6 @@ impl Model for HapticDeviceFmu {
         let (params, scaling, inputs, state): (DeviceParams, Scaling, DeviceInputs, DeviceState) =
             input.get()?;
         params.validate()?;
-        Mode::from_index(scaling.mode)?;
         *self = HapticDeviceFmu {
             params,
             scaling,
