@@ -71,6 +71,36 @@ pub fn run_closed_loop(
     summary
 }
 
+/// Runs the packaged loop with the modelled person, `dist/PersonInTheLoop/PersonInTheLoop.ssd`
+/// (Operator.fmu on HapticDevice.fmu steering SharedController.fmu holding CablePlant.fmu), as
+/// the demo does (Gauss-Seidel at [`STEP`]) until `stop_time`, every component that reads it given
+/// `world` if set, recording `variables` into `csv`.
+pub fn run_person_loop(
+    stop_time: f64,
+    world: Option<&str>,
+    variables: Vec<String>,
+    csv: &Path,
+) -> Summary {
+    let ssd = dist::dir()
+        .join("PersonInTheLoop")
+        .join("PersonInTheLoop.ssd");
+    let (mut system, _unpacked) = cosim::read(&ssd);
+    if let Some(world) = world {
+        give_world(&mut system, world);
+    }
+    let outcome = cosim::run(
+        &system,
+        cosim::Run {
+            algorithm: Algorithm::GaussSeidel,
+            stop_time: Some(stop_time),
+            variables: Some(variables),
+            ..cosim::Run::to(csv)
+        },
+    );
+    assert_eq!(outcome.summary.settings.step_size, STEP);
+    outcome.summary
+}
+
 /// The controller's tension distribution (Eq. 22) found the optimum at every recorded point.
 pub fn assert_tension_distribution_always_optimal(r: &Table) {
     assert!(

@@ -12,20 +12,33 @@ use std::process::Command;
 use acts_interface::disturbances::{self, Schedule};
 use acts_interface::{signals, M};
 
+use acts_interface::World;
+use serde::Serialize;
+
 use crate::closed_loop::{self, CONTROLLER, PLANT};
 use crate::loop_plot::{self, Coordinate, ROTATION, TRANSLATION};
 use crate::loop_summary::{self, Table};
+use crate::person_loop::{self, DEVICE, OPERATOR};
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
+use crate::shared_figures;
 use crate::workspace::Workspace;
 use crate::{dist, Result};
 
 /// Simulated time of the single-FMU runs, s.
 const STOP_TIME: &str = "10";
-/// One scripted run of the closed loop.
+/// Who operates a run of the closed loop.
+#[derive(Clone, Copy)]
+enum Operator {
+    /// An input table (relative to the workspace root) through `ClosedLoop.ssd`.
+    Script(&'static str),
+    /// Operator.fmu on HapticDevice.fmu through `PersonInTheLoop.ssd`, flying the world's task.
+    Model,
+}
+
+/// One run of the closed loop.
 struct Scripted {
-    /// The operator's input table, relative to the workspace root.
-    script: &'static str,
+    operator: Operator,
     /// results/<name>.csv, -summary.json, .svg.
     name: &'static str,
     stop_time: f64,
@@ -38,23 +51,30 @@ struct Scripted {
 /// The scripted translation and yaw, the paper's translation task through the narrow passage of
 /// the default world to its goal (Section 5.1.1), and its rotation task among four columns
 /// (Section 5.1.2).
-const SCRIPTS: [Scripted; 3] = [
+const SCRIPTS: [Scripted; 4] = [
     Scripted {
-        script: "operator-scripts/translate-and-yaw.csv",
+        operator: Operator::Script("operator-scripts/translate-and-yaw.csv"),
         name: "closed-loop",
         stop_time: 20.0,
         world: None,
         coordinates: TRANSLATION,
     },
     Scripted {
-        script: "operator-scripts/narrow-passage.csv",
+        operator: Operator::Model,
         name: "narrow-passage",
-        stop_time: 74.0,
+        stop_time: 100.0,
         world: None,
         coordinates: TRANSLATION,
     },
     Scripted {
-        script: "operator-scripts/rotation-among-columns.csv",
+        operator: Operator::Script("operator-scripts/narrow-passage.csv"),
+        name: "narrow-passage-scripted",
+        stop_time: 95.0,
+        world: None,
+        coordinates: TRANSLATION,
+    },
+    Scripted {
+        operator: Operator::Script("operator-scripts/rotation-among-columns.csv"),
         name: "rotation-among-columns",
         stop_time: 24.0,
         world: Some("columns.json"),
@@ -69,10 +89,15 @@ pub fn demo() -> Result<()> {
     let results = ws.root.join("results");
     std::fs::create_dir_all(&results)?;
     for run in &SCRIPTS {
-        let script = run.script;
-        phase(&format!(
-            "closed loop: SharedController + CablePlant through cosim, {script}"
-        ));
+        phase(&match run.operator {
+            Operator::Script(script) => {
+                format!("closed loop: SharedController + CablePlant through cosim, {script}")
+            }
+            Operator::Model => format!(
+                "person in the loop: Operator + HapticDevice + SharedController + CablePlant through cosim, {}",
+                run.world.unwrap_or(closed_loop::WORLD)
+            ),
+        });
         closed_loop_run(&ws, &results, run)?;
     }
     phase("closed loop under the paper's disturbances D1-D4 (Section 5.2)");
@@ -110,7 +135,42 @@ fn recorded() -> Vec<String> {
     v.push(format!("{CONTROLLER}.tension.status"));
     v.push(format!("{CONTROLLER}.dib.ratio_trn"));
     v.push(format!("{CONTROLLER}.dib.ratio_rot"));
+    v.push(format!("{CONTROLLER}.dib.blocked_trn"));
+    v.push(format!("{CONTROLLER}.dib.blocked_rot"));
+    for k in 1..=3 {
+        v.push(format!("{CONTROLLER}.obs.p_dot[{k}]"));
+        v.push(format!("{CONTROLLER}.haptic.tau[{k}]"));
+    }
+    v.push(format!("{CONTROLLER}.cable[1].eta_ref"));
     v
+}
+
+/// What a run with the modelled person records besides [`recorded`]: the person's command, the
+/// force on the stylus, the buttons.
+fn recorded_person() -> Vec<String> {
+    let mut v = recorded();
+    for k in 1..=3 {
+        v.push(format!("{DEVICE}.tau_rendered[{k}]"));
+        v.push(format!("{DEVICE}.hmn.v[{k}]"));
+        v.push(format!("{DEVICE}.hmn.rpy_rate[{k}]"));
+        v.push(format!("{OPERATOR}.hand.f[{k}]"));
+    }
+    for what in ["hmn.eta_rate", "mode"] {
+        v.push(format!("{DEVICE}.{what}"));
+    }
+    for what in ["phase", "opposition", "leg", "goal_reached"] {
+        v.push(format!("{OPERATOR}.{what}"));
+    }
+    v
+}
+
+/// A run's summary file: the loop's figures and the shared-control experiment's.
+#[derive(Serialize)]
+struct RunSummary<'a> {
+    #[serde(flatten)]
+    summary: &'a loop_summary::Summary,
+    #[serde(flatten)]
+    shared: &'a shared_figures::SharedFigures,
 }
 
 /// Builds `cosim`; returns its path.
@@ -130,7 +190,7 @@ fn cosim(ws: &Workspace) -> Result<PathBuf> {
 /// summary and figure, and prints the summary.
 fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Result<()> {
     let Scripted {
-        script: script_name,
+        operator,
         name,
         stop_time,
         world,
@@ -145,30 +205,71 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
     let cosim = cosim(ws)?;
     let csv = results.join(format!("{name}.csv"));
     let run_json = ws.target_dir.join(format!("{name}-run.json"));
-    let script = ws.root.join(script_name);
-    run(Command::new(&cosim)
-        .arg("run")
-        .arg(closed_loop::ssd_path(&ws.dist_dir()))
+    let mut command = Command::new(&cosim);
+    command.arg("run");
+    let (script, who) = match operator {
+        Operator::Script(script_name) => {
+            let script = ws.root.join(script_name);
+            command
+                .arg(closed_loop::ssd_path(&ws.dist_dir()))
+                .arg("--input")
+                .arg(&script);
+            (Table::read(&script)?, script_name.to_string())
+        }
+        Operator::Model => {
+            command.arg(person_loop::ssd_path(&ws.dist_dir()));
+            (
+                Table::empty(),
+                "the modelled person (Operator.fmu)".to_string(),
+            )
+        }
+    };
+    let columns = match operator {
+        Operator::Script(_) => recorded(),
+        Operator::Model => recorded_person(),
+    };
+    run(command
         .args(["--algorithm", "gauss-seidel", "--stop-time"])
         .arg(stop_time.to_string())
         .args(&world_sets)
-        .arg("--input")
-        .arg(&script)
         .arg("--output")
         .arg(&csv)
         .arg("--summary")
         .arg(&run_json)
         .arg("--output-variables")
-        .arg(recorded().join(",")))?;
+        .arg(columns.join(",")))?;
     let figures = loop_summary::run_figures(&run_json)?;
     let table = Table::read(&csv)?;
-    let summary = loop_summary::summarize(&table, &Table::read(&script)?, M, figures)?;
+    let task = World::resolve(
+        world.unwrap_or(closed_loop::WORLD),
+        Some(&ws.root.join("interface").join("worlds")),
+    )
+    .map_err(|e| e.to_string())?
+    .task;
+    let mut summary = loop_summary::summarize(&table, &script, M, figures)?;
+    if let (Operator::Model, Some(goal)) = (operator, task.as_ref().and_then(|t| t.goal.position)) {
+        summary.set_commanded_final_position(goal);
+    }
+    let kind = match operator {
+        Operator::Script(_) => "script",
+        Operator::Model => "model",
+    };
+    let shared = shared_figures::figures(&table, kind, task.as_ref())?;
     let out = results.join(format!("{name}-summary.json"));
-    std::fs::write(&out, serde_json::to_string_pretty(&summary)?)?;
+    std::fs::write(
+        &out,
+        serde_json::to_string_pretty(&RunSummary {
+            summary: &summary,
+            shared: &shared,
+        })?,
+    )?;
     let figure = results.join(format!("{name}.svg"));
     loop_plot::plot(&table, M, coordinates, &figure)?;
-    println!("closed loop, script {script_name}:");
-    for (what, value) in loop_summary::report(&summary) {
+    println!("closed loop, operated by {who}:");
+    for (what, value) in loop_summary::report(&summary)
+        .into_iter()
+        .chain(shared_figures::report(&shared))
+    {
         println!("  {what:<32} {value}");
     }
     println!(

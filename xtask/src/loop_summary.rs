@@ -20,6 +20,14 @@ pub struct Table {
 }
 
 impl Table {
+    /// A table without columns (a run without a script).
+    pub fn empty() -> Table {
+        Table {
+            names: Vec::new(),
+            columns: Vec::new(),
+        }
+    }
+
     pub fn read(path: &Path) -> Result<Table> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
@@ -94,6 +102,20 @@ pub struct Summary {
     pub wall_seconds: f64,
     /// Mean time per communication step inside each FMU's calls (us), by component.
     pub fmu_us_per_step: Vec<(String, f64)>,
+}
+
+impl Summary {
+    /// Sets where the operator meant the payload to end (m, F_W; a modelled person's goal rather
+    /// than a script's integral) and the final error against it.
+    pub fn set_commanded_final_position(&mut self, goal: [f64; 3]) {
+        self.commanded_final_position_m = goal;
+        self.final_position_error_m = goal
+            .iter()
+            .zip(self.final_position_m)
+            .map(|(c, f)| (f - c).powi(2))
+            .sum::<f64>()
+            .sqrt();
+    }
 }
 
 fn wrap(a: f64) -> f64 {

@@ -22,6 +22,7 @@ mod person_loop;
 mod process;
 mod python;
 mod roundtrip;
+mod shared_figures;
 mod test_all;
 mod workspace;
 

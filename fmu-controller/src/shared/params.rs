@@ -61,8 +61,13 @@ impl SharedParams {
             task: TaskSpaceGains::default(),
             joint: JointSpaceGains::default(),
             haptic: HapticController::default(),
+            // A = 0.25 m/s^2 rather than the shaper's 0.5: when the DIB releases a formation
+            // deformed by the passage's walls (issue 10's translation task), 0.5 m/s^2 of
+            // acceleration towards the gap slackens a front cable to 0.07 N for 0.4 s; 0.25 keeps
+            // every tension above 0.22 N (measured: results/narrow-passage-summary.json).
             shaper_trn: TrackingParams {
                 t_s,
+                a_max: 0.25,
                 ..TrackingParams::default()
             },
             shaper_rot: TrackingParams {
