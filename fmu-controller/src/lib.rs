@@ -5,6 +5,7 @@ pub mod haptic_device;
 pub mod input_shaper;
 pub mod inputs;
 pub mod model;
+pub mod passivity;
 pub mod reference;
 pub mod shared;
 pub mod state;
