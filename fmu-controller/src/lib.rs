@@ -6,6 +6,7 @@ pub mod input_shaper;
 pub mod inputs;
 pub mod model;
 pub mod operator;
+pub mod passivity;
 pub mod reference;
 pub mod shared;
 pub mod state;
