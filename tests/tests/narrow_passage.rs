@@ -51,6 +51,9 @@ fn recorded() -> Vec<String> {
     for what in ["phase", "goal_reached"] {
         v.push(format!("operator.{what}"));
     }
+    for what in ["energy_out", "energy_in", "modulated"] {
+        v.push(format!("passivity.passivity.{what}"));
+    }
     v
 }
 
@@ -170,11 +173,27 @@ fn the_person_feels_the_dib_block_squeezes_the_formation_passes_and_reaches_the_
         "ended at {p_end:?}, outside the goal box"
     );
     assert_eq!(r.col("operator.goal_reached")[last], 1.0);
+    // The passivity layer (ref. [27]): the device never received more than E_0 + the harvest.
+    let (out, harvested) = (
+        r.col("passivity.passivity.energy_out"),
+        r.col("passivity.passivity.energy_in"),
+    );
+    for j in 0..t.len() {
+        assert!(
+            out[j] <= PASSIVITY_E_0 + harvested[j] + 1e-12,
+            "at {} s: {} J delivered",
+            t[j],
+            out[j]
+        );
+    }
     assert!(
         attitude_error.iter().all(|e| *e < ATTITUDE_ERROR_DEG),
         "attitude error {attitude_error:?} deg"
     );
 }
+
+/// PassivityLayer's default initial energy budget E_0 (J).
+const PASSIVITY_E_0: f64 = 0.01;
 
 /// The attitude error this plant keeps (deg), against the paper's 0.3: README, "The paper's
 /// translation task", says where the difference comes from.

@@ -18,7 +18,7 @@ use serde::Serialize;
 use crate::closed_loop::{self, CONTROLLER, PLANT};
 use crate::loop_plot::{self, Coordinate, ROTATION, TRANSLATION};
 use crate::loop_summary::{self, Table};
-use crate::person_loop::{self, DEVICE, OPERATOR};
+use crate::person_loop::{self, DEVICE, OPERATOR, PASSIVITY};
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
 use crate::shared_figures;
@@ -160,6 +160,9 @@ fn recorded_person() -> Vec<String> {
     }
     for what in ["phase", "opposition", "leg", "goal_reached"] {
         v.push(format!("{OPERATOR}.{what}"));
+    }
+    for what in ["energy", "energy_out", "energy_in", "modulated"] {
+        v.push(format!("{PASSIVITY}.passivity.{what}"));
     }
     v
 }
