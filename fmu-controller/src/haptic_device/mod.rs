@@ -159,7 +159,9 @@ pub fn advance(
             "haptic device: step h = {h} s must be finite and >= 0"
         ));
     }
-    let n = (h / p.dt_max).ceil().max(1.0);
+    // The same count for h = k dt_max whether the importer's h is a few ulps above it (libcosim's
+    // integer nanoseconds) or not: 1e-9 of a substep is never a real remainder.
+    let n = (h / p.dt_max - 1e-9).ceil().max(1.0);
     if n > MAX_SUBSTEPS {
         return Err(format!(
             "haptic device: step h = {h} s needs more than {MAX_SUBSTEPS} steps of dt_max = {} s",

@@ -107,7 +107,9 @@ impl HandState {
         if !(h.is_finite() && h > 0.0) {
             return;
         }
-        let n = (h / p.dt_max).ceil().clamp(1.0, 1e6);
+        // The same count for h = k dt_max whether the importer's h is a few ulps above it (libcosim's
+        // integer nanoseconds) or not (fmpy's k h): 1e-9 of a substep is never a real remainder.
+        let n = (h / p.dt_max - 1e-9).ceil().clamp(1.0, 1e6);
         let dt = h / n;
         // n <= 1e6: fits a u32.
         for _ in 0..(n as u32) {
