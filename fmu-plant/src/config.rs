@@ -51,9 +51,50 @@ pub struct CableConfig {
     pub n0: [f64; 3],
     /// Initial roll-pitch-yaw of quadrotor i, rad.
     pub quad_rpy0: [f64; 3],
-    /// Initial slack: the anchor starts this much closer to B_i than rho_i, m (0: taut).
+    /// Initial slack: the anchor starts this much closer to B_i than rho_i, m (0: taut; negative:
+    /// pre-stretched, for an elastic cable starting at its static tension).
     pub slack0: f64,
 }
+
+/// How the cables are modelled (the FMU's Integer parameter `cable.model`: 0 rigid, 1 elastic).
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub enum CableModel {
+    /// Massless inextensible rope (rapier rope joint, a hard maximum-distance limit): taut at
+    /// exactly rho_i, slack below it; its tension is whatever impulse the solver needs, so it snaps.
+    Rigid,
+    /// Massless unilateral Kelvin-Voigt cable: tension t_i = max(0, k_i x_i + c x_i_dot) while
+    /// stretched by x_i = |A_i - B_i| - rho_i > 0, zero when shorter than rho_i (a cable cannot push).
+    /// k_i = `ea` / rho_i. Solved implicitly inside rapier's constraint solver (physics/cable.rs).
+    Elastic {
+        /// Axial stiffness EA, N per unit strain (k_i = EA / rho_i in N/m).
+        ea: f64,
+        /// Axial damping c, N.s/m (the same for every cable).
+        damping: f64,
+    },
+}
+
+impl CableModel {
+    /// The default elastic cable: 1 mm braided UHMWPE (Dyneema) cord, EA = 3e4 N,
+    /// c = 6 N.s/m (a 2 % damping ratio for a quadrotor on 1 m of it); fmu-plant/README.md,
+    /// "Cable models", gives the sources and the reasoning.
+    pub const DYNEEMA_1MM: CableModel = CableModel::Elastic {
+        ea: DEFAULT_EA,
+        damping: DEFAULT_DAMPING,
+    };
+
+    /// Axial stiffness k_i = EA / rho_i of a cable of length `length` (N/m); infinite when rigid.
+    pub fn stiffness(&self, length: f64) -> f64 {
+        match *self {
+            CableModel::Rigid => f64::INFINITY,
+            CableModel::Elastic { ea, .. } => ea / length,
+        }
+    }
+}
+
+/// EA of the default elastic cable, N (fmu-plant/README.md, "Cable models").
+pub const DEFAULT_EA: f64 = 3.0e4;
+/// Axial damping of the default elastic cable, N.s/m (fmu-plant/README.md, "Cable models").
+pub const DEFAULT_DAMPING: f64 = 6.0;
 
 /// Everything that defines one plant run.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -62,6 +103,8 @@ pub struct PlantConfig {
     pub quad: QuadConfig,
     /// One per quadrotor: m = cables.len().
     pub cables: Vec<CableConfig>,
+    /// Rigid ropes or elastic cables (every cable alike).
+    pub cable_model: CableModel,
     /// Fixed obstacles, from the world file (`acts_interface::World`).
     #[serde(with = "obstacles_as_json")]
     pub obstacles: Vec<Obstacle>,
@@ -138,6 +181,7 @@ impl PlantConfig {
             },
             quad: QuadConfig::default(),
             cables,
+            cable_model: CableModel::Rigid,
             obstacles: Vec::new(),
             gravity: nominal::GRAVITY,
             substeps: 1,

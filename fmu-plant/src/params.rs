@@ -7,7 +7,9 @@ use acts_interface::world::{Spec, DEFAULT_WORLD};
 use acts_interface::{Geometry, Start, World, M};
 use serde::{Deserialize, Serialize};
 
-use crate::config::{CableConfig, PlantConfig, QuadConfig};
+use crate::config::{
+    CableConfig, CableModel, PlantConfig, QuadConfig, DEFAULT_DAMPING, DEFAULT_EA,
+};
 use crate::math::{arr3, quat_from_rpy, vec3};
 use crate::sensors::NoiseConfig;
 
@@ -29,6 +31,12 @@ pub struct Params {
     /// Box edge lengths along the axes of F_P, m.
     pub payload_size: [f64; 3],
     pub cables: [CableParams; M],
+    /// `cable.model`: 0 rigid rope (rapier rope joint), 1 elastic (unilateral spring-damper).
+    pub cable_model: i32,
+    /// `cable.EA`: the elastic cable's axial stiffness EA, N per unit strain (k_i = EA / rho_i).
+    pub cable_ea: f64,
+    /// `cable.damping`: the elastic cable's axial damping, N.s/m.
+    pub cable_damping: f64,
     pub quad: QuadConfig,
     pub gravity: f64,
     pub substeps: i32,
@@ -42,7 +50,8 @@ pub struct Params {
     /// The start pose when `world` is empty (no obstacles).
     pub start: Start,
     /// Start every quadrotor tilted along its static hover thrust (minimum-norm tensions of the
-    /// formation, `hover::static_tensions`) instead of level: the system then starts in equilibrium.
+    /// formation, `hover::static_tensions`) instead of level, elastic cables stretched by those
+    /// tensions: the system then starts in equilibrium.
     pub hover_attitude: bool,
 }
 
@@ -68,6 +77,9 @@ impl Default for Params {
             payload_mass: nominal::PAYLOAD_MASS,
             payload_size: nominal::PAYLOAD_SIZE,
             cables,
+            cable_model: 0,
+            cable_ea: DEFAULT_EA,
+            cable_damping: DEFAULT_DAMPING,
             quad: QuadConfig::default(),
             gravity: nominal::GRAVITY,
             substeps: cfg.substeps as i32,
@@ -117,6 +129,18 @@ impl Params {
                 slack0: 0.0,
             })
             .collect();
+        cfg.cable_model = match self.cable_model {
+            0 => CableModel::Rigid,
+            1 => CableModel::Elastic {
+                ea: self.cable_ea,
+                damping: self.cable_damping,
+            },
+            x => {
+                return Err(format!(
+                    "cable.model must be 0 (rigid) or 1 (elastic), got {x}"
+                ))
+            }
+        };
         cfg.quad = self.quad.clone();
         cfg.obstacles = world.obstacles;
         cfg.gravity = self.gravity;
@@ -129,6 +153,14 @@ impl Params {
             let t = crate::hover::static_tensions(&cfg)
                 .ok_or("hover_attitude: the formation's wrench matrix is singular")?;
             crate::hover::tilt_for_statics(&mut cfg, &t);
+            // Elastic cables start stretched by their static tension, x_i = t_i / k_i.
+            let model = cfg.cable_model;
+            for (c, t) in cfg.cables.iter_mut().zip(&t) {
+                let k = model.stiffness(c.length);
+                if k.is_finite() {
+                    c.slack0 = -t.max(0.0) / k;
+                }
+            }
         }
         Ok(cfg)
     }

@@ -23,9 +23,14 @@ use fmu_plant::{CablePlantFmu, Inputs};
 #[global_allocator]
 static A: Counting = Counting;
 
-/// The FMU at its defaults (default world, hover attitude), hovering at its statics.
-fn hovering_fmu() -> (CablePlantFmu, Hover) {
-    let f = CablePlantFmu::standalone(Params::default()).unwrap();
+/// The FMU at its defaults (default world, hover attitude) with this `cable.model`, hovering at
+/// its statics.
+fn hovering_fmu(cable_model: i32) -> (CablePlantFmu, Hover) {
+    let f = CablePlantFmu::standalone(Params {
+        cable_model,
+        ..Params::default()
+    })
+    .unwrap();
     let t = static_tensions(&f.plant().cfg).unwrap();
     let hover = Hover::new(f.plant(), &t);
     (f, hover)
@@ -66,7 +71,7 @@ fn state_saves(n: usize) -> usize {
 // One test: its parts share the hovering plant.
 #[test]
 fn allocations_per_step() {
-    let (mut f, hover) = hovering_fmu();
+    let (mut f, hover) = hovering_fmu(0);
     let mut u = Inputs::zero(acts_interface::M);
     steps(&mut f, &hover, &mut u, 20);
 
@@ -91,6 +96,24 @@ fn allocations_per_step() {
     println!("allocations per FMU step: {:.2}", first as f64 / 500.0);
     assert_eq!(first, second, "allocations per step changed over time");
     assert!(first <= 500 * 6, "{first} allocations in 500 steps");
+
+    // Elastic cables: setting their softness adds nothing per step.
+    let (mut f, hover) = hovering_fmu(1);
+    steps(&mut f, &hover, &mut u, 500);
+    let elastic = steps(&mut f, &hover, &mut u, 500);
+    println!(
+        "allocations per FMU step, elastic cables: {:.2}",
+        elastic as f64 / 500.0
+    );
+    assert_eq!(
+        elastic,
+        steps(&mut f, &hover, &mut u, 500),
+        "elastic: allocations grew"
+    );
+    assert!(
+        elastic <= first,
+        "elastic: {elastic} allocations in 500 steps, rigid {first}"
+    );
 
     let first = state_saves(200);
     let second = state_saves(200);

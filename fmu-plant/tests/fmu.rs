@@ -276,10 +276,45 @@ fn nominal_start_holds_under_the_reference_hover() {
 /// hover reads the static tensions from the first steps on.
 #[test]
 fn hover_attitude_starts_in_equilibrium() {
+    hover_attitude_starts_in_equilibrium_with(0);
+}
+
+/// Elastic cables start stretched by the statics: the tensions are the statics' from the first
+/// steps on, and the stretch is t_i / k_i.
+#[test]
+fn elastic_cables_start_in_equilibrium() {
+    hover_attitude_starts_in_equilibrium_with(1);
+    let vars = CablePlantFmu::variables();
+    let f = CablePlantFmu::standalone(Params {
+        cable_model: 1,
+        ..Default::default()
+    })
+    .unwrap();
+    let t = fmu_plant::hover::static_tensions(&f.plant().cfg).unwrap();
+    let k = f
+        .plant()
+        .cfg
+        .cable_model
+        .stiffness(f.plant().cfg.cables[0].length);
+    let x = get(&vars, &f, "cable[1].stretch");
+    assert!((x - t[0] / k).abs() < 1e-9, "stretch {x} vs {}", t[0] / k);
+    for bad in [2, -1] {
+        let e = CablePlantFmu::standalone(Params {
+            cable_model: bad,
+            ..Default::default()
+        })
+        .err()
+        .unwrap();
+        assert!(e.contains("cable.model"), "{e}");
+    }
+}
+
+fn hover_attitude_starts_in_equilibrium_with(cable_model: i32) {
     use fmu_plant::hover::{static_tensions, Hover};
     let vars = CablePlantFmu::variables();
     let params = Params {
         hover_attitude: true,
+        cable_model,
         ..Default::default()
     };
     let mut f = CablePlantFmu::standalone(params).unwrap();
@@ -299,7 +334,7 @@ fn hover_attitude_starts_in_equilibrium() {
                 let x = get(&vars, &f, &format!("cable[{}].tension", i + 1));
                 assert!(
                     (x - t).abs() < 0.02 * t,
-                    "step {k}, cable {}: {x} vs {t}",
+                    "model {cable_model}, step {k}, cable {}: {x} vs {t}",
                     i + 1
                 );
             }

@@ -128,7 +128,8 @@ impl Model for CablePlantFmu {
     }
 
     const CAN_SAVE_STATE: bool = true;
-    const STATE_FORMAT: u32 = 1;
+    // 2: the cable model in the parameters and the configuration.
+    const STATE_FORMAT: u32 = 2;
 
     fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
         out.put(&(

@@ -42,9 +42,16 @@ fn payload_params(t: &mut T) {
     for (k, ax) in XYZ.iter().enumerate() { t.fixed(indexed("payload.size[#]", &[k]), "m", format!("payload box edge along {ax} of F_P"), place!(s.params.payload_size[k])).min(1e-6); }
 }
 
-/// Per cable: attachment point ^P b_i, length rho_i, initial azimuth and elevation (Eq. 26).
+const CABLE_MODEL: &str = "cable model: 0 rigid rope (rapier rope joint, snaps taut), 1 elastic \
+                           (unilateral spring-damper, EA and damping below)";
+
+/// The cable model; per cable: attachment point ^P b_i, length rho_i, initial azimuth and
+/// elevation (Eq. 26).
 #[rustfmt::skip]
 fn cable_params(t: &mut T) {
+    t.fixed("cable.model",   "",    CABLE_MODEL,                                                                place!(s.params.cable_model));
+    t.fixed("cable.EA",      "N",   "elastic cable axial stiffness EA per unit strain (k_i = EA / rho_i, N/m)", place!(s.params.cable_ea)).min(1e-6);
+    t.fixed("cable.damping", "N.s/m", "elastic cable axial damping c (t_i = k_i x_i + c x_i_dot, >= 0)",        place!(s.params.cable_damping)).min(0.0);
     for i in 0..M {
         let n = i + 1;
         for (k, ax) in XYZ.iter().enumerate() { t.fixed(indexed("cable[#].b[#]", &[i, k]), "m", format!("cable {n} attachment point B_i, {ax} in F_P"), place!(s.params.cables[i].b[k])); }

@@ -76,6 +76,11 @@ pub fn build(cfg: &PlantConfig, sets: &mut Sets) -> Result<Handles, String> {
         quads.push(body);
         quad_colliders.push(collider);
     }
+    // rapier would compute the bodies' mass properties (from colliders and the additional mass)
+    // only in the first step: the elastic cables' softness needs them before it.
+    for (_, body) in sets.bodies.iter_mut() {
+        body.recompute_mass_properties_from_colliders(&sets.colliders);
+    }
     let obstacles = cfg
         .obstacles
         .iter()
@@ -142,11 +147,29 @@ fn check(cfg: &PlantConfig) -> Result<(), String> {
     if cfg.quad.mass <= 0.0 || cfg.quad.inertia.iter().any(|j| *j <= 0.0) {
         return Err("quadrotor mass and inertia must be > 0".into());
     }
+    // Pre-stretch (slack0 < 0) only for elastic cables, and far below the length.
+    let min_slack = match cfg.cable_model {
+        crate::config::CableModel::Rigid => 0.0,
+        crate::config::CableModel::Elastic { .. } => -0.1,
+    };
     let bad = |c: &crate::config::CableConfig| {
-        c.length <= 0.0 || !(0.0..c.length).contains(&c.slack0) || vec3(c.n0).length() < 1e-9
+        c.length <= 0.0
+            || !(min_slack * c.length..c.length).contains(&c.slack0)
+            || vec3(c.n0).length() < 1e-9
     };
     if cfg.cables.iter().any(bad) {
-        return Err("cable lengths must be > 0, 0 <= slack0 < length, directions non-zero".into());
+        return Err(
+            "cable lengths must be > 0, 0 <= slack0 < length (elastic: -0.1 length <= \
+                    slack0), directions non-zero"
+                .into(),
+        );
+    }
+    if let crate::config::CableModel::Elastic { ea, damping } = cfg.cable_model {
+        if !(ea > 0.0 && ea.is_finite() && damping >= 0.0 && damping.is_finite()) {
+            return Err(format!(
+                "elastic cables need EA > 0 and damping >= 0, got EA {ea} N, damping {damping} N.s/m"
+            ));
+        }
     }
     if cfg.substeps == 0 || cfg.solver_iterations == 0 || cfg.pgs_iterations == 0 {
         return Err("substeps, solver iterations and PGS iterations must be >= 1".into());

@@ -24,6 +24,19 @@ pub use contacts::ContactCounts;
 /// motion test and the sweep bookkeeping of every step.
 pub const MAX_CCD_SUBSTEPS: usize = 0;
 
+/// rapier's unbiased stabilization sweeps after each solver substep. Rigid ropes: rapier's default
+/// 1 (it removes the position drift after contacts and snaps). Elastic cables: 0, because the
+/// spring of an elastic cable is its row's bias term (`cable.rs`): a sweep without bias would
+/// solve the row as if unstretched and undo the spring's impulse after every substep.
+fn stabilization_iterations(model: crate::config::CableModel) -> usize {
+    match model {
+        crate::config::CableModel::Rigid => {
+            IntegrationParameters::default().num_internal_stabilization_iterations
+        }
+        crate::config::CableModel::Elastic { .. } => 0,
+    }
+}
+
 /// The inputs held over one communication step.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Inputs {
@@ -100,6 +113,7 @@ impl Plant {
         let params = IntegrationParameters {
             num_solver_iterations: cfg.solver_iterations,
             num_internal_pgs_iterations: cfg.pgs_iterations,
+            num_internal_stabilization_iterations: stabilization_iterations(cfg.cable_model),
             max_ccd_substeps: MAX_CCD_SUBSTEPS,
             ..IntegrationParameters::default()
         };
@@ -153,6 +167,7 @@ impl Plant {
         self.state.tension_peak.iter_mut().for_each(|t| *t = 0.0);
         for _ in 0..n {
             self.apply_forces(inputs);
+            cable::set_elastic_softness(self);
             let s = &mut self.state.sets;
             self.pipeline.step(
                 gravity,
