@@ -13,6 +13,17 @@
 //! snap peaks. The paper's SimScape cables cannot go slack; rapier's ropes can, and under the steps
 //! the cables facing the force do (the anchors hold their reference positions while the payload is
 //! pushed towards them): the tension range is reported, not bounded to [0.1, 10] N.
+//!
+//! Run with both cable models of the plant: rigid ropes (`cable.model` 0, as the system binds it)
+//! and elastic cables (`cable.model` 1, the default 1 mm UHMWPE cord). With elastic cables the same
+//! checks hold, the tension is never negative, the stretch is Hooke's (at most the peak tension
+//! over k), and a snap peaks lower: a spring of stiffness k catching a closing speed v pulls at most
+//! v sqrt(k / w_J), a rigid rope caught within one solver substep h pulls v / (w_J h), so at equal
+//! closing speed the elastic peak is w h = h sqrt(k w_J) times the rigid one, with w_J the cable's
+//! inverse effective mass J M^-1 J^T, here at most 7.7 1/kg (w h <= 0.96). Measured: 0.55-0.63. The
+//! slack fraction is not a property of the cable model: the cable facing the force is slack for
+//! 93 % of D2 with either (the geometry of the displaced payload under anchors that hold their
+//! reference), so it is printed, not bounded.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -21,8 +32,11 @@
 )]
 
 use acts_interface::disturbances::{self, Schedule};
-use acts_interface::{signals as sig, M};
+use acts_interface::geometry as nominal;
+use acts_interface::{signals as sig, Geometry, M};
+use acts_test_support::cosim;
 use acts_test_support::table::Table;
+use co_sim_master::input::InputTable;
 
 /// Bounds of the checks. Deviations: from the hover pose just before D1.
 const MAX_DEVIATION: f64 = 0.5; // m
@@ -41,6 +55,7 @@ fn recorded() -> Vec<String> {
     for i in 0..M {
         v.push(format!("plant.{}", sig::cable_tension(i)));
         v.push(format!("plant.cable[{}].tension_peak", i + 1));
+        v.push(format!("plant.cable[{}].stretch", i + 1));
         for k in 1..=2 {
             v.push(format!("plant.truth.quad[{}].rpy[{k}]", i + 1));
         }
@@ -68,6 +83,7 @@ struct Window {
     quad_tilt: f64,
     t_min: f64,
     t_peak: f64,
+    stretch: f64,
     slack_steps: usize,
     /// Deviation and tilt at the window's last row.
     end_deviation: f64,
@@ -96,6 +112,9 @@ fn window(r: &Table, p0: [f64; 3], t0: f64, t1: f64) -> Window {
             w.t_peak = w
                 .t_peak
                 .max(r.col(&format!("plant.cable[{i}].tension_peak"))[j]);
+            w.stretch = w
+                .stretch
+                .max(r.col(&format!("plant.cable[{i}].stretch"))[j]);
             slack |= mean < SLACK;
             for k in 1..=2 {
                 let q = r.col(&format!("plant.truth.quad[{i}].rpy[{k}]"))[j];
@@ -107,8 +126,8 @@ fn window(r: &Table, p0: [f64; 3], t0: f64, t1: f64) -> Window {
     w
 }
 
-#[test]
-fn the_loop_rides_out_the_papers_disturbances_and_returns() {
+/// The loop's run under D1-D4 with this `cable.model`: per sequence the window during it.
+fn ride_out(cable_model: i32) -> Vec<Window> {
     let schedule = Schedule::paper(M, disturbances::SEED);
     let script = acts_test_support::dist::closed_loop_file("disturbances-d1-d4.csv");
     assert_eq!(
@@ -118,8 +137,23 @@ fn the_loop_rides_out_the_papers_disturbances_and_returns() {
     );
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("disturbances.csv");
-    let summary =
-        acts_tests::run_closed_loop(&script, Some(schedule.stop_time()), None, recorded(), &csv);
+    let (mut system, _unpacked) =
+        cosim::read(&acts_test_support::dist::closed_loop_file("ClosedLoop.ssd"));
+    cosim::set_start(
+        &mut system,
+        "plant",
+        "cable.model",
+        &cable_model.to_string(),
+    );
+    let inputs = InputTable::read(&script).unwrap();
+    let summary = acts_tests::run_loop(
+        &system,
+        &inputs,
+        Some(schedule.stop_time()),
+        recorded(),
+        &csv,
+    )
+    .summary;
     let r = Table::read(&csv);
     let t = r.col("time");
     let steps = (schedule.stop_time() / acts_tests::STEP).round() as usize;
@@ -134,8 +168,10 @@ fn the_loop_rides_out_the_papers_disturbances_and_returns() {
     let j0 = t.iter().rposition(|x| *x < first).unwrap();
     let p0 = [1, 2, 3].map(|k| r.col(&format!("plant.truth.payload.p[{k}]"))[j0]);
     let hover = window(&r, p0, 0.0, first);
+    println!("cable.model {cable_model}");
     println!("{:24} {hover:.3?}", "hover before D1");
     assert!(SLACK <= hover.t_min && hover.t_peak <= 10.0, "{hover:?}");
+    let mut during_all = Vec::new();
     for (n, s) in sequences.iter().enumerate() {
         let quiet_end = sequences
             .get(n + 1)
@@ -152,12 +188,14 @@ fn the_loop_rides_out_the_papers_disturbances_and_returns() {
             assert!(w.tilt < MAX_TILT, "{}: {w:?}", s.name);
             assert!(w.quad_tilt < QUAD_MAX_TILT, "{}: {w:?}", s.name);
             assert!(w.t_peak.is_finite(), "{}: {w:?}", s.name);
+            assert!(w.t_min >= 0.0, "{}: a cable pushed: {w:?}", s.name);
         }
         assert!(
             after.end_deviation < RETURNED && after.end_tilt < RETURNED_TILT,
             "not back after {}: {after:?}",
             s.name
         );
+        during_all.push(during);
     }
     let contacts = |kind: &str| *r.col(&format!("plant.{kind}")).last().unwrap();
     let between_quadrotors = contacts("contacts_between_quadrotors");
@@ -177,5 +215,58 @@ fn the_loop_rides_out_the_papers_disturbances_and_returns() {
     );
     if ROOMY_FORMATION {
         assert_eq!(between_quadrotors, 0.0, "contacts between quadrotors");
+    }
+    during_all
+}
+
+#[test]
+fn the_loop_rides_out_the_papers_disturbances_and_returns() {
+    ride_out(0);
+}
+
+/// An upper bound of a cable's inverse effective mass w_J = J M^-1 J^T between the payload and a
+/// quadrotor (1/kg): both translations, plus |r|^2 over the smallest principal inertia of each
+/// body for the lever r of its anchor (|r x n|^2 <= |r|^2, n.I^-1 n <= 1 / I_min).
+fn inverse_effective_mass_bound() -> f64 {
+    let [a, b, c] = nominal::PAYLOAD_SIZE;
+    let m_p = nominal::PAYLOAD_MASS;
+    let payload_i_min = [b * b + c * c, a * a + c * c, a * a + b * b]
+        .map(|s| m_p * s / 12.0)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    let r_p2 = Geometry::nominal(M)
+        .attachment_points
+        .iter()
+        .map(|p| p.iter().map(|x| x * x).sum::<f64>())
+        .fold(0.0, f64::max);
+    let quad_i_min = nominal::QUAD_INERTIA_PLANT
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    let r_q2: f64 = nominal::QUAD_ANCHOR_OFFSET.iter().map(|x| x * x).sum();
+    1.0 / nominal::QUAD_MASS + 1.0 / m_p + r_p2 / payload_i_min + r_q2 / quad_i_min
+}
+
+#[test]
+fn elastic_cables_ride_out_the_disturbances_and_snap_softer() {
+    let elastic = ride_out(1);
+    let rigid = ride_out(0);
+    let k = fmu_plant::config::DEFAULT_EA / nominal::CABLE_LENGTH;
+    let omega_h = (k * inverse_effective_mass_bound()).sqrt() * acts_tests::STEP;
+    println!("w h <= {omega_h:.3}");
+    assert!(omega_h < 1.0, "the bound says nothing: w h = {omega_h}");
+    for (n, (e, r)) in elastic.iter().zip(&rigid).enumerate() {
+        println!(
+            "D{}: in-step peak elastic {:.1} N, rigid {:.1} N (ratio {:.2}); slack steps {} vs {}; largest stretch {:.3} mm",
+            n + 1,
+            e.t_peak,
+            r.t_peak,
+            e.t_peak / r.t_peak,
+            e.slack_steps,
+            r.slack_steps,
+            1e3 * e.stretch
+        );
+        assert!(e.t_peak <= omega_h * r.t_peak, "D{}: {e:?} vs {r:?}", n + 1);
+        // Hooke, within the solver's residual (1e-6 m).
+        assert!(e.stretch <= e.t_peak / k + 1e-6, "D{}: {e:?}", n + 1);
     }
 }

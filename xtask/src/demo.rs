@@ -9,10 +9,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use acts_interface::disturbances::{self, Schedule};
-use acts_interface::{signals, M};
+use acts_interface::M;
 
 use crate::closed_loop::{self, CONTROLLER, PLANT};
+use crate::disturbance_run;
 use crate::loop_plot::{self, Coordinate, ROTATION, TRANSLATION};
 use crate::loop_summary::{self, Table};
 use crate::process::{cargo, phase, run};
@@ -76,7 +76,7 @@ pub fn demo() -> Result<()> {
         closed_loop_run(&ws, &results, run)?;
     }
     phase("closed loop under the paper's disturbances D1-D4 (Section 5.2)");
-    disturbance_run(&ws, &results)?;
+    disturbance_run::run(&ws, &results)?;
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(&ws, true)?;
     phase("simulate each FMU alone with fmpy and libcosimpy");
@@ -180,69 +180,5 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
     if !summary.tensions_within_0_1_and_10_n {
         return Err("a cable tension left [0.1, 10] N in the closed loop".into());
     }
-    Ok(())
-}
-
-/// The columns of `results/disturbances.csv`.
-fn recorded_disturbed() -> Vec<String> {
-    let mut v = Vec::new();
-    for k in 1..=3 {
-        for what in ["p", "rpy"] {
-            v.push(format!("{PLANT}.truth.payload.{what}[{k}]"));
-        }
-        v.push(format!("{PLANT}.{}", signals::payload_disturbance(k - 1)));
-    }
-    for i in 1..=M {
-        for what in ["tension", "tension_peak"] {
-            v.push(format!("{PLANT}.cable[{i}].{what}"));
-        }
-    }
-    v.push(format!("{PLANT}.contacts"));
-    v
-}
-
-/// Runs the system with the disturbance script of `cargo xtask dist`, writes its figure and prints,
-/// per sequence, the payload's largest displacement and tilt and how often a cable went slack.
-fn disturbance_run(ws: &Workspace, results: &Path) -> Result<()> {
-    let cosim = cosim(ws)?;
-    let schedule = Schedule::paper(M, disturbances::SEED);
-    let csv = results.join("disturbances.csv");
-    run(Command::new(&cosim)
-        .arg("run")
-        .arg(closed_loop::ssd_path(&ws.dist_dir()))
-        .args(["--algorithm", "gauss-seidel", "--stop-time"])
-        .arg(schedule.stop_time().to_string())
-        .arg("--input")
-        .arg(closed_loop::disturbances_path(&ws.dist_dir()))
-        .arg("--output")
-        .arg(&csv)
-        .arg("--output-variables")
-        .arg(recorded_disturbed().join(",")))?;
-    let table = Table::read(&csv)?;
-    let sequences: Vec<(f64, f64)> = schedule
-        .sequences()
-        .iter()
-        .map(|s| (s.start, s.end))
-        .collect();
-    let t_hover = sequences.first().map_or(0.0, |s| s.0);
-    let figure = results.join("disturbances.svg");
-    loop_plot::plot_disturbances(&table, M, &sequences, t_hover, &figure)?;
-    println!(
-        "disturbances D1-D4 (paper Section 5.2), displacement from the hover pose at {t_hover} s:"
-    );
-    for s in schedule.sequences() {
-        let w = loop_summary::disturbed(&table, M, t_hover, s.start, s.end)?;
-        println!(
-            "  {} ({:>2}-{:>2} s): displacement <= {:.3} m, roll/pitch <= {:.3} rad, a cable slack in {:.0} % of the steps, tension peak {:.1} N",
-            s.name,
-            s.start,
-            s.end,
-            w.displacement,
-            w.tilt,
-            100.0 * w.slack_fraction,
-            w.peak
-        );
-    }
-    println!("wrote {} and {}", csv.display(), figure.display());
     Ok(())
 }

@@ -125,6 +125,7 @@ pub fn plot_disturbances(
     m: usize,
     sequences: &[(f64, f64)],
     t_hover: f64,
+    cables: &str,
     path: &Path,
 ) -> Result<()> {
     let t = r.col("time")?;
@@ -152,8 +153,8 @@ pub fn plot_disturbances(
         .collect::<Result<_>>()?;
     let root = SVGBackend::new(path, (1200, 900)).into_drawing_area();
     let [top_left, top_right, bottom_left, bottom_right] = quadrants(&root)?;
-    let title = "payload displacement from hover, F_W (D1-D4 shaded)";
-    panel(&top_left, title, "[m]", t, &moved, &[], sequences)?;
+    let title = format!("payload displacement from hover, F_W (D1-D4 shaded; {cables} cables)");
+    panel(&top_left, &title, "[m]", t, &moved, &[], sequences)?;
     let title = "payload roll and pitch";
     panel(&top_right, title, "[rad]", t, &tilt, &[], sequences)?;
     let title = "disturbance force on the payload, F_W";
@@ -307,7 +308,7 @@ mod tests {
         std::fs::write(&path, csv).unwrap();
         let svg = dir.path().join("run.svg");
         let table = Table::read(&path).unwrap();
-        plot_disturbances(&table, 1, &[(2.0, 5.0)], 1.0, &svg).unwrap();
+        plot_disturbances(&table, 1, &[(2.0, 5.0)], 1.0, "rigid", &svg).unwrap();
         let text = std::fs::read_to_string(&svg).unwrap();
         assert!(text.contains("D1-D4 shaded"));
         // One shaded rectangle per panel.

@@ -332,17 +332,59 @@ pub fn report(s: &Summary) -> Vec<(String, String)> {
     out
 }
 
-/// The payload and cables during one disturbance sequence.
-#[derive(Debug, PartialEq)]
+/// The payload, the quadrotors and the cables during one window of a disturbance run (a sequence,
+/// or the quiet interval after it). Displacements against the hover pose at t_hover.
+#[derive(Debug, PartialEq, Serialize)]
 pub struct Disturbed {
     /// Largest |p - p(t_hover)| (m).
     pub displacement: f64,
-    /// Largest |roll| or |pitch| (rad).
+    /// Largest |roll| or |pitch| of the payload (rad).
     pub tilt: f64,
+    /// Largest |roll| and largest |pitch| of the payload (rad).
+    pub roll: f64,
+    pub pitch: f64,
+    /// Largest tilt of any quadrotor from vertical, acos of its body z's world z (deg); NaN when
+    /// the quadrotors' attitudes were not recorded.
+    pub quad_tilt_deg: f64,
     /// Share of the steps with a cable below t_min = 0.1 N (step mean).
     pub slack_fraction: f64,
+    /// Smallest and largest step-mean tension (N).
+    pub tension_min: f64,
+    pub tension_max: f64,
     /// Largest in-step tension (N).
     pub peak: f64,
+    /// Largest cable stretch |A_i - B_i| - rho_i (m); NaN when not recorded.
+    pub stretch_max: f64,
+    /// At the window's last row: |p - p(t_hover)| (m) and the largest of |roll|, |pitch| and
+    /// |yaw - yaw(t_hover)| (rad).
+    pub end_position_error: f64,
+    pub end_attitude_error: f64,
+}
+
+/// The tilt from vertical of the quadrotor whose attitude quaternion (w, x, y, z) is `q`, deg:
+/// the angle between its body z (R e3, world z component 1 - 2 (x^2 + y^2)) and world z.
+pub fn tilt_deg(q: [f64; 4]) -> f64 {
+    let [_, x, y, _] = q;
+    (1.0 - 2.0 * (x * x + y * y))
+        .clamp(-1.0, 1.0)
+        .acos()
+        .to_degrees()
+}
+
+/// The largest quadrotor tilt from vertical at row j (deg), NaN if the quaternions are absent.
+pub fn quad_tilt_at(r: &Table, m: usize, j: usize) -> f64 {
+    let mut worst = f64::NAN;
+    for i in 1..=m {
+        let mut q = [0.0; 4];
+        for (k, slot) in q.iter_mut().enumerate() {
+            let Some(c) = r.get(&format!("plant.truth.quad[{i}].q[{}]", k + 1)) else {
+                return f64::NAN;
+            };
+            *slot = c.get(j).copied().unwrap_or(f64::NAN);
+        }
+        worst = worst.max(tilt_deg(q));
+    }
+    worst
 }
 
 /// [`Disturbed`] over the rows with t0 <= t < t1 of the run `r` (m cables).
@@ -353,8 +395,16 @@ pub fn disturbed(r: &Table, m: usize, t_hover: f64, t0: f64, t1: f64) -> Result<
     let mut w = Disturbed {
         displacement: 0.0,
         tilt: 0.0,
+        roll: 0.0,
+        pitch: 0.0,
+        quad_tilt_deg: f64::NAN,
         slack_fraction: 0.0,
+        tension_min: f64::INFINITY,
+        tension_max: 0.0,
         peak: 0.0,
+        stretch_max: f64::NAN,
+        end_position_error: f64::NAN,
+        end_attitude_error: f64::NAN,
     };
     let rows: Vec<usize> = (0..t.len())
         .filter(|j| t.get(*j).is_some_and(|x| t0 <= *x && *x < t1))
@@ -365,7 +415,10 @@ pub fn disturbed(r: &Table, m: usize, t_hover: f64, t0: f64, t1: f64) -> Result<
             .collect()
     };
     let (means, peaks) = (columns("tension")?, columns("tension_peak")?);
-    let tilts = [
+    let stretches: Option<Vec<&[f64]>> = (1..=m)
+        .map(|i| r.get(&format!("plant.cable[{i}].stretch")))
+        .collect();
+    let [roll, pitch] = [
         r.col("plant.truth.payload.rpy[1]")?,
         r.col("plant.truth.payload.rpy[2]")?,
     ];
@@ -374,13 +427,23 @@ pub fn disturbed(r: &Table, m: usize, t_hover: f64, t0: f64, t1: f64) -> Result<
         let p = pose(r, "plant.truth.payload.", "rpy", j)?;
         let d = ((p[0] - p0[0]).powi(2) + (p[1] - p0[1]).powi(2) + (p[2] - p0[2]).powi(2)).sqrt();
         w.displacement = w.displacement.max(d);
-        for c in tilts {
-            w.tilt = w.tilt.max(at(c, j)?.abs());
-        }
+        let (phi, theta) = (at(roll, j)?.abs(), at(pitch, j)?.abs());
+        w.roll = w.roll.max(phi);
+        w.pitch = w.pitch.max(theta);
+        w.tilt = w.roll.max(w.pitch);
+        w.quad_tilt_deg = w.quad_tilt_deg.max(quad_tilt_at(r, m, j));
+        w.end_position_error = d;
+        w.end_attitude_error = phi.max(theta).max(wrap(p[3] - p0[3]).abs());
         let mut any = false;
         for (mean, peak) in means.iter().zip(&peaks) {
-            any |= at(mean, j)? < 0.1;
+            let x = at(mean, j)?;
+            any |= x < 0.1;
+            w.tension_min = w.tension_min.min(x);
+            w.tension_max = w.tension_max.max(x);
             w.peak = w.peak.max(at(peak, j)?);
+        }
+        for c in stretches.iter().flatten() {
+            w.stretch_max = w.stretch_max.max(at(c, j)?);
         }
         slack += usize::from(any);
     }

@@ -13,6 +13,7 @@ mod closed_loop;
 mod demo;
 mod describe;
 mod dist;
+mod disturbance_run;
 mod docs_html;
 mod files;
 mod loop_plot;
