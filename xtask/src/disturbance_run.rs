@@ -159,7 +159,8 @@ pub fn run(ws: &Workspace, results: &Path) -> Result<()> {
         let table = Table::read(&csv)?;
         let figure = results.join(format!("{}.svg", cable_run.file));
         loop_plot::plot_disturbances(&table, M, &spans, t_hover, cable_run.name, &figure)?;
-        let hover = loop_summary::disturbed(&table, M, t_hover, 0.0, t_hover)?;
+        // From the first step on: at t = 0 the plant has measured no tension yet.
+        let hover = loop_summary::disturbed(&table, M, t_hover, closed_loop::STEP, t_hover)?;
         let mut per_sequence = Vec::new();
         for (n, s) in sequences.iter().enumerate() {
             let quiet_end = sequences
@@ -219,7 +220,7 @@ fn report(s: &Summary) {
         s.hover_time_s
     );
     println!(
-        "  {:<3} {:<7} {:>8} {:>14} {:>17} {:>6} {:>17} {:>10} {:>18}",
+        "  {:<3} {:<7} {:>8} {:>14} {:>17} {:>6} {:>17} {:>17} {:>18}",
         "",
         "cables",
         "displ.",
@@ -227,14 +228,14 @@ fn report(s: &Summary) {
         "MAV tilt",
         "slack",
         "tension mean",
-        "in-step",
+        "peak during/pause",
         "recovery"
     );
     for m in &s.models {
         for q in &m.sequences {
             let w = &q.during;
             println!(
-                "  {:<3} {:<7} {:>6.3} m {:>5.3}/{:>5.3} rad {:>5.1} deg (nom {:>4.1}) {:>5.0}% {:>5.2}-{:>5.2} N {:>8.1} N {:>6.1} mm, {:>5.3} rad",
+                "  {:<3} {:<7} {:>6.3} m {:>5.3}/{:>5.3} rad {:>5.1} deg (nom {:>4.1}) {:>5.0}% {:>5.2}-{:>5.2} N {:>6.1}/{:>5.1} N {:>8.1} mm, {:>5.3} rad",
                 q.name,
                 m.model,
                 w.displacement,
@@ -246,6 +247,7 @@ fn report(s: &Summary) {
                 w.tension_min,
                 w.tension_max,
                 w.peak,
+                q.after.peak,
                 1e3 * q.after.end_position_error,
                 q.after.end_attitude_error
             );
