@@ -2,10 +2,12 @@
 //!
 //! The formation avoids the cone trap (../shared/NOTES.md): if every cable pointed radially from the
 //! payload centre at one elevation from one height, all cable lines would meet in one point and the
-//! 6 x m wrench matrix of Eq. 21 would have rank 3. Here the attachment points alternate between two
-//! heights and the azimuths alternate +-[`AZIMUTH_OFFSET`] around the radial direction (both signs, so
-//! yaw moments of both signs exist with positive tensions). Neighbours that turn towards each other
-//! get a wider angular gap ([`GAP_SHIFT`]) so that quadrotors keep apart at low elevations.
+//! 6 x m wrench matrix of Eq. 21 would have rank 3. Here the azimuths alternate +-[`AZIMUTH_OFFSET`]
+//! around the radial direction (both signs, so yaw moments of both signs exist with positive
+//! tensions), and the offset is large (45 deg) so that the payload can be rolled and pitched by 12 deg
+//! and more with every tension inside [0.1, 10] N ([`LAYOUT`], docs/formation-layout.md). Neighbours
+//! that turn towards each other get a wider angular gap ([`GAP_SHIFT`]) so that quadrotors keep apart
+//! at low elevations.
 
 use std::f64::consts::PI;
 
@@ -35,10 +37,109 @@ pub const ELEVATION_NOMINAL: f64 = 45.0 * PI / 180.0;
 /// The formation keeps a full-rank wrench matrix over this whole range (tested).
 pub const ELEVATION_MIN: f64 = 25.0 * PI / 180.0;
 pub const ELEVATION_MAX: f64 = 70.0 * PI / 180.0;
-/// Azimuth offset of each cable from the radial direction of its attachment point (rad).
-pub const AZIMUTH_OFFSET: f64 = 20.0 * PI / 180.0;
-/// Angular shift of the attachment points, as a fraction of the nominal spacing 2 pi / m.
-pub const GAP_SHIFT: f64 = 0.2;
+/// Azimuth offset of each cable from the radial direction of its attachment point (rad), for
+/// up to [`LAYOUT_MAX_CABLES`] cables: large, so that the cables on each side of the box pull
+/// along it and the formation can hold the payload tilted (docs/formation-layout.md).
+pub const AZIMUTH_OFFSET: f64 = 45.0 * PI / 180.0;
+/// Angular shift of the attachment points, as a fraction of the nominal spacing 2 pi / m: the
+/// neighbours that turn towards each other start 1.8 spacings apart, the others 0.2.
+pub const GAP_SHIFT: f64 = 0.4;
+/// Heights z of the attachment points in F_P (m) of the even and the odd cables: every cable on
+/// the top face's edge, so that a cable leaving at 45 deg from radial never cuts into the box.
+pub const ATTACHMENT_HEIGHTS: [f64; 2] = [PAYLOAD_SIZE[2] / 2.0, PAYLOAD_SIZE[2] / 2.0];
+
+/// The shipped formation layout for up to [`LAYOUT_MAX_CABLES`] cables: what [`attachment_point`]
+/// and [`nominal_azimuth`] build. With the payload rolled and pitched by up to 15 deg each it keeps
+/// a tension distribution within [0.1, 10] N, with 20 % of the weight sideways in reserve up to
+/// 12 deg (fmu-controller/tests/formation_layout.rs; docs/formation-layout.md compares it with the
+/// alternatives).
+pub const LAYOUT: Layout = Layout {
+    azimuth_offset: AZIMUTH_OFFSET,
+    gap_shift: GAP_SHIFT,
+    heights: ATTACHMENT_HEIGHTS,
+};
+
+/// The largest formation [`LAYOUT`] is used for: at m = 9 its converging neighbours come within
+/// 0.15 m of each other, so denser formations use [`LAYOUT_DENSE`].
+pub const LAYOUT_MAX_CABLES: usize = 8;
+
+/// The layout of formations with more than [`LAYOUT_MAX_CABLES`] cables (the layout shipped before
+/// the tilt study): 20 deg offsets, gap shift 0.2, even cables on the top edge, odd ones at
+/// mid-height. It keeps quadrotors 0.3 m apart up to m = 12 but slackens a cable at about 10 deg of
+/// pitch (docs/formation-layout.md).
+pub const LAYOUT_DENSE: Layout = Layout {
+    azimuth_offset: 20.0 * PI / 180.0,
+    gap_shift: 0.2,
+    heights: [PAYLOAD_SIZE[2] / 2.0, 0.0],
+};
+
+/// The layout of an m-cable formation: [`LAYOUT`] up to [`LAYOUT_MAX_CABLES`], else [`LAYOUT_DENSE`].
+pub fn layout(m: usize) -> Layout {
+    if m <= LAYOUT_MAX_CABLES {
+        LAYOUT
+    } else {
+        LAYOUT_DENSE
+    }
+}
+
+/// Where the cables attach on the payload box and which way they point, for any number of cables:
+/// the attachment points lie on the box's sides at angles beta_i (about z of F_P), shifted
+/// alternately by +-`gap_shift` of the spacing 2 pi / m; cable i points at azimuth
+/// beta_i -+ `azimuth_offset` (even cables clockwise, odd ones counter-clockwise).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layout {
+    /// Azimuth offset of each cable from the radial direction of its attachment point (rad).
+    pub azimuth_offset: f64,
+    /// Angular shift of the attachment points, a fraction of the nominal spacing 2 pi / m.
+    pub gap_shift: f64,
+    /// z of the attachment points in F_P (m): even cables, odd cables.
+    pub heights: [f64; 2],
+}
+
+impl Layout {
+    /// Angle beta_i (rad, about z of F_P from x) of the i-th attachment point, i in 0..m.
+    fn attachment_angle(&self, i: usize, m: usize) -> f64 {
+        let spacing = 2.0 * PI / m as f64;
+        let sign = if is_even(i) { 1.0 } else { -1.0 };
+        spacing * (i as f64 + 0.5) + sign * self.gap_shift * spacing
+    }
+
+    /// Attachment point ^P b_i in F_P (m), i in 0..m: where the ray at angle beta_i meets the
+    /// box's side, at the height of its family.
+    pub fn attachment_point(&self, i: usize, m: usize) -> [f64; 3] {
+        let beta = self.attachment_angle(i, m);
+        let (s, c) = beta.sin_cos();
+        let [a, b, _] = PAYLOAD_SIZE;
+        let reach = |half: f64, dir: f64| {
+            if dir.abs() > 1e-12 {
+                half / dir.abs()
+            } else {
+                f64::INFINITY
+            }
+        };
+        let r = reach(a / 2.0, c).min(reach(b / 2.0, s));
+        let [even, odd] = self.heights;
+        let z = if is_even(i) { even } else { odd };
+        [r * c, r * s, z]
+    }
+
+    /// Azimuth ^P alpha_i of cable i in F_P (rad), Eq. 26: radial -+ `azimuth_offset`.
+    pub fn azimuth(&self, i: usize, m: usize) -> f64 {
+        let sign = if is_even(i) { -1.0 } else { 1.0 };
+        self.attachment_angle(i, m) + sign * self.azimuth_offset
+    }
+
+    /// The geometry of this layout for m cables, every cable at elevation `eta` (rad) and of the
+    /// nominal length.
+    pub fn geometry(&self, m: usize, eta: f64) -> Geometry {
+        Geometry {
+            attachment_points: (0..m).map(|i| self.attachment_point(i, m)).collect(),
+            azimuths: (0..m).map(|i| self.azimuth(i, m)).collect(),
+            elevations: vec![eta; m],
+            cable_lengths: vec![CABLE_LENGTH; m],
+        }
+    }
+}
 
 /// Payload inertia about its centre of mass in F_P, ^C I_C of a uniform box (kg m^2, diagonal).
 pub fn payload_inertia() -> [f64; 3] {
@@ -51,36 +152,16 @@ pub fn payload_inertia() -> [f64; 3] {
     ]
 }
 
-/// Angle beta_i (rad, about z of F_P from x) of the i-th attachment point, i in 0..m.
-fn attachment_angle(i: usize, m: usize) -> f64 {
-    let spacing = 2.0 * PI / m as f64;
-    let sign = if is_even(i) { 1.0 } else { -1.0 };
-    spacing * (i as f64 + 0.5) + sign * GAP_SHIFT * spacing
-}
-
-/// Attachment point ^P b_i in F_P (m), i in 0..m: where the ray at angle beta_i meets the box's
-/// side; even i on the top face edge (z = +h/2), odd i at mid-height (z = 0).
+/// Attachment point ^P b_i in F_P (m), i in 0..m, of the m-cable [`layout`].
 pub fn attachment_point(i: usize, m: usize) -> [f64; 3] {
-    let beta = attachment_angle(i, m);
-    let (s, c) = beta.sin_cos();
-    let [a, b, h] = PAYLOAD_SIZE;
-    let reach = |half: f64, dir: f64| {
-        if dir.abs() > 1e-12 {
-            half / dir.abs()
-        } else {
-            f64::INFINITY
-        }
-    };
-    let r = reach(a / 2.0, c).min(reach(b / 2.0, s));
-    let z = if is_even(i) { h / 2.0 } else { 0.0 };
-    [r * c, r * s, z]
+    layout(m).attachment_point(i, m)
 }
 
-/// Nominal azimuth ^P alpha_i of cable i in F_P (rad), Eq. 26: radial +- [`AZIMUTH_OFFSET`].
-/// Even cables turn clockwise, odd ones counter-clockwise, away from their near neighbour.
+/// Nominal azimuth ^P alpha_i of cable i in F_P (rad), Eq. 26, of the m-cable [`layout`]: radial
+/// -+ its azimuth offset. Even cables turn clockwise, odd ones counter-clockwise, away from their
+/// near neighbour.
 pub fn nominal_azimuth(i: usize, m: usize) -> f64 {
-    let sign = if is_even(i) { -1.0 } else { 1.0 };
-    attachment_angle(i, m) + sign * AZIMUTH_OFFSET
+    layout(m).azimuth(i, m)
 }
 
 /// Cable direction ^P n_i from elevation eta and azimuth alpha (rad), Eq. 26.
@@ -106,12 +187,7 @@ pub struct Geometry {
 impl Geometry {
     /// The default formation for m cables at the nominal elevation.
     pub fn nominal(m: usize) -> Self {
-        Geometry {
-            attachment_points: (0..m).map(|i| attachment_point(i, m)).collect(),
-            azimuths: (0..m).map(|i| nominal_azimuth(i, m)).collect(),
-            elevations: vec![ELEVATION_NOMINAL; m],
-            cable_lengths: vec![CABLE_LENGTH; m],
-        }
+        layout(m).geometry(m, ELEVATION_NOMINAL)
     }
 
     /// Anchor positions ^P a_i - p in F_P (m) for the payload at rest: b_i + rho_i n_i (Eq. 1).
