@@ -392,7 +392,15 @@ fn dib_blocks_rotations_when_the_torque_drops() {
 
 #[test]
 fn payload_trajectory_follows_the_dib_output_on_so3() {
-    let params = PayloadTrajectoryParams::default();
+    // The turn tilts the payload by up to about 40 deg: beyond the default roll/pitch limit of
+    // Appendix A (tests/tilt_limit.rs), so the limits are opened here.
+    let params = PayloadTrajectoryParams {
+        tilt: fmu_controller::input_shaper::TiltParams {
+            phi_max: std::f64::consts::PI,
+            theta_max: 85f64.to_radians(),
+        },
+        ..PayloadTrajectoryParams::default()
+    };
     let t_s = params.translation.t_s;
     let r_0 = *Rotation3::from_euler_angles(0.1, -0.05, 0.3).matrix();
     let mut traj = PayloadTrajectory::new(params, Vector3::new(1.0, 2.0, 3.0), r_0).unwrap();

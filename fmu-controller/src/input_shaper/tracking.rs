@@ -209,10 +209,22 @@ impl Tracker {
     /// Computes sample k with the command `v_cmd` (m/s) held until k+1, then advances to k+1.
     /// The returned sample does not depend on `v_cmd` (the filter delays it by one sample).
     pub fn sample(&mut self, v_cmd: &Vector3<f64>) -> TrackingSample {
+        self.sample_with(v_cmd, |_, a| *a)
+    }
+
+    /// [`Tracker::sample`] with a further limit on the acceleration: `limit(state, a)` gets the
+    /// state at k and `a = sat(c)` and returns the acceleration to apply (the tilt limit of
+    /// [`super::tilt_limit`]); the sample reports the returned one.
+    pub fn sample_with(
+        &mut self,
+        v_cmd: &Vector3<f64>,
+        limit: impl FnOnce(&TrackingState, &Vector3<f64>) -> Vector3<f64>,
+    ) -> TrackingSample {
         let p = &self.params;
         let s = &mut self.state;
         let c = s.filter.v_dot_lp + (s.filter.v_lp - s.v_ref) * p.k_r;
-        let (a_ref, saturation) = saturate(&c, &s.v_ref, p);
+        let (a_sat, saturation) = saturate(&c, &s.v_ref, p);
+        let a_ref = limit(s, &a_sat);
         let out = TrackingSample {
             x_ref: s.x_ref,
             v_ref: s.v_ref,

@@ -5,20 +5,25 @@
 //! Rotation: a second tracker on omega_DIB (F_W; V in rad/s, A in rad/s^2) gives omega_ref and
 //! omega_dot_ref; the attitude is integrated on SO(3) over each sample with the held acceleration,
 //! `R(k+1) = exp([omega_ref T + omega_dot_ref T^2/2]_x) R(k)`, and reported as W R_P and as
-//! roll-pitch-yaw v_ref = (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi).
+//! roll-pitch-yaw v_ref = (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi). Appendix A's roll and
+//! pitch saturation ([`crate::input_shaper::tilt_limit`]) limits omega_dot_ref so that
+//! |phi_ref| <= phi_max and |theta_ref| <= theta_max.
 
 use serde::{Deserialize, Serialize};
 
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3, Vector6};
 
-use crate::input_shaper::{Saturation, Tracker, TrackingParams, TrackingState};
+use crate::input_shaper::{
+    limit_tilt, Saturation, TiltActivity, TiltParams, Tracker, TrackingParams, TrackingState,
+};
 use crate::model::rotation::rpy_from_rotation;
 
-/// The two shapers' parameters (the rotation one in rad units).
+/// The two shapers' parameters (the rotation one in rad units) and the roll/pitch limits.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PayloadTrajectoryParams {
     pub translation: TrackingParams,
     pub rotation: TrackingParams,
+    pub tilt: TiltParams,
 }
 
 /// x_ref, x_dot_ref, x_ddot_ref at sample k (F_W).
@@ -60,6 +65,9 @@ fn stack(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
 pub struct PayloadTrajectory {
     translation: Tracker,
     rotation: Tracker,
+    tilt: TiltParams,
+    /// What the roll/pitch limit did at the last sample.
+    tilt_activity: TiltActivity,
     /// W R_P,ref(k) as a unit quaternion (renormalised each step; cheaper and more robust than
     /// re-orthonormalising a matrix) and as the matrix reported.
     q: UnitQuaternion<f64>,
@@ -77,11 +85,14 @@ impl PayloadTrajectory {
         if params.translation.t_s != params.rotation.t_s {
             return Err("payload trajectory: both shapers need the same sample time".into());
         }
+        params.tilt.validate()?;
         // One-off projection of r_0 onto SO(3) (it may come from measured, noisy data).
         let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&r_0));
         Ok(PayloadTrajectory {
             translation: Tracker::new(params.translation, TrackingState::at_rest(p_0))?,
             rotation: Tracker::new(params.rotation, TrackingState::at_rest(Vector3::zeros()))?,
+            tilt: params.tilt,
+            tilt_activity: TiltActivity::NONE,
             q,
             r: q.to_rotation_matrix().into_inner(),
             t_s: params.translation.t_s,
@@ -91,6 +102,11 @@ impl PayloadTrajectory {
     /// W R_P,ref of the next sample.
     pub fn attitude(&self) -> &Matrix3<f64> {
         &self.r
+    }
+
+    /// Whether the roll/pitch limit shaped the last sample.
+    pub fn tilt_activity(&self) -> TiltActivity {
+        self.tilt_activity
     }
 
     /// p_ref (m) of the next sample (it does not depend on the next command).
@@ -106,7 +122,15 @@ impl PayloadTrajectory {
         omega_dib: &Vector3<f64>,
     ) -> PayloadReference {
         let trn = self.translation.sample(p_dot_dib);
-        let rot = self.rotation.sample(omega_dib);
+        let (tilt, r, t_s) = (&self.tilt, &self.r, self.t_s);
+        let a_brake = self.rotation.params().a_max;
+        let mut activity = TiltActivity::NONE;
+        let rot = self.rotation.sample_with(omega_dib, |state, a| {
+            let (a, act) = limit_tilt(tilt, r, &state.v_ref, a, a_brake, t_s);
+            activity = act;
+            a
+        });
+        self.tilt_activity = activity;
         let out = PayloadReference {
             p: trn.x_ref,
             p_dot: trn.v_ref,

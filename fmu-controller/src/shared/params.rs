@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 
 use crate::control::{JointSpaceGains, TaskSpaceGains};
 use crate::haptic::HapticController;
-use crate::input_shaper::{RangeParams, TrackingParams};
+use crate::input_shaper::{RangeParams, TiltParams, TrackingParams};
 use crate::inputs::ObstacleParams;
 use crate::model::SystemParams;
 use crate::reference::{DibParams, GeneratorParams, InternalMotionParams, PayloadTrajectoryParams};
@@ -33,6 +33,8 @@ pub struct SharedParams {
     pub shaper_trn: TrackingParams,
     /// Eq. 48 for the rotational channel (V in rad/s, A in rad/s^2).
     pub shaper_rot: TrackingParams,
+    /// Appendix A's roll/pitch saturation of the rotational reference (phi_max, theta_max, rad).
+    pub shaper_tilt: TiltParams,
     /// Eq. 49 for the elevation channel.
     pub shaper_eta: RangeParams,
     /// Obstacle avoidance (Eq. 27-28): potential, sphere model, derivative filter.
@@ -71,6 +73,7 @@ impl SharedParams {
                 t_s,
                 ..TrackingParams::default()
             },
+            shaper_tilt: TiltParams::default(),
             shaper_eta: RangeParams {
                 eta_min: nominal::ELEVATION_MIN,
                 eta_max: nominal::ELEVATION_MAX,
@@ -109,6 +112,7 @@ impl SharedParams {
             payload: PayloadTrajectoryParams {
                 translation: self.shaper_trn,
                 rotation: self.shaper_rot,
+                tilt: self.shaper_tilt,
             },
             elevation: self.shaper_eta,
             internal: self.internal,
@@ -163,6 +167,7 @@ impl SharedParams {
         }
         self.shaper_trn.validate()?;
         self.shaper_rot.validate()?;
+        self.shaper_tilt.validate()?;
         self.shaper_eta.validate()
     }
 

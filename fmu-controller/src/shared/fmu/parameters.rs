@@ -67,6 +67,8 @@ pub(super) fn shapers(t: &mut Table<Fmu>) {
     t.fixed("shaper.V_rot",   "rad/s",  "payload angular speed limit",                            place!(s.params.shaper_rot.v_max)).min(0.0);
     t.fixed("shaper.A_rot",   "rad/s2", "payload angular acceleration limit",                     place!(s.params.shaper_rot.a_max)).min(0.0);
     t.fixed("shaper.tau_rot", "s",      "low-pass time constant, rotation",                       place!(s.params.shaper_rot.tau)).min(0.0);
+    t.fixed("shaper.phi_max",   "rad",  "App. A roll limit of the reference: |roll_ref| <= phi_max",    place!(s.params.shaper_tilt.phi_max)).shown_in("deg").min(0.0).max(core::f64::consts::PI);
+    t.fixed("shaper.theta_max", "rad",  "App. A pitch limit of the reference: |pitch_ref| <= theta_max", place!(s.params.shaper_tilt.theta_max)).shown_in("deg").min(0.0).max(crate::input_shaper::tilt_limit::THETA_MAX_LIMIT);
     t.fixed("eta_0",          "rad",    "initial desired elevation ^P eta_des(t_0), every cable", place!(s.params.eta_0)).shown_in("deg");
     t.fixed("eta_min",        "rad",    "lowest commanded elevation",                             place!(s.params.shaper_eta.eta_min)).shown_in("deg");
     t.fixed("eta_max",        "rad",    "highest commanded elevation",                            place!(s.params.shaper_eta.eta_max)).shown_in("deg");
