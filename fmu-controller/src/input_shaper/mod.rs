@@ -22,5 +22,5 @@ pub mod tracking;
 
 pub use fmu::InputShaperFmu;
 pub use range_limit::{RangeActivity, RangeLimiter, RangeParams, RangeSample, RangeState};
-pub use tilt_limit::{limit_tilt, TiltActivity, TiltParams};
+pub use tilt_limit::{limit_tilt, project as project_tilt, TiltActivity, TiltParams};
 pub use tracking::{Saturation, Tracker, TrackingParams, TrackingSample, TrackingState};

@@ -19,13 +19,14 @@
 //! with `(lo, hi)` the exact discrete bang-bang bounds of [`super::range_limit`] (braking with the
 //! rotational acceleration limit A as `eta_ddot_max`, the corrected braking distance
 //! `w^2 / (2 A)` of Eq. 49). While no angle is near its limit nothing changes: the reference is
-//! Eq. 48's bit for bit. The limit has priority over Eq. 48's bounds: while braking both angles,
-//! `||omega_dot_ref||` can reach about sqrt(2) A (the tests measure it).
+//! Eq. 48's bit for bit. The limit has priority over Eq. 48's bounds: while braking both angles
+//! with yaw accelerating, `||omega_dot_ref||` can reach about sqrt(3) A (the tests measure 1.78 A).
 //!
 //! The attitude is integrated on SO(3) with `omega_dot_ref` held over the sample, not `v_ddot`, so
-//! the angle rates follow the braking rule only up to O(T^2) per sample: the bounds hold to within
-//! 1e-6 rad (fmu-controller/tests/tilt_limit.rs measures the largest overshoot over random
-//! commands), and the rule pushes back from any overshoot. The pitch limit also keeps the
+//! the angle rates follow the braking rule only up to O(T^2) per sample: with both angles braking
+//! at once the integration can pass a limit by about 1e-5 rad. [`project`] then puts the integrated
+//! attitude back on the limit (roll and pitch clamped, yaw kept), so the bounds hold exactly
+//! (fmu-controller/tests/tilt_limit.rs checks it over random commands). The pitch limit also keeps the
 //! reference away from the roll-pitch-yaw singularity at theta = 90 deg (`theta_max` < 85 deg is
 //! required).
 
@@ -135,6 +136,21 @@ fn range_bounds(x: f64, w: f64, x_max: f64, a: f64, t_s: f64) -> (f64, f64) {
     let up = max_next_rate(x_max - x, w, a, t_s);
     let down = -max_next_rate(x + x_max, -w, a, t_s);
     (((down - w) / t_s).min(a), ((up - w) / t_s).max(-a))
+}
+
+/// Clamps the roll and pitch of `r` to the limits, keeping its yaw; returns whether it did. The
+/// SO(3) integration's O(T^2) excess over a limit (module docs) is removed here.
+pub fn project(p: &TiltParams, r: &mut Matrix3<f64>) -> bool {
+    let v = rpy(r);
+    let (phi, theta) = (
+        v.x.clamp(-p.phi_max, p.phi_max),
+        v.y.clamp(-p.theta_max, p.theta_max),
+    );
+    if phi == v.x && theta == v.y {
+        return false;
+    }
+    *r = nalgebra::Rotation3::from_euler_angles(phi, theta, v.z).into_inner();
+    true
 }
 
 /// What the limit did at a sample.

@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3, Vector6};
 
 use crate::input_shaper::{
-    limit_tilt, Saturation, TiltActivity, TiltParams, Tracker, TrackingParams, TrackingState,
+    limit_tilt, project_tilt, Saturation, TiltActivity, TiltParams, Tracker, TrackingParams,
+    TrackingState,
 };
 use crate::model::rotation::rpy_from_rotation;
 
@@ -147,6 +148,9 @@ impl PayloadTrajectory {
         // Renormalise so that round-off does not accumulate over long runs.
         self.q = UnitQuaternion::new_normalize((step * self.q).into_inner());
         self.r = self.q.to_rotation_matrix().into_inner();
+        if project_tilt(&self.tilt, &mut self.r) {
+            self.q = UnitQuaternion::from_matrix(&self.r);
+        }
         out
     }
 }
