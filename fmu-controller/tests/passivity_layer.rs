@@ -480,7 +480,8 @@ fn the_fmu_starts_full_and_renders_a_command_at_once() {
     assert_eq!(real(&mut l, "haptic.tau[3]"), 0.0);
     l.set_integer("mode", 1).unwrap();
     assert_eq!(real(&mut l, "haptic.tau[1]"), 0.0);
-    assert_eq!(real(&mut l, "haptic.tau[3]"), 0.7);
+    assert_eq!(real(&mut l, "haptic.tau[3]"), 0.0);
+    assert_eq!(real(&mut l, "haptic.tau[6]"), 0.7);
 }
 
 /// Gauss-Seidel at `H`: the device's position and velocity into the command and the layer, the

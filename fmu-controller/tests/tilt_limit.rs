@@ -152,10 +152,7 @@ fn roll_and_pitch_stay_within_their_limits_over_random_commands() {
     // its Eq. 48 acceleration (up to A), mixed by E(v) and its E_dot v_dot term: sqrt(3) A and a
     // little more (measured 1.78 A over these runs); 2 A would mean the rule braked harder than A
     // on an angle.
-    assert!(
-        a_worst <= 2.0,
-        "|omega_dot_ref| = {a_worst} A"
-    );
+    assert!(a_worst <= 2.0, "|omega_dot_ref| = {a_worst} A");
     // omega_ref integrates the limited acceleration held over a sample: the rule, written for the
     // angles' rates, keeps |omega_ref| within V to O(T^2) (measured 3.5e-6 V over these runs).
     assert!(v_worst <= 1.0 + 1e-5, "|omega_ref| = {v_worst} V");

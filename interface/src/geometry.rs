@@ -4,8 +4,9 @@
 //! payload centre at one elevation from one height, all cable lines would meet in one point and the
 //! 6 x m wrench matrix of Eq. 21 would have rank 3. Here the azimuths alternate +-[`AZIMUTH_OFFSET`]
 //! around the radial direction (both signs, so yaw moments of both signs exist with positive
-//! tensions), and the offset is large (45 deg) so that the payload can be rolled and pitched by 12 deg
-//! and more with every tension inside [0.1, 10] N ([`LAYOUT`], docs/formation-layout.md). Neighbours
+//! tensions), and the offset is large (30 deg) so that the payload can be rolled and pitched by up to
+//! 15 deg with a feasible tension distribution in [0.1, 10] N ([`LAYOUT`], docs/formation-layout.md: at
+//! (12, 12) deg on t_min, without reserve; 45 deg would have one but fails the passage). Neighbours
 //! that turn towards each other get a wider angular gap ([`GAP_SHIFT`]) so that quadrotors keep apart
 //! at low elevations.
 
@@ -40,12 +41,12 @@ pub const ELEVATION_MAX: f64 = 70.0 * PI / 180.0;
 /// Azimuth offset of each cable from the radial direction of its attachment point (rad), for
 /// up to [`LAYOUT_MAX_CABLES`] cables: large, so that the cables on each side of the box pull
 /// along it and the formation can hold the payload tilted (docs/formation-layout.md).
-pub const AZIMUTH_OFFSET: f64 = 45.0 * PI / 180.0;
+pub const AZIMUTH_OFFSET: f64 = 30.0 * PI / 180.0;
 /// Angular shift of the attachment points, as a fraction of the nominal spacing 2 pi / m: the
 /// neighbours that turn towards each other start 1.8 spacings apart, the others 0.2.
 pub const GAP_SHIFT: f64 = 0.4;
 /// Heights z of the attachment points in F_P (m) of the even and the odd cables: every cable on
-/// the top face's edge, so that a cable leaving at 45 deg from radial never cuts into the box.
+/// the top face's edge, so that a cable leaving far from radial never cuts into the box.
 pub const ATTACHMENT_HEIGHTS: [f64; 2] = [PAYLOAD_SIZE[2] / 2.0, PAYLOAD_SIZE[2] / 2.0];
 
 /// The shipped formation layout for up to [`LAYOUT_MAX_CABLES`] cables: what [`attachment_point`]

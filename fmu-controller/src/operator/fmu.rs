@@ -62,6 +62,7 @@ fn parameters(t: &mut Table<Fmu>) {
     t.tunable("lambda_trn", "1/s", "the device's Eq. 46 translation scaling as the person has learned it", place!(s.params.steering.lambda_trn)).min(0.0);
     t.tunable("lambda_rot", "rad/(m.s)", "the device's Eq. 46 rotation scaling as the person has learned it", place!(s.params.steering.lambda_rot)).min(0.0);
     t.tunable("f_block", "N", "feedback force against the wish that counts as a push-back", place!(s.params.reactions.f_block)).min(0.0);
+    t.tunable("f_block_rot", "N", "the same in rotation mode (Eq. 47's rate mismatch in rad/s gives less force)", place!(s.params.reactions.f_block_rot)).min(0.0);
     t.tunable("t_block", "s", "how long a push-back lasts before the person squeezes the formation", place!(s.params.reactions.t_block)).min(0.0);
     t.tunable("t_extra", "s", "how long the person keeps squeezing after the push-back ends", place!(s.params.reactions.t_extra)).min(0.0);
     t.tunable("t_squeeze_max", "s", "the longest the person holds the squeeze button in one go", place!(s.params.reactions.t_squeeze_max)).min(0.0);

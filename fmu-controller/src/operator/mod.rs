@@ -88,6 +88,14 @@ impl OperatorParams {
     }
 }
 
+/// The reactions with the push-back threshold of the device mode in use.
+fn threshold_for(p: &ReactionParams, mode: i32) -> ReactionParams {
+    ReactionParams {
+        f_block: if mode == 1 { p.f_block_rot } else { p.f_block },
+        ..*p
+    }
+}
+
 /// One step of the person over `h` (s): decides the wish from what is seen, reacts to what is
 /// felt, moves the hand. `task` absent: the person holds the stylus still at the centre.
 pub fn step(p: &OperatorParams, task: Option<&Task>, x: &mut OperatorState, s: &Senses, h: f64) {
@@ -105,7 +113,12 @@ pub fn step(p: &OperatorParams, task: Option<&Task>, x: &mut OperatorState, s: &
         None => Wish::default(),
     };
     x.opposition = opposition(&s.feedback, &x.wish.q_d);
-    x.reactions
-        .advance(&p.reactions, x.opposition, s.clearance, h);
+    x.reactions.advance(
+        &threshold_for(&p.reactions, x.wish.mode),
+        x.opposition,
+        s.clearance,
+        x.leg,
+        h,
+    );
     x.hand.advance(&p.hand, &x.wish.q_d, &s.q, &s.q_dot, h);
 }

@@ -7,9 +7,11 @@
 //!   rises at the button rate, the formation narrows) and keeps it pressed until the push-back has
 //!   been gone for `t_extra` (s), a margin the person adds once the system moves again, or for
 //!   `t_squeeze_max` (s) at most.
-//! - *Clear*: once the formation was squeezed and the clearance the person sees (the closest part to
-//!   any obstacle, m) has stayed above `d_open` for `t_open` (s), the person presses "down" for as
-//!   long as "up" was pressed, restoring the formation.
+//! - *Clear*: once the formation was squeezed and either the clearance the person sees (the closest
+//!   part to any obstacle, m) has stayed above `d_open` for `t_open` (s), or the leg of the task the
+//!   squeeze was for is done (the manoeuvre it was needed for is over; Section 5.1.2's operator
+//!   opens after the yaw among the columns), the person presses "down" for as long as "up" was
+//!   pressed, restoring the formation.
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -17,8 +19,11 @@ use serde::{Deserialize, Serialize};
 /// Thresholds and delays (tunable).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ReactionParams {
-    /// Opposing force that counts as a push-back (N).
+    /// Opposing force that counts as a push-back in translation (device mode 0) (N).
     pub f_block: f64,
+    /// The same in rotation (mode 1) (N): Eq. 47 renders a rate mismatch in rad/s there, and the
+    /// person's rotation commands are smaller, so the same share of the full push-back is less force.
+    pub f_block_rot: f64,
     /// How long a push-back lasts before the person squeezes (s).
     pub t_block: f64,
     /// How long the person keeps squeezing after the push-back ends (s).
@@ -33,7 +38,8 @@ pub struct ReactionParams {
 }
 
 impl Default for ReactionParams {
-    /// `f_block` = 0.3 N: above the Omni's 0.26 N backdrive friction, which a user learns not to
+    /// `f_block` = 0.3 N, `f_block_rot` = 0.1 N: about a third of the push-back of a fully blocked
+    /// command (k2 = 2 N.s/m times the person's 0.4 m/s, resp. 0.15 rad/s), and 0.3 N is above the Omni's 0.26 N backdrive friction, which a user learns not to
     /// read as a message, and an order above the hand's force detection threshold in a pen-hold
     /// posture (Israr, Choi & Tan, IROS 2006). `t_block` = 1 s: a reaction time (0.2-0.3 s) plus
     /// the moment it takes to judge that the push-back persists. `t_extra` = 1 s of margin.
@@ -44,6 +50,7 @@ impl Default for ReactionParams {
     fn default() -> Self {
         ReactionParams {
             f_block: 0.3,
+            f_block_rot: 0.1,
             t_block: 1.0,
             t_extra: 1.0,
             t_squeeze_max: 4.0,
@@ -57,6 +64,7 @@ impl ReactionParams {
     pub fn validate(&self) -> Result<(), String> {
         let ok = [
             self.f_block,
+            self.f_block_rot,
             self.t_block,
             self.t_extra,
             self.t_squeeze_max,
@@ -111,6 +119,8 @@ pub struct Reactions {
     clear_for: f64,
     /// "down" still to be pressed (s).
     opening_left: f64,
+    /// The task leg during which the person squeezed.
+    squeeze_leg: usize,
 }
 
 /// The force opposing the intended stylus direction (N): `-f . q_d / |q_d|`, 0 without intention.
@@ -124,8 +134,16 @@ pub fn opposition(feedback: &Vector3<f64>, q_d: &Vector3<f64>) -> f64 {
 }
 
 impl Reactions {
-    /// Advances the memory by `h` (s) given the felt opposition (N) and the seen clearance (m).
-    pub fn advance(&mut self, p: &ReactionParams, opposition: f64, clearance: f64, h: f64) {
+    /// Advances the memory by `h` (s) given the felt opposition (N), the seen clearance (m) and the
+    /// task leg being flown.
+    pub fn advance(
+        &mut self,
+        p: &ReactionParams,
+        opposition: f64,
+        clearance: f64,
+        leg: usize,
+        h: f64,
+    ) {
         let pushed = opposition > p.f_block;
         self.blocked_for = if pushed { self.blocked_for + h } else { 0.0 };
         match self.phase {
@@ -135,6 +153,7 @@ impl Reactions {
             {
                 self.phase = Phase::Squeezing;
                 self.released_for = 0.0;
+                self.squeeze_leg = leg;
                 self.squeezed = (self.squeezed - self.opening_left).max(0.0);
                 self.opening_left = 0.0;
             }
@@ -160,7 +179,8 @@ impl Reactions {
                 } else {
                     0.0
                 };
-                if self.squeezed > 0.0 && self.clear_for >= p.t_open {
+                let done = leg != self.squeeze_leg;
+                if self.squeezed > 0.0 && (self.clear_for >= p.t_open || done) {
                     self.phase = Phase::Opening;
                     self.opening_left = self.squeezed;
                 }
@@ -180,7 +200,7 @@ mod tests {
 
     fn run(r: &mut Reactions, p: &ReactionParams, opposition: f64, clearance: f64, seconds: f64) {
         for _ in 0..(seconds / 0.002).round() as usize {
-            r.advance(p, opposition, clearance, 0.002);
+            r.advance(p, opposition, clearance, 0, 0.002);
         }
     }
 
@@ -213,7 +233,7 @@ mod tests {
         assert_eq!(r.buttons(), (false, true));
         let mut pressed = 0.0f64;
         while r.phase == Phase::Opening {
-            r.advance(&p, 0.0, 1.5, 0.002);
+            r.advance(&p, 0.0, 1.5, 0, 0.002);
             pressed += 0.002;
         }
         // Squeezed from 1.0 s to the release: 3.1 s of push-back, then t_extra; "down" was
@@ -228,6 +248,17 @@ mod tests {
         run(&mut r, &p, 0.8, 0.4, 1.0 + p.t_squeeze_max + 0.1);
         assert_eq!(r.phase, Phase::Steering);
         assert!((r.squeezed - p.t_squeeze_max).abs() < 0.01);
+    }
+
+    #[test]
+    fn the_person_opens_once_the_squeezed_leg_is_done_even_near_obstacles() {
+        let p = ReactionParams::default();
+        let mut r = Reactions::default();
+        run(&mut r, &p, 0.8, 0.4, 2.0);
+        run(&mut r, &p, 0.0, 0.4, 2.0);
+        assert_eq!(r.phase, Phase::Steering);
+        r.advance(&p, 0.0, 0.4, 1, 0.002);
+        assert_eq!(r.buttons(), (false, true));
     }
 
     #[test]

@@ -2,13 +2,17 @@
 //! controller's Eq. 47 command and the haptic device, as an FMI 2.0 Co-Simulation model.
 //!
 //! Time: at a communication point the layer reads the device position `haptic.q[k]` and the
-//! command `haptic.tau_cmd[k]`, books the step that just ended and decides the force `haptic.tau[k]`
+//! command `haptic.tau_cmd[k]`, books the step that just ended and decides the force `haptic.tau`
 //! the device holds over the next step. The force and the energy book are functions of those inputs
 //! at the same instant (they feed through): a master must pass the layer's outputs to the device at
 //! the same communication point, as a Gauss-Seidel master ordered by the declared dependencies does
 //! (`cosim`). Under a Jacobi master (libcosim) the device gets the force one step late, and the
 //! exact bound of the module docs no longer holds. doStep(t, h) commits the decision taken at `t`
 //! and records `h`, the length over which the force is held.
+//!
+//! The mode is an input, the device's (the person switches it): the rendered force leaves as the
+//! matching part of `haptic.tau[1..6]` (1-3 in mode 0, 4-6 in mode 1, the rest 0), which the
+//! device takes in the same mode.
 //!
 //! FMU state: parameters, mode, inputs and the layer's state as serde values; a restore checks the
 //! parameters and the mode before it changes anything.
@@ -70,7 +74,6 @@ fn parameters(t: &mut Table<Fmu>) {
     t.fixed("alpha", "1", "fraction of the damping's dissipation harvested, in [0, 1]", place!(s.params.alpha)).min(0.0).max(1.0);
     t.fixed("T", "s", "sample time: the longest communication step the exact energy bound holds for", place!(s.params.t_s)).min(0.0);
     t.fixed("tau_peak", "N", "peak force per axis; the command is limited to it first (Phantom Omni: 3.3 N)", place!(s.params.tau_peak)).min(0.0);
-    t.tunable("mode", "1", "which part of Eq. 47 is rendered: 0 = tau_HD[1..3] (translation), 1 = tau_HD[4..6] (rotation, 1 N per N.m)", place!(s.mode));
 }
 
 #[rustfmt::skip]
@@ -78,13 +81,15 @@ fn inputs(t: &mut Table<Fmu>) {
     for k in 0..3 { t.input(position(k), "m", "haptic device tip position q, F_HD", place!(s.inputs.q[k])); }
     for k in 0..3 { t.input(command(k), "N", "Eq. 47 command tau_HD, force, F_HD (rendered in mode 0)", place!(s.inputs.tau_cmd[k])); }
     for k in 3..6 { t.input(command(k), "N.m", "Eq. 47 command tau_HD, torque (rendered in mode 1 on device axis k-3)", place!(s.inputs.tau_cmd[k])); }
+    t.input("mode", "", "which part of Eq. 47 is rendered, as the device's mode (the person switches it): 0 = tau_HD[1..3] (translation), 1 = tau_HD[4..6] (rotation, 1 N per N.m); another value is refused at the step", place!(s.mode));
 }
 
 #[rustfmt::skip]
 fn outputs(t: &mut Table<Fmu>) {
-    let all: Vec<String> = (0..3).map(position).chain((0..6).map(command)).collect();
+    let all: Vec<String> = (0..3).map(position).chain((0..6).map(command)).chain(["mode".to_string()]).collect();
     let q: Vec<String> = (0..3).map(position).collect();
-    for k in 0..3 { t.output(haptic_force(k), "N", "force for the device to render, held over the step: the command, scaled down when the reservoir is short, F_HD", &all, move |s: &Fmu| at(&s.pending.tau, k)); }
+    for k in 0..3 { t.output(haptic_force(k), "N", "force for the device to render in mode 0, held over the step: the command, scaled down when the reservoir is short, F_HD (0 in mode 1)", &all, move |s: &Fmu| if s.mode == 0 { at(&s.pending.tau, k) } else { 0.0 }); }
+    for k in 3..6 { t.output(haptic_force(k), "N.m", "the same in mode 1, on device axis k-3, 1 N per N.m (0 in mode 0)", &all, move |s: &Fmu| if s.mode == 1 { at(&s.pending.tau, k - 3) } else { 0.0 }); }
     t.output("passivity.energy", "J", "energy reservoir E after this sample's set-position jump", &all, |s: &Fmu| s.pending.reservoir);
     t.output("passivity.energy_spring", "J", "energy stored in the virtual spring |tau|^2 / (2 K_eff)", &all, |s: &Fmu| s.pending.spring);
     t.output("passivity.energy_out", "J", "energy delivered to the device so far, sum tau . dq (never above E_0 + energy_in)", &q, |s: &Fmu| s.pending.energy_out);
@@ -159,10 +164,6 @@ impl Model for PassivityLayerFmu {
         self.restart()
     }
 
-    fn retune(&mut self) -> Result<(), String> {
-        Rendered::from_mode(self.mode).map(|_| ())
-    }
-
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {
         self.restart()
     }
@@ -175,6 +176,7 @@ impl Model for PassivityLayerFmu {
     /// Commits the decision at `t` (the force held over `[t, t + h)`); the outputs then show the
     /// decision at `t + h` for the inputs as they are until the importer sets new ones.
     fn do_step(&mut self, _ctx: &Context, _t: f64, h: f64) -> Result<StepOutcome, String> {
+        Rendered::from_mode(self.mode)?;
         if !self.inputs.q.iter().all(|x| x.is_finite()) {
             return Err(format!(
                 "passivity layer: device position {:?} m is not finite",
