@@ -9,8 +9,9 @@
 //!
 //! The operator visits the waypoints in order, then the goal. A waypoint names a payload position
 //! (the operator translates: device mode 0), a payload roll-pitch-yaw (it rotates: mode 1), or both
-//! (position first, then attitude). A waypoint is reached when the payload is inside its box and
-//! within `rpy_tolerance` of its attitude.
+//! (position first, then attitude), and optionally the cables' elevation ^P eta (rad) to fly it at
+//! (the operator sets it with the buttons first). A waypoint is reached when the payload is inside
+//! its box, within `rpy_tolerance` of its attitude and, if it names one, at its elevation.
 
 use serde::{Deserialize, Serialize};
 
@@ -18,6 +19,9 @@ use serde::{Deserialize, Serialize};
 pub const DEFAULT_HALF_EXTENTS: [f64; 3] = [0.3, 0.3, 0.3];
 /// Attitude tolerance when the file does not give one (rad): 0.3 deg, the paper's accuracy.
 pub const DEFAULT_RPY_TOLERANCE: f64 = 0.3 * std::f64::consts::PI / 180.0;
+/// How close the formation's elevation must come to a waypoint's (rad): 0.5 deg, 0.05 s of a
+/// button at the paper's 0.1 rad/s.
+pub const ELEVATION_TOLERANCE: f64 = 0.5 * std::f64::consts::PI / 180.0;
 
 fn default_half_extents() -> [f64; 3] {
     DEFAULT_HALF_EXTENTS
@@ -43,6 +47,9 @@ pub struct Waypoint {
     /// Largest attitude error, per angle, that counts as reached (rad).
     #[serde(default = "default_rpy_tolerance")]
     pub rpy_tolerance: f64,
+    /// The cables' elevation ^P eta (rad) to fly this leg at; absent: as it is.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub elevation: Option<f64>,
 }
 
 impl Waypoint {
@@ -62,7 +69,22 @@ impl Waypoint {
         inside && aligned
     }
 
+    /// Whether the formation at elevation `eta` (rad) has this waypoint's elevation (or it names none).
+    pub fn shaped(&self, eta: f64) -> bool {
+        self.elevation
+            .is_none_or(|e| (eta - e).abs() <= ELEVATION_TOLERANCE)
+    }
+
     fn check(&self) -> Result<(), String> {
+        if !self
+            .elevation
+            .is_none_or(|e| e.is_finite() && e > 0.0 && e < std::f64::consts::FRAC_PI_2)
+        {
+            return Err(format!(
+                "elevation {:?} rad must be in (0, pi/2)",
+                self.elevation
+            ));
+        }
         if self.position.is_none() && self.rpy.is_none() {
             return Err("names neither a position nor an rpy".into());
         }
@@ -141,6 +163,7 @@ mod tests {
             half_extents: [0.5, 0.5, 0.3],
             rpy: None,
             rpy_tolerance: DEFAULT_RPY_TOLERANCE,
+            elevation: None,
         }
     }
 

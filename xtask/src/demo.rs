@@ -21,9 +21,9 @@ use crate::loop_summary::{self, Table};
 use crate::person_loop::{self, DEVICE, OPERATOR, PASSIVITY};
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
-use crate::shared_figures;
 use crate::workspace::Workspace;
 use crate::{dist, Result};
+use crate::{paper_figures, shared_figures};
 
 /// Simulated time of the single-FMU runs, s.
 const STOP_TIME: &str = "10";
@@ -46,6 +46,8 @@ struct Scripted {
     world: Option<&'static str>,
     /// What the figure shows against the reference, besides the tensions.
     coordinates: [Coordinate; 3],
+    /// The paper's figures of the experiment, `results/<name>-figures.svg`, if it is one.
+    paper_layout: Option<paper_figures::Layout>,
 }
 
 /// The scripted translation and yaw, the paper's translation task through the narrow passage of
@@ -58,6 +60,7 @@ const SCRIPTS: [Scripted; 4] = [
         stop_time: 20.0,
         world: None,
         coordinates: TRANSLATION,
+        paper_layout: None,
     },
     Scripted {
         operator: Operator::Model,
@@ -65,6 +68,7 @@ const SCRIPTS: [Scripted; 4] = [
         stop_time: 100.0,
         world: None,
         coordinates: TRANSLATION,
+        paper_layout: Some(paper_figures::Layout::Translation),
     },
     Scripted {
         operator: Operator::Script("operator-scripts/narrow-passage.csv"),
@@ -72,6 +76,7 @@ const SCRIPTS: [Scripted; 4] = [
         stop_time: 95.0,
         world: None,
         coordinates: TRANSLATION,
+        paper_layout: None,
     },
     Scripted {
         operator: Operator::Model,
@@ -79,6 +84,7 @@ const SCRIPTS: [Scripted; 4] = [
         stop_time: 40.0,
         world: Some("columns.json"),
         coordinates: ROTATION,
+        paper_layout: Some(paper_figures::Layout::Rotation),
     },
 ];
 
@@ -164,6 +170,18 @@ fn recorded_person() -> Vec<String> {
     for what in ["energy", "energy_out", "energy_in", "modulated"] {
         v.push(format!("{PASSIVITY}.passivity.{what}"));
     }
+    // The paper's figures (paper_figures): the formation's angles, the shaped velocities.
+    for i in 1..=M {
+        for what in ["eta_des", "alpha_ref", "alpha_des"] {
+            v.push(format!("{CONTROLLER}.cable[{i}].{what}"));
+        }
+        if i > 1 {
+            v.push(format!("{CONTROLLER}.cable[{i}].eta_ref"));
+        }
+    }
+    for k in 1..=3 {
+        v.push(format!("{CONTROLLER}.ref.omega[{k}]"));
+    }
     v
 }
 
@@ -198,6 +216,7 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         stop_time,
         world,
         coordinates,
+        paper_layout,
     } = *scripted;
     // Both FMUs must read the same world (docs/interface.md, "World and start"): given once, for
     // every component that has the parameter ("*").
@@ -268,6 +287,11 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
     )?;
     let figure = results.join(format!("{name}.svg"));
     loop_plot::plot(&table, M, coordinates, &figure)?;
+    if let Some(layout) = paper_layout {
+        let paper = results.join(format!("{name}-figures.svg"));
+        paper_figures::plot(&table, M, layout, &paper)?;
+        println!("wrote {} (the paper's layout)", paper.display());
+    }
     println!("closed loop, operated by {who}:");
     for (what, value) in loop_summary::report(&summary)
         .into_iter()

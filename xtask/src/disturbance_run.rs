@@ -14,10 +14,11 @@ use acts_interface::disturbances::{self, Schedule};
 use acts_interface::{signals, M};
 use serde::Serialize;
 
-use crate::closed_loop::{self, PLANT};
+use crate::closed_loop::{self, CONTROLLER, PLANT};
 use crate::loop_plot;
 use crate::loop_summary::{self, Disturbed, Table};
 use crate::process::{self, cargo};
+use crate::shared_figures::{self, SharedFigures};
 use crate::workspace::Workspace;
 use crate::Result;
 
@@ -75,6 +76,9 @@ struct ModelSummary {
     sequences: Vec<SequenceSummary>,
     contacts: f64,
     real_time_factor: f64,
+    /// The experiments' common figures (operator, DIB intervals, attitude, feedback force).
+    #[serde(flatten)]
+    shared: SharedFigures,
 }
 
 #[derive(Serialize)]
@@ -106,6 +110,14 @@ fn recorded() -> Vec<String> {
         }
     }
     v.push(format!("{PLANT}.contacts"));
+    // The experiments' common figures (shared_figures).
+    for k in 1..=3 {
+        v.push(format!("{CONTROLLER}.ref.rpy[{k}]"));
+        v.push(format!("{CONTROLLER}.haptic.tau[{k}]"));
+    }
+    for what in ["blocked_trn", "blocked_rot"] {
+        v.push(format!("{CONTROLLER}.dib.{what}"));
+    }
     v
 }
 
@@ -188,6 +200,8 @@ pub fn run(ws: &Workspace, results: &Path) -> Result<()> {
                 .copied()
                 .unwrap_or(f64::NAN),
             real_time_factor: figures.real_time_factor,
+            // The operator's table commands nothing: the forces are the plant's inputs; no goal.
+            shared: shared_figures::figures(&table, "script", None)?,
         });
         println!("wrote {} and {}", csv.display(), figure.display());
     }

@@ -17,10 +17,10 @@ use crate::Result;
 const T_MIN: f64 = 0.1;
 const T_MAX: f64 = 10.0;
 
-type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+pub(crate) type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
 /// One panel's curves: (label, samples, colour).
-type Curves<'a> = Vec<(String, &'a [f64], RGBColor)>;
+pub(crate) type Curves<'a> = Vec<(String, &'a [f64], RGBColor)>;
 
 /// The figure white, in four panels: top left, top right, bottom left, bottom right.
 fn quadrants<'a>(root: &Area<'a>) -> Result<[Area<'a>; 4]> {
@@ -204,7 +204,7 @@ fn y_range(curves: &Curves, marks: &[f64]) -> Range<f64> {
 
 /// One chart: `curves` over time `t`, horizontal dashed lines at `marks`, the time intervals
 /// `shade` in light grey.
-fn panel(
+pub(crate) fn panel(
     area: &Area,
     title: &str,
     y_desc: &str,

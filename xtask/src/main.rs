@@ -19,6 +19,7 @@ mod files;
 mod loop_plot;
 mod loop_summary;
 mod packaged_at;
+mod paper_figures;
 mod person_loop;
 mod process;
 mod python;

@@ -105,7 +105,11 @@ pub fn ssd() -> String {
         .map(|(_, o, u)| Port::real(o.as_str(), u))
         .collect();
     let clearance_out = vec![Port::real("clearance.min", "m")];
-    let clearance_in = vec![Port::real("clearance", "m")];
+    let clearance_in = vec![
+        Port::real("clearance", "m"),
+        Port::real("formation.eta", "rad"),
+    ];
+    let formation_out = vec![Port::real("cable[1].eta_des", "rad")];
     let layer_q: Vec<Port> = (1..=3)
         .map(|k| Port::real(format!("haptic.q[{k}]"), "m"))
         .collect();
@@ -176,6 +180,7 @@ pub fn ssd() -> String {
             (&operator_commands, "input"),
             (&commands, "output"),
             (&haptic, "output"),
+            (&formation_out, "output"),
         ],
         &[],
         Some(&ssv),
@@ -214,6 +219,11 @@ pub fn ssd() -> String {
     }
     connections(&mut x, &seen, PLANT, OPERATOR);
     connection(&mut x, (PLANT, "clearance.min"), (OPERATOR, "clearance"));
+    connection(
+        &mut x,
+        (CONTROLLER, "cable[1].eta_des"),
+        (OPERATOR, "formation.eta"),
+    );
     x.push_str("    </ssd:Connections>\n  </ssd:System>\n");
     default_experiment(&mut x, STOP_TIME);
     x.push_str("</ssd:SystemStructureDescription>\n");
@@ -246,7 +256,12 @@ mod tests {
         for name in ["hand.f[3]", "button.up", "mode", "haptic.tau[6]"] {
             assert!(ends.contains(&(DEVICE.into(), name.into())), "{name}");
         }
-        for name in ["stylus.feedback[1]", "clearance", "payload.q[4]"] {
+        for name in [
+            "stylus.feedback[1]",
+            "clearance",
+            "payload.q[4]",
+            "formation.eta",
+        ] {
             assert!(ends.contains(&(OPERATOR.into(), name.into())), "{name}");
         }
         assert!(ends.contains(&(CONTROLLER.into(), "hmn.eta_rate".into())));

@@ -35,7 +35,7 @@ fn column<'a>(r: &'a Table, name: &str) -> Option<&'a [f64]> {
 }
 
 /// Intervals where any of `columns` is set (> 0.5), from the rows' times.
-fn intervals(t: &[f64], columns: &[&[f64]]) -> Vec<[f64; 2]> {
+pub(crate) fn intervals(t: &[f64], columns: &[&[f64]]) -> Vec<[f64; 2]> {
     let mut out = Vec::new();
     let mut start: Option<f64> = None;
     for (j, &tj) in t.iter().enumerate() {

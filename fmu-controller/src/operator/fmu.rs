@@ -78,14 +78,15 @@ fn inputs(t: &mut Table<Fmu>) {
     for k in 0..3 { t.input(payload_position(k), "m", "payload position the person sees, F_W", place!(s.senses.p[k])); }
     for k in 0..4 { t.input(payload_quaternion(k), "1", "payload attitude the person sees, quaternion (w, x, y, z)", place!(s.payload_q[k])); }
     t.input("clearance", "m", "closest distance of the system to any obstacle, as the person sees it", place!(s.senses.clearance));
+    t.input("formation.eta", "rad", "the cables' elevation the person has set (SharedController cable[1].eta_des), as the person sees the formation", place!(s.senses.eta));
 }
 
 #[rustfmt::skip]
 fn outputs(t: &mut Table<Fmu>) {
     let stylus: Vec<String> = (0..3).flat_map(|k| [indexed("stylus.q[#]", &[k]), indexed("stylus.q_dot[#]", &[k])]).collect();
     for k in 0..3 { t.output(indexed("hand.f[#]", &[k]), "N", "the hand's force on the stylus (grip spring-damper), F_HD", &stylus, move |s: &Fmu| at(&s.hand_force(), k)); }
-    t.output("button.up", "", "stylus button pressed: squeeze the formation (elevation up)", NO_INPUTS, |s: &Fmu| s.state.reactions.buttons().0);
-    t.output("button.down", "", "stylus button pressed: open the formation (elevation down)", NO_INPUTS, |s: &Fmu| s.state.reactions.buttons().1);
+    t.output("button.up", "", "stylus button pressed: squeeze the formation (elevation up)", NO_INPUTS, |s: &Fmu| s.state.buttons().0);
+    t.output("button.down", "", "stylus button pressed: open the formation (elevation down)", NO_INPUTS, |s: &Fmu| s.state.buttons().1);
     t.output("mode", "", "device mode the person selects: 0 translation, 1 rotation", NO_INPUTS, |s: &Fmu| s.state.wish.mode);
     for k in 0..3 { t.output(indexed("wish.v[#]", &[k]), "m/s", "payload velocity the person wants, F_W (0 in mode 1)", NO_INPUTS, move |s: &Fmu| if s.state.wish.mode == 0 { at(&s.state.wish.rate, k) } else { 0.0 }); }
     for k in 0..3 { t.output(indexed("wish.rpy_rate[#]", &[k]), "rad/s", "payload roll-pitch-yaw rates the person wants (0 in mode 0)", NO_INPUTS, move |s: &Fmu| if s.state.wish.mode == 1 { at(&s.state.wish.rate, k) } else { 0.0 }); }
@@ -146,6 +147,7 @@ impl Model for OperatorFmu {
             task: Self::read_task(DEFAULT_WORLD, ctx)?,
             senses: Senses {
                 clearance: 1000.0,
+                eta: acts_interface::geometry::ELEVATION_NOMINAL,
                 ..Senses::default()
             },
             payload_q: [1.0, 0.0, 0.0, 0.0],

@@ -74,14 +74,16 @@ pub struct Wish {
     pub q_d: Vector3<f64>,
 }
 
-/// The wish for waypoint `w` seen from the payload at `p` (m) with attitude `rpy` (rad): translate
-/// first while the waypoint's box is not reached, then rotate; a waypoint without attitude is
-/// flown to its centre (the person settles the payload in the goal box, slowing down).
+/// The wish for waypoint `w` seen from the payload at `p` (m) with attitude `rpy` (rad) and the
+/// formation at elevation `eta` (rad): translate first while the waypoint's box is not reached,
+/// then hold still until the formation has the waypoint's elevation, then rotate; a waypoint
+/// without attitude is flown to its centre (the person settles the payload in the goal box).
 pub fn wish(
     s: &Steering,
     w: &Waypoint,
     p: &[f64; 3],
     rpy: &[f64; 3],
+    eta: f64,
     q_max: &Vector3<f64>,
 ) -> Wish {
     let pose_reached = Waypoint {
@@ -89,6 +91,12 @@ pub fn wish(
         ..w.clone()
     }
     .reached(p, rpy);
+    if pose_reached && w.rpy.is_some() && !w.shaped(eta) {
+        return Wish {
+            mode: 1,
+            ..Wish::default()
+        };
+    }
     match (w.position, w.rpy) {
         (Some(goal), rpy_goal) if !pose_reached || rpy_goal.is_none() => {
             let e = Vector3::from(goal) - Vector3::from(*p);
@@ -137,10 +145,14 @@ fn bounded(q: Vector3<f64>, q_max: &Vector3<f64>) -> Vector3<f64> {
     }
 }
 
-/// The leg the person is on: the first not yet reached, from `k` on (a reached waypoint is left
+/// The leg the person is on: the first not yet reached (pose, and elevation `eta` in rad), from `k` on (a reached waypoint is left
 /// behind; the goal is never left).
-pub fn current_leg(task: &Task, mut k: usize, p: &[f64; 3], rpy: &[f64; 3]) -> usize {
-    while k + 1 < task.legs() && task.leg(k).is_some_and(|w| w.reached(p, rpy)) {
+pub fn current_leg(task: &Task, mut k: usize, p: &[f64; 3], rpy: &[f64; 3], eta: f64) -> usize {
+    while k + 1 < task.legs()
+        && task
+            .leg(k)
+            .is_some_and(|w| w.reached(p, rpy) && w.shaped(eta))
+    {
         k += 1;
     }
     k
@@ -163,12 +175,14 @@ mod tests {
             half_extents: [0.5; 3],
             rpy: None,
             rpy_tolerance: DEFAULT_RPY_TOLERANCE,
+            elevation: None,
         };
         let x = wish(
             &Steering::default(),
             &w,
             &[15.0, 0.0, 4.0],
             &[0.0; 3],
+            0.785,
             &q_max(),
         );
         assert_eq!(x.mode, 0);
@@ -191,12 +205,53 @@ mod tests {
             half_extents: [0.3; 3],
             rpy: Some([0.2, 0.0, 0.77]),
             rpy_tolerance: DEFAULT_RPY_TOLERANCE,
+            elevation: None,
         };
-        let x = wish(&Steering::default(), &w, &[0.0; 3], &[0.0; 3], &q_max());
+        let x = wish(
+            &Steering::default(),
+            &w,
+            &[0.0; 3],
+            &[0.0; 3],
+            0.785,
+            &q_max(),
+        );
         assert_eq!(x.mode, 1);
         assert!(
             (x.rate.z - 0.15).abs() < 1e-12 && (x.rate.x - 0.12).abs() < 1e-12 && x.rate.y == 0.0
         );
+    }
+
+    #[test]
+    fn an_attitude_waypoint_at_another_elevation_waits_for_the_formation() {
+        let w = Waypoint {
+            position: None,
+            half_extents: [0.3; 3],
+            rpy: Some([0.2, 0.2, 0.77]),
+            rpy_tolerance: DEFAULT_RPY_TOLERANCE,
+            elevation: Some(0.61),
+        };
+        let x = wish(
+            &Steering::default(),
+            &w,
+            &[0.0; 3],
+            &[0.0; 3],
+            0.785,
+            &q_max(),
+        );
+        assert_eq!(
+            (x.mode, x.rate),
+            (1, Vector3::zeros()),
+            "holds still while the formation changes"
+        );
+        let x = wish(
+            &Steering::default(),
+            &w,
+            &[0.0; 3],
+            &[0.0; 3],
+            0.612,
+            &q_max(),
+        );
+        assert!(x.rate.norm() > 0.1, "rotates once the elevation is there");
     }
 
     #[test]
@@ -206,13 +261,17 @@ mod tests {
             half_extents: [0.5; 3],
             rpy: None,
             rpy_tolerance: DEFAULT_RPY_TOLERANCE,
+            elevation: None,
         };
         let task = Task {
             waypoints: vec![at(0.0), at(5.0)],
             goal: at(10.0),
         };
-        assert_eq!(current_leg(&task, 0, &[0.1, 0.0, 0.0], &[0.0; 3]), 1);
-        assert_eq!(current_leg(&task, 0, &[3.0, 0.0, 0.0], &[0.0; 3]), 0);
-        assert_eq!(current_leg(&task, 2, &[10.0, 0.0, 0.0], &[0.0; 3]), 2);
+        assert_eq!(current_leg(&task, 0, &[0.1, 0.0, 0.0], &[0.0; 3], 0.785), 1);
+        assert_eq!(current_leg(&task, 0, &[3.0, 0.0, 0.0], &[0.0; 3], 0.785), 0);
+        assert_eq!(
+            current_leg(&task, 2, &[10.0, 0.0, 0.0], &[0.0; 3], 0.785),
+            2
+        );
     }
 }

@@ -40,6 +40,8 @@ pub struct Senses {
     pub rpy: [f64; 3],
     /// Closest distance of the system to any obstacle (m).
     pub clearance: f64,
+    /// The cables' elevation ^P eta the person has set (rad): the formation's shape on screen.
+    pub eta: f64,
 }
 
 /// The person's memory between steps.
@@ -55,6 +57,18 @@ pub struct OperatorState {
     pub opposition: f64,
     /// Whether the goal has been reached (stays true once reached).
     pub goal_reached: bool,
+    /// The button the person holds to give the formation the leg's elevation: +1 up, -1 down.
+    pub shaping: i8,
+}
+
+impl OperatorState {
+    /// The buttons (up, down): the reactions' while they squeeze or open, else the shaping's.
+    pub fn buttons(&self) -> (bool, bool) {
+        match self.reactions.buttons() {
+            (false, false) => (self.shaping > 0, self.shaping < 0),
+            pressed => pressed,
+        }
+    }
 }
 
 /// Every parameter of the person.
@@ -101,12 +115,23 @@ fn threshold_for(p: &ReactionParams, mode: i32) -> ReactionParams {
 pub fn step(p: &OperatorParams, task: Option<&Task>, x: &mut OperatorState, s: &Senses, h: f64) {
     x.wish = match task {
         Some(task) => {
-            x.leg = current_leg(task, x.leg, &s.p, &s.rpy);
+            x.leg = current_leg(task, x.leg, &s.p, &s.rpy, s.eta);
             if x.leg + 1 == task.legs() && task.goal.reached(&s.p, &s.rpy) {
                 x.goal_reached = true;
             }
-            match task.leg(x.leg) {
-                Some(w) => wish(&p.steering, w, &s.p, &s.rpy, &p.q_max),
+            let w = task.leg(x.leg);
+            x.shaping = match w.and_then(|w| w.elevation) {
+                Some(e) if !w.is_some_and(|w| w.shaped(s.eta)) => {
+                    if e > s.eta {
+                        1
+                    } else {
+                        -1
+                    }
+                }
+                _ => 0,
+            };
+            match w {
+                Some(w) => wish(&p.steering, w, &s.p, &s.rpy, s.eta, &p.q_max),
                 None => Wish::default(),
             }
         }
