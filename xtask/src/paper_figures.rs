@@ -191,7 +191,7 @@ fn rotation_inputs(r: &Table) -> Result<Vec<Spec>> {
         .zip(RPY)
         .flat_map(|(k, n)| {
             [
-                (format!("{n}"), format!("plant.truth.payload.rpy[{k}]")),
+                (n.to_string(), format!("plant.truth.payload.rpy[{k}]")),
                 (format!("{n} ref"), format!("controller.ref.rpy[{k}]")),
             ]
         })
