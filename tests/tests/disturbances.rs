@@ -127,7 +127,8 @@ fn window(r: &Table, p0: [f64; 3], t0: f64, t1: f64) -> Window {
 }
 
 /// The loop's run under D1-D4 with this `cable.model`: per sequence the window during it.
-fn ride_out(cable_model: i32) -> Vec<Window> {
+/// Runs D1-D4 with `cable_model`; returns each sequence's window and the pause's after it.
+fn ride_out(cable_model: i32) -> Vec<(Window, Window)> {
     let schedule = Schedule::paper(M, disturbances::SEED);
     let script = acts_test_support::dist::closed_loop_file("disturbances-d1-d4.csv");
     assert_eq!(
@@ -195,7 +196,7 @@ fn ride_out(cable_model: i32) -> Vec<Window> {
             "not back after {}: {after:?}",
             s.name
         );
-        during_all.push(during);
+        during_all.push((during, after));
     }
     let contacts = |kind: &str| *r.col(&format!("plant.{kind}")).last().unwrap();
     let between_quadrotors = contacts("contacts_between_quadrotors");
@@ -246,6 +247,9 @@ fn inverse_effective_mass_bound() -> f64 {
     1.0 / nominal::QUAD_MASS + 1.0 / m_p + r_p2 / payload_i_min + r_q2 / quad_i_min
 }
 
+/// Steps a cable must have been slack (2 ms each) for its catch to be a snap.
+const SNAP_STEPS: usize = 10;
+
 #[test]
 fn elastic_cables_ride_out_the_disturbances_and_snap_softer() {
     let elastic = ride_out(1);
@@ -254,10 +258,19 @@ fn elastic_cables_ride_out_the_disturbances_and_snap_softer() {
     let omega_h = (k * inverse_effective_mass_bound()).sqrt() * acts_tests::STEP;
     println!("w h <= {omega_h:.3}");
     assert!(omega_h < 1.0, "the bound says nothing: w h = {omega_h}");
-    for (n, (e, r)) in elastic.iter().zip(&rigid).enumerate() {
+    let windows = elastic
+        .iter()
+        .zip(&rigid)
+        .enumerate()
+        .flat_map(|(n, ((ed, ea), (rd, ra)))| {
+            [
+                (format!("D{}", n + 1), ed, rd),
+                (format!("after D{}", n + 1), ea, ra),
+            ]
+        });
+    for (name, e, r) in windows {
         println!(
-            "D{}: in-step peak elastic {:.1} N, rigid {:.1} N (ratio {:.2}); slack steps {} vs {}; largest stretch {:.3} mm",
-            n + 1,
+            "{name}: in-step peak elastic {:.1} N, rigid {:.1} N (ratio {:.2}); slack steps {} vs {}; largest stretch {:.3} mm",
             e.t_peak,
             r.t_peak,
             e.t_peak / r.t_peak,
@@ -265,8 +278,15 @@ fn elastic_cables_ride_out_the_disturbances_and_snap_softer() {
             r.slack_steps,
             1e3 * e.stretch
         );
-        assert!(e.t_peak <= omega_h * r.t_peak, "D{}: {e:?} vs {r:?}", n + 1);
+        // Where the rigid rope was slack for 20 ms or more it snaps taut at a closing speed, and
+        // the spring catches it softer by w h; elsewhere both carry the same loads (the cord's
+        // mm of stretch change the geometry by 0.1 %).
+        if r.slack_steps >= SNAP_STEPS {
+            assert!(e.t_peak <= omega_h * r.t_peak, "{name}: {e:?} vs {r:?}");
+        } else {
+            assert!(e.t_peak <= 1.02 * r.t_peak, "{name}: {e:?} vs {r:?}");
+        }
         // Hooke, within the solver's residual (1e-6 m).
-        assert!(e.stretch <= e.t_peak / k + 1e-6, "D{}: {e:?}", n + 1);
+        assert!(e.stretch <= e.t_peak / k + 1e-6, "{name}: {e:?}");
     }
 }

@@ -272,6 +272,9 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
     if let (Operator::Model, Some(goal)) = (operator, task.as_ref().and_then(|t| t.goal.position)) {
         summary.set_commanded_final_position(goal);
     }
+    if let (Operator::Model, Some([.., psi])) = (operator, task.as_ref().and_then(|t| t.goal.rpy)) {
+        summary.set_commanded_final_yaw(psi);
+    }
     let kind = match operator {
         Operator::Script(_) => "script",
         Operator::Model => "model",

@@ -116,6 +116,13 @@ impl Summary {
             .sum::<f64>()
             .sqrt();
     }
+
+    /// Sets the yaw the operator meant the payload to end at (rad) and the final error against it.
+    pub fn set_commanded_final_yaw(&mut self, psi: f64) {
+        let final_yaw = self.commanded_final_yaw_rad + self.final_yaw_error_rad;
+        self.commanded_final_yaw_rad = psi;
+        self.final_yaw_error_rad = wrap(final_yaw - psi);
+    }
 }
 
 fn wrap(a: f64) -> f64 {

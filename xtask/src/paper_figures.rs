@@ -20,6 +20,9 @@ use crate::loop_plot::{panel, Curves};
 use crate::loop_summary::Table;
 use crate::Result;
 
+/// The most samples a curve is drawn with.
+const MAX_POINTS: usize = 2000;
+
 /// Which experiment the figure lays out.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Layout {
@@ -243,7 +246,16 @@ pub fn plot(r: &Table, m: usize, layout: Layout, path: &Path) -> Result<()> {
     };
     specs.extend(formation_and_feedback(r, m, fig)?);
     let shade = shaded(r, &[flag])?;
-    let t = r.col("time")?;
+    // Every n-th sample, at most MAX_POINTS a curve: a figure of every 2 ms step of a 100 s run
+    // would be 20 MB of SVG; the shaded intervals keep every step's resolution.
+    let t_all = r.col("time")?;
+    let n = t_all.len().div_ceil(MAX_POINTS).max(1);
+    let t: Vec<f64> = t_all.iter().step_by(n).copied().collect();
+    for s in &mut specs {
+        for (_, y) in &mut s.curves {
+            *y = y.iter().step_by(n).copied().collect();
+        }
+    }
     let rows = specs.len().div_ceil(3);
     let root = SVGBackend::new(path, (1500, 330 * rows as u32)).into_drawing_area();
     root.fill(&WHITE)?;
@@ -258,7 +270,7 @@ pub fn plot(r: &Table, m: usize, layout: Layout, path: &Path) -> Result<()> {
                 (label.clone(), y.as_slice(), RGBColor(c.0, c.1, c.2))
             })
             .collect();
-        panel(area, &s.title, s.y, t, &curves, &s.marks, &shade)?;
+        panel(area, &s.title, s.y, &t, &curves, &s.marks, &shade)?;
     }
     root.present()?;
     Ok(())
