@@ -140,7 +140,11 @@ fn translation_inputs(r: &Table) -> Result<Vec<Spec>> {
 
 /// The internal motions and Fig. 13 (or 17): elevation rate, elevations, azimuth deviations,
 /// force feedback, clearance, tensions.
-fn formation_and_feedback(r: &Table, m: usize, fig: &str) -> Result<Vec<Spec>> {
+fn formation_and_feedback(r: &Table, m: usize, layout: Layout) -> Result<Vec<Spec>> {
+    let (rate, eta, alpha, fig) = match layout {
+        Layout::Translation => ("11g", "11h", "11i", "13"),
+        Layout::Rotation => ("15d", "15f", "15e", "17"),
+    };
     let tensions = (1..=m)
         .map(|i| {
             Ok((
@@ -151,19 +155,19 @@ fn formation_and_feedback(r: &Table, m: usize, fig: &str) -> Result<Vec<Spec>> {
         .collect::<Result<Vec<_>>>()?;
     Ok(vec![
         spec(
-            "person's elevation rate eta_dot_hmn",
+            &format!("({rate}) person's elevation rate eta_dot_hmn"),
             "rad/s",
             vec![("eta_dot".into(), col(r, "device.hmn.eta_rate")?)],
             vec![],
         ),
         spec(
-            "elevations eta_ref per cable",
+            &format!("({eta}) elevations eta_ref per cable"),
             "rad",
             per_cable(r, m, "eta_ref")?,
             vec![],
         ),
         spec(
-            "azimuths alpha_ref - alpha_des per cable",
+            &format!("({alpha}) azimuths alpha_ref - alpha_des per cable"),
             "rad",
             deviation(r, m, "alpha")?,
             vec![],
@@ -240,11 +244,11 @@ fn shaded(r: &Table, flags: &[&str]) -> Result<Vec<(f64, f64)>> {
 
 /// Writes the experiment's figure (m cables) from the run `r` to `path`.
 pub fn plot(r: &Table, m: usize, layout: Layout, path: &Path) -> Result<()> {
-    let (mut specs, flag, fig) = match layout {
-        Layout::Translation => (translation_inputs(r)?, "controller.dib.blocked_trn", "13"),
-        Layout::Rotation => (rotation_inputs(r)?, "controller.dib.blocked_rot", "17"),
+    let (mut specs, flag) = match layout {
+        Layout::Translation => (translation_inputs(r)?, "controller.dib.blocked_trn"),
+        Layout::Rotation => (rotation_inputs(r)?, "controller.dib.blocked_rot"),
     };
-    specs.extend(formation_and_feedback(r, m, fig)?);
+    specs.extend(formation_and_feedback(r, m, layout)?);
     let shade = shaded(r, &[flag])?;
     // Every n-th sample, at most MAX_POINTS a curve: a figure of every 2 ms step of a 100 s run
     // would be 20 MB of SVG; the shaded intervals keep every step's resolution.
