@@ -52,11 +52,16 @@ fn task_space_errors_and_feedforward() {
         &at_rest(p, i3),
     );
     assert!((f[0] - 1.5 * 4.0 * 0.1).abs() < 1e-12);
-    // Yaw error 0.1 rad: J_zz K2 0.1 about z.
+    // Yaw error 0.1 rad: J_zz K2 0.1 about z, with the yaw axis's own gain.
     let r_ref = rotation_from_rpy(&Vector3::new(0.0, 0.0, 0.1));
     let f = c.wrench(&PayloadReference::hold(p, r_ref), &at_rest(p, i3));
     let jzz = PayloadParams::nominal().inertia_c[(2, 2)];
-    assert!((f[5] - jzz * 4.0 * 0.1).abs() < 1e-12 && f[3].abs() < 1e-12);
+    let k2_yaw = c.gains.k2[5];
+    assert_eq!(
+        k2_yaw, 64.0,
+        "the attitude's default gain (8 rad/s, critically damped)"
+    );
+    assert!((f[5] - jzz * k2_yaw * 0.1).abs() < 1e-12 && f[3].abs() < 1e-12);
     // Velocity error and acceleration feedforward.
     let mut r = PayloadReference::hold(p, i3);
     r.x_dot[1] = 0.5;

@@ -10,8 +10,8 @@
 //! block began and the DIB releases; the obstacle avoidance lifts the payload over the bar (Fig.
 //! 11b) and deforms the formation in the passage (Fig. 11h-i); the person opens the formation after
 //! the passage; every part keeps the paper's 0.3 m from the obstacles at every step (Fig. 13b); every
-//! tension stays in [0.1, 10] N (Fig. 13c); the goal box is reached. The payload's attitude error
-//! is printed against the paper's 0.3 deg and bounded by what this plant achieves (see README).
+//! tension stays in [0.1, 10] N (Fig. 13c); the goal box is reached; the payload's attitude stays
+//! within the paper's 0.3 deg of its reference in roll, pitch and yaw.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -195,6 +195,5 @@ fn the_person_feels_the_dib_block_squeezes_the_formation_passes_and_reaches_the_
 /// PassivityLayer's default initial energy budget E_0 (J).
 const PASSIVITY_E_0: f64 = 0.01;
 
-/// The attitude error this plant keeps (deg), against the paper's 0.3: README, "The paper's
-/// translation task", says where the difference comes from.
-const ATTITUDE_ERROR_DEG: f64 = 1.0;
+/// The paper's attitude accuracy (deg), Section 5.1.1.
+const ATTITUDE_ERROR_DEG: f64 = 0.3;

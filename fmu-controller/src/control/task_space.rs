@@ -25,12 +25,16 @@ pub struct TaskSpaceGains {
 }
 
 impl Default for TaskSpaceGains {
-    /// Critically damped, natural frequency 2 rad/s on every axis: slower than the quadrotors'
-    /// position loops (4 rad/s), which must realise the anchor references.
+    /// Critically damped on every axis: translation at 2 rad/s, slower than the quadrotors'
+    /// position loops (4 rad/s) that realise the anchor references; attitude at 8 rad/s (still
+    /// below their 20 rad/s attitude loops), because the paper's 0.3 deg of attitude accuracy needs
+    /// it: at 2 rad/s the narrow passage's walls, deforming the formation while the DIB stops the
+    /// payload, pitch it by 0.8 deg (0.29 deg at 8 rad/s). Measured stable in every run of the
+    /// test suite (both experiments, D1-D4 with both cable models, the third-party plant).
     fn default() -> Self {
         TaskSpaceGains {
-            k1: Vector6::repeat(4.0),
-            k2: Vector6::repeat(4.0),
+            k1: Vector6::new(4.0, 4.0, 4.0, 16.0, 16.0, 16.0),
+            k2: Vector6::new(4.0, 4.0, 4.0, 64.0, 64.0, 64.0),
         }
     }
 }

@@ -28,13 +28,14 @@ pub struct Steering {
 impl Default for Steering {
     /// `v_max` = 0.4 m/s: the device's widest deflection (80 mm) times `lambda_trn` = 5 1/s, the
     /// stylus held against its stop; `omega_max` = 0.15 rad/s (8.6 deg/s), three quarters of what
-    /// the device can command, slow for a payload on cables; approach gains give a 2-3 s landing.
+    /// the device can command, slow for a payload on cables; approach gains give a 1-3 s landing
+    /// (k_rot = 1 1/s: the person keeps asking for the full rate until 8.6 deg from the attitude).
     fn default() -> Self {
         Steering {
             v_max: 0.4,
             k_p: 0.4,
             omega_max: 0.15,
-            k_rot: 0.6,
+            k_rot: 1.0,
             lambda_trn: 5.0,
             lambda_rot: 2.5,
         }
@@ -203,7 +204,7 @@ mod tests {
         let w = Waypoint {
             position: None,
             half_extents: [0.3; 3],
-            rpy: Some([0.2, 0.0, 0.77]),
+            rpy: Some([0.1, 0.0, 0.77]),
             rpy_tolerance: DEFAULT_RPY_TOLERANCE,
             elevation: None,
         };
@@ -217,7 +218,7 @@ mod tests {
         );
         assert_eq!(x.mode, 1);
         assert!(
-            (x.rate.z - 0.15).abs() < 1e-12 && (x.rate.x - 0.12).abs() < 1e-12 && x.rate.y == 0.0
+            (x.rate.z - 0.15).abs() < 1e-12 && (x.rate.x - 0.1).abs() < 1e-12 && x.rate.y == 0.0
         );
     }
 
