@@ -51,6 +51,8 @@ fn discard_with_state_support_rolls_back_and_completes() {
             "t_event=0.55",
             "--set",
             "max_step=0.03",
+            "--max-retries",
+            "4",
         ],
     );
     assert_eq!(code, 0, "{stderr}");
@@ -83,6 +85,7 @@ fn discard_without_state_support_stops_cleanly_with_rows_on_disk() {
             ..CFmu::default()
         },
     );
+    // Rollback asked for, but the FMU cannot save its state.
     let (code, stderr, csv, json) = run(
         &fmu,
         dir.path(),
@@ -93,6 +96,8 @@ fn discard_without_state_support_stops_cleanly_with_rows_on_disk() {
             "t_event=0.55",
             "--set",
             "max_step=0.03",
+            "--max-retries",
+            "4",
         ],
     );
     assert_eq!(code, 5, "{stderr}");
@@ -109,6 +114,33 @@ fn discard_without_state_support_stops_cleanly_with_rows_on_disk() {
         "every row before the fault is on disk: {t:?}"
     );
     assert_eq!(t.len(), 6);
+}
+
+#[test]
+fn without_opting_in_a_discard_stops_at_the_last_good_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = c_fmu(dir.path(), "Discarding", &CFmu::default());
+    // The same FMU as above, the master's defaults: no states saved, no rollback.
+    let (code, stderr, csv, json) = run(
+        &fmu,
+        dir.path(),
+        &[
+            "--set",
+            "mode=1",
+            "--set",
+            "t_event=0.55",
+            "--set",
+            "max_step=0.03",
+        ],
+    );
+    assert_eq!(code, 5, "{stderr}");
+    assert_eq!(json["end"]["kind"], "discarded");
+    assert_eq!(json["retries"], 0, "{json}");
+    assert_eq!(
+        csv.col("time").last().copied(),
+        Some(0.5),
+        "every row before the fault is on disk"
+    );
 }
 
 #[test]

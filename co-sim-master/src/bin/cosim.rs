@@ -95,8 +95,9 @@ struct RunArgs {
     /// Step FMUs on threads (Jacobi only).
     #[arg(long)]
     parallel: bool,
-    /// Step halvings tried after fmi2Discard (needs FMU-state support in every FMU).
-    #[arg(long, default_value_t = 4)]
+    /// Opt-in rollback: step halvings tried after fmi2Discard, every FMU's state saved before each
+    /// step (needs FMU-state support in every FMU; 0, the default: stop at the last good point).
+    #[arg(long, default_value_t = 0)]
     max_retries: u32,
     /// Relative tolerance passed to fmi2SetupExperiment.
     #[arg(long)]

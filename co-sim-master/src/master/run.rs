@@ -47,6 +47,14 @@ impl Recorder {
         }
     }
 
+    /// Writes the buffered rows to the file.
+    fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.writer {
+            Some(w) => w.flush(),
+            None => Ok(()),
+        }
+    }
+
     fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
         self.row.clear();
         for (slot, place) in &self.columns {
@@ -266,7 +274,7 @@ impl Run {
     pub fn execute(&mut self, starts: &[StartSetting], progress: &mut dyn FnMut(f64)) -> Summary {
         let wall = Instant::now();
         let t0 = self.settings.start_time;
-        let (end, steps, final_time) = match self.initialize(starts) {
+        let (mut end, steps, final_time) = match self.initialize(starts) {
             Err((slot, error)) => (self.failure(slot, error, t0), 0, t0),
             Ok(()) => match self.record(t0) {
                 Err(end) => (end, 0, t0),
@@ -274,6 +282,16 @@ impl Run {
             },
         };
         self.finish(&end);
+        // The rows still buffered reach the file whatever the end; a write error there is the run's
+        // end only if nothing else ended it.
+        if let Err(e) = self.recorder.flush() {
+            if matches!(end, End::Completed | End::TerminatedByModel { .. }) {
+                end = End::OutputError {
+                    message: e.to_string(),
+                    time: final_time,
+                };
+            }
+        }
         let wall_seconds = wall.elapsed().as_secs_f64();
         let simulated = final_time - t0;
         Summary {
@@ -331,6 +349,8 @@ impl Run {
                             "fmi2Discard persists after {} step halvings",
                             self.settings.max_retries
                         )
+                    } else if self.settings.max_retries == 0 {
+                        "fmi2Discard; rollback is off (--max-retries N turns it on)".to_owned()
                     } else {
                         "fmi2Discard, and not every FMU can get and set its state to retry"
                             .to_owned()

@@ -21,7 +21,10 @@ pub struct Settings {
     pub algorithm: Algorithm,
     /// A result row every `output_every` base steps (and at the end).
     pub output_every: u64,
-    /// Step-halving retries after fmi2Discard, when every FMU can get and set its state (0 = never).
+    /// Step-halving retries after fmi2Discard, when every FMU can get and set its state (0 = never,
+    /// the default). Opt-in: retries need every FMU's state saved before every step, which costs
+    /// time and changes the results of third-party FMUs whose fmi2GetFMUstate is not side-effect
+    /// free; without it a run gives the results fmpy and libcosim give.
     pub max_retries: u32,
     /// Step independent FMUs on threads (Jacobi only).
     pub parallel: bool,
@@ -40,7 +43,7 @@ impl Default for Settings {
             step_size: 1e-3,
             algorithm: Algorithm::Jacobi,
             output_every: 1,
-            max_retries: 4,
+            max_retries: 0,
             parallel: false,
             tolerance: None,
             fmu_logging: false,
