@@ -1,26 +1,40 @@
 //! Result files: CSV in the FMI Cross-Check / fmpy convention (comma separated, every header field
-//! quoted, `time` first), written row by row. Rows are flushed to the file at most
-//! [`FLUSH_EVERY`] of wall time apart (and when the writer is dropped or [`CsvWriter::flush`]ed,
-//! as every end of a run does), not per row: a system call per row was most of a recorded
-//! run's cost. A run that ends in an FMU's error keeps every row computed before it; a process
-//! killed outright loses at most the last [`FLUSH_EVERY`] of rows.
+//! quoted, `time` first), written row by row. The stepping thread only copies a row's values into
+//! one of [`POOL`] preallocated buffers and hands it over; a writer thread formats and writes it and
+//! gives the buffer back (no allocation per row, and formatting every output no longer costs the
+//! loop its time). The writer flushes to the file at most [`FLUSH_EVERY`] of wall time apart, also
+//! when no new row comes, and at [`CsvWriter::flush`] and drop, as every end of a run does: a run
+//! that ends in an FMU's error keeps every row computed before it, a process killed outright loses
+//! at most the last [`FLUSH_EVERY`] of rows.
 
 use std::io::{BufWriter, Write};
 use std::path::Path;
+use std::sync::mpsc::{sync_channel, Receiver, RecvTimeoutError, SyncSender};
+use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-/// The longest wall time a written row waits in the buffer before it reaches the file.
+/// The longest wall time a written row waits before it reaches the file.
 pub const FLUSH_EVERY: Duration = Duration::from_millis(50);
 
-/// Buffer size: a few rows of every output of the closed loop (about 10 kB a row).
+/// Row buffers in flight between the stepping thread and the writer: the stepping thread waits
+/// for one when the writer lags this far behind (bounded memory).
+pub const POOL: usize = 64;
+
+/// Buffer size of the file: a few rows of every output of the closed loop (about 10 kB a row).
 const BUFFER: usize = 1 << 20;
 
-/// A CSV result writer; `row` writes one line, flushed within [`FLUSH_EVERY`].
+enum Msg {
+    Row(f64, Vec<Value>),
+    /// Flush and answer with the outcome.
+    Flush(SyncSender<std::io::Result<()>>),
+}
+
+/// A CSV result writer; `row` hands one line to the writer thread.
 pub struct CsvWriter {
-    out: BufWriter<Box<dyn Write + Send>>,
+    to_writer: Option<SyncSender<Msg>>,
+    free: Receiver<Vec<Value>>,
+    writer: Option<JoinHandle<std::io::Result<()>>>,
     columns: usize,
-    line: String,
-    last_flush: Instant,
 }
 
 impl CsvWriter {
@@ -29,13 +43,9 @@ impl CsvWriter {
         CsvWriter::new(Box::new(file), columns)
     }
 
+    /// Writes the header (errors surface here) and starts the writer thread.
     pub fn new(sink: Box<dyn Write + Send>, columns: &[String]) -> std::io::Result<CsvWriter> {
-        let mut w = CsvWriter {
-            out: BufWriter::with_capacity(BUFFER, sink),
-            columns: columns.len(),
-            line: String::new(),
-            last_flush: Instant::now(),
-        };
+        let mut out = BufWriter::with_capacity(BUFFER, sink);
         let mut header = String::from("\"time\"");
         for c in columns {
             header.push_str(",\"");
@@ -43,34 +53,134 @@ impl CsvWriter {
             header.push('"');
         }
         header.push('\n');
-        w.out.write_all(header.as_bytes())?;
-        w.out.flush()?;
-        Ok(w)
+        out.write_all(header.as_bytes())?;
+        out.flush()?;
+        let (to_writer, rows) = sync_channel::<Msg>(POOL);
+        let (give_back, free) = sync_channel::<Vec<Value>>(POOL);
+        for _ in 0..POOL {
+            give_back
+                .try_send(Vec::with_capacity(columns.len()))
+                .map_err(|_| std::io::Error::other("CSV writer: row pool"))?;
+        }
+        let writer = std::thread::Builder::new()
+            .name("csv-writer".into())
+            .spawn({
+                let n = columns.len();
+                move || write_rows(out, n, &rows, &give_back)
+            })?;
+        Ok(CsvWriter {
+            to_writer: Some(to_writer),
+            free,
+            writer: Some(writer),
+            columns: columns.len(),
+        })
     }
 
-    /// Writes `time` and the values (already formatted as [`Value`]s); flushes if the last flush
-    /// is [`FLUSH_EVERY`] ago.
+    /// Hands `time` and the values to the writer (waiting for a free buffer if it lags
+    /// [`POOL`] rows behind).
     pub fn row(&mut self, time: f64, values: &[Value]) -> std::io::Result<()> {
-        use std::fmt::Write as _;
         debug_assert_eq!(values.len(), self.columns);
-        self.line.clear();
-        let _ = write!(self.line, "{}", Num(time));
-        for v in values {
-            self.line.push(',');
-            let _ = write!(self.line, "{v}");
+        let sent = match (self.free.recv(), &self.to_writer) {
+            (Ok(mut buffer), Some(tx)) => {
+                buffer.clear();
+                buffer.extend_from_slice(values);
+                tx.send(Msg::Row(time, buffer)).is_ok()
+            }
+            _ => false,
+        };
+        if sent {
+            Ok(())
+        } else {
+            Err(self.writer_error())
         }
-        self.line.push('\n');
-        self.out.write_all(self.line.as_bytes())?;
-        if self.last_flush.elapsed() >= FLUSH_EVERY {
-            self.flush()?;
-        }
-        Ok(())
     }
 
-    /// Writes every buffered row to the file.
+    /// Waits until every row handed over is in the file.
     pub fn flush(&mut self) -> std::io::Result<()> {
-        self.last_flush = Instant::now();
-        self.out.flush()
+        let (ack, done) = sync_channel(1);
+        let asked = self
+            .to_writer
+            .as_ref()
+            .is_some_and(|tx| tx.send(Msg::Flush(ack)).is_ok());
+        match (asked, done.recv()) {
+            (true, Ok(result)) => result,
+            _ => Err(self.writer_error()),
+        }
+    }
+
+    /// The writer thread stopped: its error (it stops only on one).
+    fn writer_error(&mut self) -> std::io::Error {
+        self.to_writer = None;
+        match self.writer.take().map(JoinHandle::join) {
+            Some(Ok(Err(e))) => e,
+            Some(Err(_)) => std::io::Error::other("CSV writer thread panicked"),
+            _ => std::io::Error::other("CSV writer stopped"),
+        }
+    }
+}
+
+impl Drop for CsvWriter {
+    /// Closes the channel: the writer writes what it has, flushes and ends.
+    fn drop(&mut self) {
+        self.to_writer = None;
+        if let Some(w) = self.writer.take() {
+            let _ = w.join();
+        }
+    }
+}
+
+/// The writer thread: formats and writes rows, flushes by time, on request and at the end.
+fn write_rows(
+    mut out: BufWriter<Box<dyn Write + Send>>,
+    columns: usize,
+    rows: &Receiver<Msg>,
+    give_back: &SyncSender<Vec<Value>>,
+) -> std::io::Result<()> {
+    use std::fmt::Write as _;
+    // The longest number is 24 characters ("-1.2345678901234567e-300"): a line never outgrows this.
+    let mut line = String::with_capacity(26 * (columns + 1));
+    let mut last_flush = Instant::now();
+    let mut pending = false;
+    loop {
+        let wait = FLUSH_EVERY.saturating_sub(last_flush.elapsed());
+        match rows.recv_timeout(wait) {
+            Ok(Msg::Row(time, values)) => {
+                line.clear();
+                let _ = write!(line, "{}", Num(time));
+                for v in &values {
+                    line.push(',');
+                    let _ = write!(line, "{v}");
+                }
+                line.push('\n');
+                // The buffer goes back before the write so that the stepping thread never waits
+                // on the disk; a full pool cannot happen (as many buffers as slots).
+                let _ = give_back.try_send(values);
+                out.write_all(line.as_bytes())?;
+                pending = true;
+            }
+            Ok(Msg::Flush(ack)) => {
+                let result = out.flush();
+                let failed = result
+                    .as_ref()
+                    .err()
+                    .map(|e| std::io::Error::new(e.kind(), e.to_string()));
+                let _ = ack.send(result);
+                if let Some(e) = failed {
+                    return Err(e);
+                }
+                (last_flush, pending) = (Instant::now(), false);
+                continue;
+            }
+            Err(RecvTimeoutError::Timeout) => {}
+            Err(RecvTimeoutError::Disconnected) => return out.flush(),
+        }
+        if pending && last_flush.elapsed() >= FLUSH_EVERY {
+            out.flush()?;
+            (last_flush, pending) = (Instant::now(), false);
+        }
+        if !pending {
+            last_flush = Instant::now();
+        }
     }
 }
 
@@ -150,12 +260,33 @@ mod tests {
         let mut w = CsvWriter::create(&path, &["x".into()]).unwrap();
         let lines = || std::fs::read_to_string(&path).unwrap().lines().count();
         w.row(0.0, &[Value::Real(1.0)]).unwrap();
-        assert_eq!(lines(), 1, "a row is buffered, not flushed per row");
-        std::thread::sleep(FLUSH_EVERY + Duration::from_millis(5));
         w.row(0.1, &[Value::Real(2.0)]).unwrap();
-        assert_eq!(lines(), 3, "flushed once the interval passed");
-        w.row(0.2, &[Value::Real(3.0)]).unwrap();
+        // No new row: the writer flushes on its own within the interval.
+        std::thread::sleep(FLUSH_EVERY * 4);
+        assert_eq!(lines(), 3, "flushed within the interval");
+        for k in 0..(3 * POOL) {
+            w.row(0.2 + k as f64, &[Value::Real(3.0)]).unwrap();
+        }
         drop(w);
-        assert_eq!(lines(), 4, "the rest at drop");
+        assert_eq!(
+            lines(),
+            3 + 3 * POOL,
+            "every row at drop, past the pool's size"
+        );
+    }
+
+    #[test]
+    fn a_failing_file_is_an_error_of_the_row_or_the_flush() {
+        struct Full;
+        impl Write for Full {
+            fn write(&mut self, _: &[u8]) -> std::io::Result<usize> {
+                Err(std::io::Error::other("disk full"))
+            }
+            fn flush(&mut self) -> std::io::Result<()> {
+                Ok(())
+            }
+        }
+        // The header is written and flushed in `new`: the error is there.
+        assert!(CsvWriter::new(Box::new(Full), &["x".into()]).is_err());
     }
 }

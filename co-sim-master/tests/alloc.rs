@@ -1,6 +1,7 @@
 //! No heap allocation per step: a counting global allocator sees the same number of allocations for a
-//! run of 100 and of 2100 steps (Jacobi, Gauss-Seidel, parallel Jacobi; three connected FMUs, FMU states saved
-//! before every step for rollback, CSV written every step).
+//! run of 100 and of 2100 steps, but for one-time allocations whose count depends on timing (Jacobi,
+//! Gauss-Seidel, parallel Jacobi; three connected FMUs, FMU states saved before every step for
+//! rollback, CSV written every step by the writer thread).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -58,6 +59,8 @@ fn stepping_allocates_nothing() {
                 step_size: 0.01,
                 algorithm,
                 parallel,
+                // Rollback on (opt-in): the states are saved before every step, allocating nothing.
+                max_retries: 4,
                 ..Settings::default()
             };
             let recording = Recording {
@@ -82,8 +85,11 @@ fn stepping_allocates_nothing() {
                 "parallel Jacobi: {extra} allocations per 2000 extra steps"
             );
         } else {
-            assert_eq!(
-                long, short,
+            // The CSV writer's thread allocates its channel wait context (std's mpmc) the first
+            // time it waits for a row, once a run or not at all depending on timing: one
+            // allocation, never one per step.
+            assert!(
+                extra <= 1,
                 "{algorithm:?}: {extra} allocations per 2000 extra steps"
             );
         }

@@ -712,9 +712,12 @@ fn mapped_connections_through_nested_systems_allocate_nothing_per_step() {
             })
         };
         let (short, long) = (count(100), count(2100));
-        assert_eq!(
-            long, short,
-            "{algorithm:?}: allocations per 2000 extra steps"
+        // The first wait of a thread on a channel (the CSV writer's hand-over) allocates its wait
+        // context once (std's mpmc): one allocation at most, never one per step.
+        assert!(
+            long.abs_diff(short) <= 1,
+            "{algorithm:?}: {} allocations per 2000 extra steps",
+            long.abs_diff(short)
         );
     }
     let rows = Table::read_text_as_nan(&csv);
