@@ -53,14 +53,19 @@ pub struct Waypoint {
 }
 
 impl Waypoint {
-    /// Whether the payload at `p` (m) with roll-pitch-yaw `rpy` (rad) is at this waypoint.
-    pub fn reached(&self, p: &[f64; 3], rpy: &[f64; 3]) -> bool {
-        let inside = self.position.is_none_or(|c| {
+    /// Whether the payload at `p` (m) is inside this waypoint's box (or it names no position).
+    pub fn inside(&self, p: &[f64; 3]) -> bool {
+        self.position.is_none_or(|c| {
             c.iter()
                 .zip(p)
                 .zip(&self.half_extents)
                 .all(|((c, p), h)| (p - c).abs() <= *h)
-        });
+        })
+    }
+
+    /// Whether the payload at `p` (m) with roll-pitch-yaw `rpy` (rad) is at this waypoint.
+    pub fn reached(&self, p: &[f64; 3], rpy: &[f64; 3]) -> bool {
+        let inside = self.inside(p);
         let aligned = self.rpy.is_none_or(|r| {
             r.iter()
                 .zip(rpy)

@@ -6,7 +6,7 @@
 //! `results/narrow-passage.*`), printing the figures; runs the same system under the paper's
 //! disturbances D1-D4 (`results/disturbances.csv`, `results/disturbances.svg`); then simulates each FMU
 //! alone for 10 s with fmpy and with libcosimpy (`results/<model>_<tool>.csv`).
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use acts_interface::M;
@@ -19,7 +19,7 @@ use crate::disturbance_run;
 use crate::loop_plot::{self, Coordinate, ROTATION, TRANSLATION};
 use crate::loop_summary::{self, Table};
 use crate::person_loop::{self, DEVICE, OPERATOR, PASSIVITY};
-use crate::process::{cargo, phase, run};
+use crate::process::{phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
 use crate::{dist, Result};
@@ -194,19 +194,6 @@ struct RunSummary<'a> {
     shared: &'a shared_figures::SharedFigures,
 }
 
-/// Builds `cosim`; returns its path.
-fn cosim(ws: &Workspace) -> Result<PathBuf> {
-    run(cargo().current_dir(&ws.root).args([
-        "build",
-        "--release",
-        "-p",
-        "co-sim-master",
-        "--bin",
-        "cosim",
-    ]))?;
-    Ok(ws.target_dir.join("release").join("cosim"))
-}
-
 /// Builds `cosim`, runs the system with the operator's script, writes results/<name>.csv, its
 /// summary and figure, and prints the summary.
 fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Result<()> {
@@ -224,7 +211,7 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         .iter()
         .flat_map(|s| ["--set".to_string(), format!("*.world={s}")])
         .collect();
-    let cosim = cosim(ws)?;
+    let cosim = ws.build_cosim()?;
     let csv = results.join(format!("{name}.csv"));
     let run_json = ws.target_dir.join(format!("{name}-run.json"));
     let mut command = Command::new(&cosim);

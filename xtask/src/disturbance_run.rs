@@ -7,7 +7,7 @@
 //! roll/pitch, the quadrotors' largest tilt (and the nominal hover tilt), the slack fraction, the
 //! tension range and in-step peaks, the largest stretch, and the recovery at the end of the pause
 //! that follows it. Prints the table of the README's "The paper's disturbance test".
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use acts_interface::disturbances::{self, Schedule};
@@ -17,7 +17,7 @@ use serde::Serialize;
 use crate::closed_loop::{self, CONTROLLER, PLANT};
 use crate::loop_plot;
 use crate::loop_summary::{self, Disturbed, Table};
-use crate::process::{self, cargo};
+use crate::process;
 use crate::shared_figures::{self, SharedFigures};
 use crate::workspace::Workspace;
 use crate::Result;
@@ -121,23 +121,10 @@ fn recorded() -> Vec<String> {
     v
 }
 
-/// Builds `cosim`; returns its path.
-fn cosim(ws: &Workspace) -> Result<PathBuf> {
-    process::run(cargo().current_dir(&ws.root).args([
-        "build",
-        "--release",
-        "-p",
-        "co-sim-master",
-        "--bin",
-        "cosim",
-    ]))?;
-    Ok(ws.target_dir.join("release").join("cosim"))
-}
-
 /// Runs the system under D1-D4 with each cable model, writes the tables, figures and the summary,
 /// and prints the comparison.
 pub fn run(ws: &Workspace, results: &Path) -> Result<()> {
-    let cosim = cosim(ws)?;
+    let cosim = ws.build_cosim()?;
     let schedule = Schedule::paper(M, disturbances::SEED);
     let sequences = schedule.sequences();
     let spans: Vec<(f64, f64)> = sequences.iter().map(|s| (s.start, s.end)).collect();

@@ -95,6 +95,19 @@ impl Workspace {
         })
     }
 
+    /// Builds the `cosim` binary (release); returns its path.
+    pub fn build_cosim(&self) -> crate::Result<PathBuf> {
+        crate::process::run(crate::process::cargo().current_dir(&self.root).args([
+            "build",
+            "--release",
+            "-p",
+            "co-sim-master",
+            "--bin",
+            "cosim",
+        ]))?;
+        Ok(self.target_dir.join("release").join("cosim"))
+    }
+
     /// `dist/` at the workspace root.
     pub fn dist_dir(&self) -> PathBuf {
         self.root.join("dist")

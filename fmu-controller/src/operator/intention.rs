@@ -87,11 +87,7 @@ pub fn wish(
     eta: f64,
     q_max: &Vector3<f64>,
 ) -> Wish {
-    let pose_reached = Waypoint {
-        rpy: None,
-        ..w.clone()
-    }
-    .reached(p, rpy);
+    let pose_reached = w.inside(p);
     if pose_reached && w.rpy.is_some() && !w.shaped(eta) {
         return Wish {
             mode: 1,
@@ -165,19 +161,28 @@ mod tests {
     use super::*;
     use acts_interface::task::DEFAULT_RPY_TOLERANCE;
 
+    /// A waypoint with a 0.5 m box and the default attitude tolerance.
+    fn waypoint(
+        position: Option<[f64; 3]>,
+        rpy: Option<[f64; 3]>,
+        elevation: Option<f64>,
+    ) -> Waypoint {
+        Waypoint {
+            position,
+            half_extents: [0.5; 3],
+            rpy,
+            rpy_tolerance: DEFAULT_RPY_TOLERANCE,
+            elevation,
+        }
+    }
+
     fn q_max() -> Vector3<f64> {
         Vector3::new(0.08, 0.06, 0.035)
     }
 
     #[test]
     fn far_from_a_position_the_person_cruises_towards_it_with_the_stylus_in_the_workspace() {
-        let w = Waypoint {
-            position: Some([-15.0, 5.0, 1.0]),
-            half_extents: [0.5; 3],
-            rpy: None,
-            rpy_tolerance: DEFAULT_RPY_TOLERANCE,
-            elevation: None,
-        };
+        let w = waypoint(Some([-15.0, 5.0, 1.0]), None, None);
         let x = wish(
             &Steering::default(),
             &w,
@@ -201,13 +206,7 @@ mod tests {
 
     #[test]
     fn an_attitude_waypoint_asks_for_rotation_in_mode_1_bounded_per_angle() {
-        let w = Waypoint {
-            position: None,
-            half_extents: [0.3; 3],
-            rpy: Some([0.1, 0.0, 0.77]),
-            rpy_tolerance: DEFAULT_RPY_TOLERANCE,
-            elevation: None,
-        };
+        let w = waypoint(None, Some([0.1, 0.0, 0.77]), None);
         let x = wish(
             &Steering::default(),
             &w,
@@ -224,13 +223,7 @@ mod tests {
 
     #[test]
     fn an_attitude_waypoint_at_another_elevation_waits_for_the_formation() {
-        let w = Waypoint {
-            position: None,
-            half_extents: [0.3; 3],
-            rpy: Some([0.2, 0.2, 0.77]),
-            rpy_tolerance: DEFAULT_RPY_TOLERANCE,
-            elevation: Some(0.61),
-        };
+        let w = waypoint(None, Some([0.2, 0.2, 0.77]), Some(0.61));
         let x = wish(
             &Steering::default(),
             &w,
@@ -257,13 +250,7 @@ mod tests {
 
     #[test]
     fn reached_waypoints_are_left_behind_but_not_the_goal() {
-        let at = |x: f64| Waypoint {
-            position: Some([x, 0.0, 0.0]),
-            half_extents: [0.5; 3],
-            rpy: None,
-            rpy_tolerance: DEFAULT_RPY_TOLERANCE,
-            elevation: None,
-        };
+        let at = |x: f64| waypoint(Some([x, 0.0, 0.0]), None, None);
         let task = Task {
             waypoints: vec![at(0.0), at(5.0)],
             goal: at(10.0),

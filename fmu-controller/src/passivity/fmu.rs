@@ -26,7 +26,8 @@ use serde::{Deserialize, Serialize};
 
 use acts_interface::signals::haptic_force;
 
-use super::{Decision, PassivityParams, Pspm, Rendered};
+use super::{Decision, PassivityParams, Pspm};
+use crate::haptic_device::Mode;
 
 /// The model, as the tables name it.
 type Fmu = PassivityLayerFmu;
@@ -176,7 +177,7 @@ impl Model for PassivityLayerFmu {
     /// Commits the decision at `t` (the force held over `[t, t + h)`); the outputs then show the
     /// decision at `t + h` for the inputs as they are until the importer sets new ones.
     fn do_step(&mut self, _ctx: &Context, _t: f64, h: f64) -> Result<StepOutcome, String> {
-        Rendered::from_mode(self.mode)?;
+        Mode::from_index(self.mode)?;
         if !self.inputs.q.iter().all(|x| x.is_finite()) {
             return Err(format!(
                 "passivity layer: device position {:?} m is not finite",
@@ -203,7 +204,7 @@ impl Model for PassivityLayerFmu {
         let (params, mode, inputs, state): (PassivityParams, i32, LayerInputs, Pspm) =
             input.get()?;
         params.validate()?;
-        Rendered::from_mode(mode)?;
+        Mode::from_index(mode)?;
         let mut restored = PassivityLayerFmu {
             params,
             mode,

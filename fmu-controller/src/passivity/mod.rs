@@ -343,27 +343,6 @@ impl Pspm {
     }
 }
 
-/// Which three components of Eq. 47's six the device renders (the HapticDevice's mode).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Rendered {
-    /// Mode 0: the force `tau_HD[1..3]` (payload translation).
-    Force,
-    /// Mode 1: the torque `tau_HD[4..6]` (payload rotation), one N per N.m.
-    Torque,
-}
-
-impl Rendered {
-    pub fn from_mode(mode: i32) -> Result<Rendered, String> {
-        match mode {
-            0 => Ok(Rendered::Force),
-            1 => Ok(Rendered::Torque),
-            _ => Err(format!(
-                "passivity layer: mode = {mode}; 0 = render tau_HD[1..3], 1 = tau_HD[4..6]"
-            )),
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     #![allow(clippy::unwrap_used, clippy::indexing_slicing)]
