@@ -26,6 +26,7 @@ use acts_interface::geometry::{
     self, cable_direction, Layout, CABLE_LENGTH, GRAVITY, PAYLOAD_MASS, PAYLOAD_SIZE, TENSION_MAX,
     TENSION_MIN,
 };
+use acts_interface::world::{World, COLUMNS_WORLD_JSON};
 use fmu_controller::model::kinematics::wrench_matrix_into;
 use fmu_controller::model::rotation::rotation_from_rpy;
 use fmu_controller::tension::{Solver, TensionDistribution, DEFAULT_ALPHA};
@@ -40,6 +41,13 @@ const RANGE_DEG: f64 = 15.0;
 /// Required dynamic margin: a sideways force of this fraction of the payload's weight, any
 /// direction, on top of the static load (the closed loop's accelerations and errors).
 const SIDEWAYS_MARGIN: f64 = 0.2;
+
+/// The elevation (rad) the rotation task's goal names in `columns.json`: the formation opened for
+/// the tilt.
+fn tilt_elevation() -> f64 {
+    let world = World::from_json(COLUMNS_WORLD_JSON).unwrap();
+    world.task.unwrap().goal.elevation.unwrap()
+}
 
 /// A candidate: attachment points ^P b_i (m) and azimuths ^P alpha_i (rad), F_P.
 #[derive(Clone, Debug)]
@@ -377,6 +385,22 @@ fn row(name: &str, v: &Verdict, lv: &[(f64, f64, f64)], sp: Option<Spacing>) -> 
 
 const HEADER: &str = "| layout (tilts at 45 deg elevation) | infeasible tilts | t_r at (12, 12) deg (N) | t_r over +-12 deg (N) | t_r over +-15 deg (N) | margin +-12 deg | margin +-15 deg | sigma_min(W) | level at 62 deg: t_r (N), margin | level at 70 deg: t_r (N), margin | closest quads (m) | closest cables (m) | half-width 45 / 62 deg (m) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|";
 
+/// The task's tensions 0.3 N inside the bounds and `SIDEWAYS_MARGIN` of the weight sideways in
+/// reserve at every tilt within +-12 deg.
+fn assert_reserve_at_the_task_tilt(v: &Verdict, what: &str) {
+    assert!(
+        v.t_lo_task >= TENSION_MIN + 0.3 && v.t_hi_task <= TENSION_MAX - 0.3,
+        "{what}: t_r over the task's tilts {} - {} N",
+        v.t_lo_task,
+        v.t_hi_task
+    );
+    assert!(
+        v.margin_task >= SIDEWAYS_MARGIN,
+        "{what}: sideways margin {} of the weight at the task's tilts",
+        v.margin_task
+    );
+}
+
 /// The whole table, and the shipped layout's verdict at the nominal elevation.
 #[test]
 fn layout_table_and_the_shipped_layout_holds_the_task_tilt() {
@@ -410,18 +434,7 @@ fn layout_table_and_the_shipped_layout_holds_the_task_tilt() {
     );
     // The layout with reserve at the task's tilt exists (45 deg from radial): the task's tensions
     // 0.3 N inside the bounds and 20 % of the weight sideways in reserve.
-    let v = tilt_layout.unwrap();
-    assert!(
-        v.t_lo_task >= TENSION_MIN + 0.3 && v.t_hi_task <= TENSION_MAX - 0.3,
-        "45 deg layout: t_r over the task's tilts {} - {} N",
-        v.t_lo_task,
-        v.t_hi_task
-    );
-    assert!(
-        v.margin_task >= SIDEWAYS_MARGIN,
-        "45 deg layout: sideways margin {} of the weight at the task's tilts",
-        v.margin_task
-    );
+    assert_reserve_at_the_task_tilt(&tilt_layout.unwrap(), "45 deg layout");
     // Squeezed for the passage (level): still feasible with a sideways reserve.
     for (lo, _, k) in lv {
         assert!(
@@ -439,6 +452,31 @@ fn layout_table_and_the_shipped_layout_holds_the_task_tilt() {
         "shipped layout: cables {} m apart",
         sp.cables
     );
+}
+
+/// The shipped layout over the open elevations: opening the formation below the nominal 45 deg
+/// makes the tilt hold (the cables lean out, their horizontal components grow). The rotation
+/// task's goal (`columns.json`) names 35 deg, where the (12, 12) deg tilt keeps its tensions
+/// 0.3 N inside the bounds and the reserve the 45 deg offset layout has at 45 deg.
+#[test]
+fn the_shipped_layout_opened_to_35_deg_holds_the_task_tilt_with_reserve() {
+    let shipped = &candidates()[0];
+    println!("| shipped layout at elevation | infeasible tilts | t_r at (12, 12) deg (N) | t_r over +-12 deg (N) | t_r over +-15 deg (N) | margin +-12 deg | margin +-15 deg | sigma_min(W) |\n|---|---|---|---|---|---|---|---|");
+    for deg in [25.0f64, 30.0, 35.0, 40.0, 45.0] {
+        let v = evaluate(shipped, deg.to_radians());
+        println!("{}", row(&format!("{deg:.0} deg"), &v, &[], None));
+    }
+    let eta = tilt_elevation();
+    assert!(
+        (eta.to_degrees() - 35.0).abs() < 1e-3,
+        "columns.json names {eta} rad"
+    );
+    let v = evaluate(shipped, eta);
+    assert_eq!(v.infeasible, 0, "at 35 deg: infeasible tilts");
+    assert_reserve_at_the_task_tilt(&v, "shipped layout at 35 deg");
+    // At the nominal elevation the same tilt has no reserve (why the task opens the formation).
+    let v = evaluate(shipped, geometry::ELEVATION_NOMINAL);
+    assert!(v.margin_task < SIDEWAYS_MARGIN && v.t_lo_corner < TENSION_MIN + 0.3);
 }
 
 /// The check can fail: the cone formation cannot hold any tilt (rank 3, NOTES.md).

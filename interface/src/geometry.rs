@@ -6,7 +6,8 @@
 //! around the radial direction (both signs, so yaw moments of both signs exist with positive
 //! tensions), and the offset is large (30 deg) so that the payload can be rolled and pitched by up to
 //! 15 deg with a feasible tension distribution in [0.1, 10] N ([`LAYOUT`], docs/formation-layout.md: at
-//! (12, 12) deg on t_min, without reserve; 45 deg would have one but fails the passage). Neighbours
+//! (12, 12) deg on t_min at the nominal elevation, with 0.98 N and 30 % of the weight in reserve when
+//! opened to 35 deg; a 45 deg offset would hold it at 45 deg but fails the passage). Neighbours
 //! that turn towards each other get a wider angular gap ([`GAP_SHIFT`]) so that quadrotors keep apart
 //! at low elevations.
 

@@ -7,10 +7,10 @@
 //! Checked, as the paper tells it (Figs. 14-17): the DIB blocks the yaw among the columns (Eq. 34)
 //! and the stylus is pushed back against the person's yaw command; the person squeezes after the
 //! block began, the yaw resumes and reaches 44 deg; the person opens the formation once the yaw is
-//! done; the payload ends within the paper's 0.3 deg of (12, 12, 44) deg; no contacts; the tensions
-//! stay within [0.1, 10] N up to the tilt. What the tilt does to the tensions is printed, not
-//! bounded: at the full (12, 12) deg one cable of this formation slackens (README, "The paper's
-//! rotation task", and docs/formation-layout.md say why).
+//! done, wider than at the start (to the goal's 35 deg of elevation, where this layout holds the
+//! tilt with reserve: docs/formation-layout.md); the payload ends within the paper's 0.3 deg of
+//! (12, 12, 44) deg; no contacts; every tension stays within [0.1, 10] N (Eq. 22) through the yaw
+//! and the tilt.
 #![allow(
     clippy::needless_range_loop,
     clippy::unwrap_used,
@@ -28,6 +28,8 @@ const YAW_DEG: f64 = 44.0;
 const GOAL_DEG: [f64; 3] = [12.0, 12.0, 44.0];
 /// The paper's attitude accuracy (deg).
 const ACCURACY_DEG: f64 = 0.3;
+/// The goal's elevation in `columns.json` (deg): the person opens the formation to it for the tilt.
+const TILT_ELEVATION_DEG: f64 = 35.0;
 
 fn recorded() -> Vec<String> {
     let mut v = acts_tests::diagnostics();
@@ -72,7 +74,8 @@ fn the_person_feels_the_yaw_blocked_squeezes_turns_opens_and_tilts_to_the_goal()
         .find(|&j| leg[j] == 2.0)
         .expect("the yaw was never done");
     let (mut opposed, mut clearance) = (f64::INFINITY, f64::INFINITY);
-    let (mut t_lo_yaw, mut t_hi_yaw, mut t_lo_tilt) = (f64::INFINITY, 0.0f64, f64::INFINITY);
+    let (mut t_lo_yaw, mut t_hi_yaw) = (f64::INFINITY, 0.0f64);
+    let (mut t_lo_tilt, mut t_hi_tilt) = (f64::INFINITY, 0.0f64);
     for j in 1..t.len() {
         clearance = clearance.min(r.col("plant.clearance.min")[j]);
         let (lo, hi) = (1..=M).fold((f64::INFINITY, 0.0f64), |(lo, hi), c| {
@@ -84,7 +87,7 @@ fn the_person_feels_the_yaw_blocked_squeezes_turns_opens_and_tilts_to_the_goal()
         if j < tilt_leg {
             (t_lo_yaw, t_hi_yaw) = (t_lo_yaw.min(lo), t_hi_yaw.max(hi));
         } else {
-            t_lo_tilt = t_lo_tilt.min(lo);
+            (t_lo_tilt, t_hi_tilt) = (t_lo_tilt.min(lo), t_hi_tilt.max(hi));
         }
         if blocked[j] > 0.5 && j < tilt_leg {
             // The yaw axis of the stylus (mode 1: axis 3 commands the yaw rate).
@@ -102,7 +105,7 @@ fn the_person_feels_the_yaw_blocked_squeezes_turns_opens_and_tilts_to_the_goal()
         "DIB blocked the yaw from {:.1} s at {:.1} deg; stylus force along the yaw command while blocked <= {opposed:.3} N; \
          squeezed from {:.1} s; yaw done at {:.1} s ({:.2} deg); opened from {:.1} s; end rpy {end:.2?} deg; \
          clearance >= {clearance:.3} m; tensions during the yaw in [{t_lo_yaw:.3}, {t_hi_yaw:.3}] N, \
-         during the tilt >= {t_lo_tilt:.3} N; {:.1}x real time",
+         during the tilt in [{t_lo_tilt:.3}, {t_hi_tilt:.3}] N; {:.1}x real time",
         t[first_block], rpy(3, first_block), t[first_squeeze], t[tilt_leg], rpy(3, tilt_leg),
         t[first_open], summary.real_time_factor
     );
@@ -146,10 +149,14 @@ fn the_person_feels_the_yaw_blocked_squeezes_turns_opens_and_tilts_to_the_goal()
         (0.1..=10.0).contains(&t_lo_yaw) && t_hi_yaw <= 10.0,
         "tensions during the yaw in [{t_lo_yaw}, {t_hi_yaw}] N"
     );
+    assert!(
+        (0.1..=10.0).contains(&t_lo_tilt) && t_hi_tilt <= 10.0,
+        "tensions during the tilt in [{t_lo_tilt}, {t_hi_tilt}] N"
+    );
     let eta = r.col("controller.cable[1].eta_des");
     assert!(
-        (eta[last] - eta[0]).abs() < 0.01,
-        "the formation was not opened again: {} rad",
-        eta[last]
+        (eta[last].to_degrees() - TILT_ELEVATION_DEG).abs() < 0.5,
+        "the formation was not opened to the tilt's elevation: {} deg",
+        eta[last].to_degrees()
     );
 }

@@ -295,10 +295,11 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         out.display(),
         figure.display()
     );
-    // The scripted translation is the loop's own check; the paper's experiments report their
-    // tensions (README says where the rotation task's full tilt leaves the bounds).
-    if name == "closed-loop" && !summary.tensions_within_0_1_and_10_n {
-        return Err("a cable tension left [0.1, 10] N in the closed loop".into());
+    // Eq. 22's bounds hold in every run the person flies as the paper's experiments tell it
+    // (tests/tests/{closed_loop,narrow_passage,rotation_task}.rs check the same runs).
+    let bounded = ["closed-loop", "narrow-passage", "rotation-among-columns"];
+    if bounded.contains(&name) && !summary.tensions_within_0_1_and_10_n {
+        return Err(format!("a cable tension left [0.1, 10] N in {name}").into());
     }
     Ok(())
 }
