@@ -85,11 +85,12 @@ fn stepping_allocates_nothing() {
                 "parallel Jacobi: {extra} allocations per 2000 extra steps"
             );
         } else {
-            // The CSV writer's thread allocates its channel wait context (std's mpmc) the first
-            // time it waits for a row, once a run or not at all depending on timing: one
-            // allocation, never one per step.
+            // std's mpmc channel allocates a thread's wait context the first time that thread
+            // blocks on it: the writer waiting for a row, and (on a loaded machine) the stepping
+            // thread waiting for a free row buffer. Once per thread and run or not at all,
+            // depending on timing: at most two allocations, never one per step.
             assert!(
-                extra <= 1,
+                extra <= 2,
                 "{algorithm:?}: {extra} allocations per 2000 extra steps"
             );
         }

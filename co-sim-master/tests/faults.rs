@@ -195,14 +195,15 @@ fn error_stops_and_reports_the_fmu_with_its_log() {
         &["--set", "mode=2", "--set", "t_event=0.35"],
     );
     assert_eq!(code, 6, "{stderr}");
+    // The master's own message names the FMU's reason (its last error log line) on the same line;
+    // the message went through the variadic logger: formatted by the C shim.
+    let line = stderr
+        .lines()
+        .find(|l| l.contains("Broken: fmi2DoStep returned Error at t = 0.30000000000000004"))
+        .unwrap_or_else(|| panic!("{stderr}"));
     assert!(
-        stderr.contains("Broken: fmi2DoStep returned Error at t = 0.30000000000000004"),
-        "{stderr}"
-    );
-    // The message went through the variadic logger: formatted by the C shim.
-    assert!(
-        stderr.contains("failing at t = 0.35 as configured (mode 2, on purpose)"),
-        "{stderr}"
+        line.contains(": failing at t = 0.35 as configured (mode 2, on purpose)"),
+        "{line}"
     );
     assert_eq!(json["end"]["kind"], "failed");
     assert_eq!(json["end"]["log"][0]["category"], "logStatusError");

@@ -189,6 +189,42 @@ fn parallel_stepping_gives_the_same_results() {
     assert_eq!(sequential, parallel);
 }
 
+/// FMI 2.0 compares units by their BaseUnit, not by name: "Nm" and "N.m" with the same exponents
+/// and factor connect unchanged; a side that declares no unit connects with a warning naming both.
+#[test]
+fn units_compare_by_base_unit_and_a_missing_unit_is_warned() {
+    let dir = tempfile::tempdir().unwrap();
+    let unit = |name: &str, u: &'static str| {
+        c_fmu(
+            dir.path(),
+            name,
+            &CFmu {
+                unit: Some((u, 1.0)),
+                ..CFmu::default()
+            },
+        )
+    };
+    let (a, b) = (unit("A", "Nm"), unit("B", "N.m"));
+    let plain = c_fmu(dir.path(), "Plain", &CFmu::default());
+    let text = ssd(
+        &[
+            component("a", &a, &int_param("mode", 1)),
+            component("b", &b, ""),
+            component("c", &plain, ""),
+        ],
+        &[connection("a.y", "b.u", ""), connection("a.y", "c.u", "")],
+        &experiment(0.3, 0.1),
+    );
+    let (code, stderr, csv, _) =
+        run_ssd(dir.path(), &text, false, &["--algorithm", "gauss-seidel"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(csv.col("b.y")[3], csv.col("a.y")[3], "Nm -> N.m unchanged");
+    assert!(
+        stderr.contains("c.u declares no unit, a.y is in \"Nm\": connected unchecked"),
+        "{stderr}"
+    );
+}
+
 #[test]
 fn units_are_converted_and_linear_transformations_applied() {
     let dir = tempfile::tempdir().unwrap();
@@ -295,7 +331,8 @@ fn ssd_units_convert_where_the_fmus_define_none() {
     let (code, stderr, _, _) = run_ssd(dir.path(), &without, false, &[]);
     assert_eq!(code, 4, "{stderr}");
     assert!(
-        stderr.contains("unit mismatch: src.y is in \"km\" but dst.u is in \"m\""),
+        stderr.contains("unit \"km\" of src.y has no definition")
+            && stderr.contains("cannot be compared with \"m\""),
         "{stderr}"
     );
 }

@@ -4,6 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
 use acts_test_support::{cosim, dist};
+use co_sim_master::master::End;
 use co_sim_master::system::System;
 use co_sim_master::{session, LoadOptions};
 
@@ -45,4 +46,33 @@ fn the_loop_refuses_two_worlds_and_takes_one_for_both() {
     let mut both = system.clone();
     cosim::set_start(&mut both, "*", "world", "columns.json");
     checked(&both).unwrap();
+}
+
+/// A world that cannot be found stops the run at initialization, and the master's error names the
+/// FMU's own reason (its last error log line), not only the FMI function that failed.
+#[test]
+fn a_missing_world_fails_with_the_fmus_reason_in_the_masters_error() {
+    let (mut system, _unpacked) = cosim::read(&dist::closed_loop_file("ClosedLoop.ssd"));
+    cosim::set_start(&mut system, "*", "world", "no-such-world.json");
+    let fmus = session::load_fmus(&system, &LoadOptions::default()).unwrap();
+    let wiring = session::check(&system, &fmus).unwrap();
+    let settings = session::default_settings(&system, &fmus, None, Some(0.01));
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("out.csv");
+    let recording = co_sim_master::master::Recording {
+        variables: None,
+        csv: Some(&csv),
+        inputs: None,
+    };
+    let summary =
+        session::execute(&system, &fmus, &wiring, settings, &recording, &mut |_| {}).unwrap();
+    let End::Failed {
+        function, reason, ..
+    } = summary.end
+    else {
+        panic!("a run without its world: {:?}", summary.end);
+    };
+    assert_eq!(function, "fmi2EnterInitializationMode");
+    let reason = reason.expect("the FMU's reason");
+    assert!(reason.contains("no-such-world.json"), "{reason}");
 }

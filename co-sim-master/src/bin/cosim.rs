@@ -402,10 +402,14 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
             instance,
             function,
             status,
+            reason,
             time,
             log,
         } => {
-            let mut m = format!("{instance}: {function} returned {status} at t = {time}");
+            let mut m = format!(
+                "{instance}: {function} returned {status} at t = {time}{}",
+                co_sim_master::fmi2::status::because(reason.as_deref())
+            );
             if !log.is_empty() {
                 m.push_str("\nlast messages of the FMU:");
                 for r in log.iter().rev().take(20).rev() {

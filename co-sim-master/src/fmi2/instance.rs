@@ -157,6 +157,7 @@ impl Instance {
                 instance: self.name.clone(),
                 function,
                 status,
+                reason: self.env.reason(),
             })
         } else {
             Ok(status)

@@ -56,6 +56,16 @@ impl LogEnv {
         }
     }
 
+    /// What the FMU last gave as its reason for a failure: its last Error or Fatal message, else its
+    /// last Warning or Discard (FMUs often log the cause as a warning before they fail).
+    pub fn reason(&self) -> Option<String> {
+        let records = match self.records.lock() {
+            Ok(r) => r,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        reason(records.iter()).map(str::to_owned)
+    }
+
     fn push(&self, record: LogRecord) {
         let level = match record.status {
             Status::Ok | Status::Pending => log::Level::Info,
@@ -72,6 +82,22 @@ impl LogEnv {
         }
         records.push_back(record);
     }
+}
+
+/// The failure reason among `records` (oldest first): the last Error or Fatal message, else the
+/// last Warning or Discard.
+pub fn reason<'a>(
+    records: impl DoubleEndedIterator<Item = &'a LogRecord> + Clone,
+) -> Option<&'a str> {
+    let last = |failure: fn(Status) -> bool| {
+        records
+            .clone()
+            .rev()
+            .find(|r| failure(r.status))
+            .map(|r| r.message.as_str())
+    };
+    last(|s| matches!(s, Status::Error | Status::Fatal))
+        .or_else(|| last(|s| matches!(s, Status::Warning | Status::Discard)))
 }
 
 /// # Safety

@@ -52,11 +52,13 @@ impl std::fmt::Display for Status {
 /// A failed call into an FMU, or a call the master refused to make.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum CallError {
-    #[error("{instance}: {function} returned {status}")]
+    #[error("{instance}: {function} returned {status}{}", because(.reason.as_deref()))]
     Failed {
         instance: String,
         function: &'static str,
         status: Status,
+        /// The FMU's own reason: its last error (or warning) log message before it failed.
+        reason: Option<String>,
     },
     #[error("{instance}: the FMU does not export {function}")]
     Missing {
@@ -69,6 +71,11 @@ pub enum CallError {
         function: &'static str,
         message: String,
     },
+}
+
+/// ": <the FMU's reason>", or nothing when the FMU logged none.
+pub fn because(reason: Option<&str>) -> String {
+    reason.map_or_else(String::new, |r| format!(": {r}"))
 }
 
 impl CallError {

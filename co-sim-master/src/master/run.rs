@@ -386,14 +386,21 @@ impl Run {
     }
 
     fn failure(&self, slot: usize, error: CallError, time: f64) -> End {
-        let (function, status) = match &error {
+        let (function, status, reason) = match error {
             CallError::Failed {
-                function, status, ..
-            } => (function.to_string(), status.to_string()),
-            CallError::Missing { function, .. } => (function.to_string(), "missing".into()),
+                function,
+                status,
+                reason,
+                ..
+            } => (
+                function.to_string(),
+                status.to_string(),
+                reason.map(String::into_boxed_str),
+            ),
+            CallError::Missing { function, .. } => (function.to_string(), "missing".into(), None),
             CallError::Usage {
                 function, message, ..
-            } => (function.to_string(), message.clone()),
+            } => (function.to_string(), message, None),
         };
         let log = self
             .slots
@@ -404,6 +411,7 @@ impl Run {
             instance: self.slot_name(slot),
             function,
             status,
+            reason,
             time,
             log,
         }

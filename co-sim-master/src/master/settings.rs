@@ -71,6 +71,8 @@ pub enum End {
         instance: String,
         function: String,
         status: String,
+        /// The FMU's own reason: its last error (or warning) log message before it failed.
+        reason: Option<Box<str>>,
         time: f64,
         log: Vec<LogRecord>,
     },

@@ -12,8 +12,21 @@ pub(super) fn unit_conversion(
     fmus: &[Fmu],
     system_units: &[model_description::Unit],
 ) -> Result<(f64, f64), String> {
-    let (Some(uf), Some(ut)) = (&from.unit, &to.unit) else {
-        return Ok((1.0, 0.0));
+    let (uf, ut) = match (&from.unit, &to.unit) {
+        (Some(uf), Some(ut)) => (uf, ut),
+        (None, None) => return Ok((1.0, 0.0)),
+        (Some(u), None) | (None, Some(u)) => {
+            let (with, without) = match &from.unit {
+                Some(_) => (&from.qualified, &to.qualified),
+                None => (&to.qualified, &from.qualified),
+            };
+            // FMI 2.0 lets a variable declare no unit; the value passes unchanged, but nothing
+            // checks that the two sides mean the same quantity.
+            log::warn!(
+                "{without} declares no unit, {with} is in {u:?}: connected unchecked, values passed unchanged"
+            );
+            return Ok((1.0, 0.0));
+        }
     };
     if uf == ut {
         return Ok((1.0, 0.0));
@@ -35,8 +48,19 @@ pub(super) fn unit_conversion(
             from.qualified, to.qualified
         )
     };
-    let (Some(bf), Some(bt)) = (base(from.slot, uf), base(to.slot, ut)) else {
-        return Err(mismatch());
+    let undefined = |v: &VarRef, u: &str| {
+        format!(
+            "unit {u:?} of {} has no definition (no <Unit name={u:?}> with a BaseUnit in its \
+             modelDescription.xml's UnitDefinitions nor in the SSD's Units), so it cannot be \
+             compared with {:?} (FMI 2.0 Section 2.2.2 compares units by their BaseUnit)",
+            v.qualified,
+            if std::ptr::eq(v, from) { ut } else { uf }
+        )
+    };
+    let (bf, bt) = match (base(from.slot, uf), base(to.slot, ut)) {
+        (Some(bf), Some(bt)) => (bf, bt),
+        (None, _) => return Err(undefined(from, uf)),
+        (_, None) => return Err(undefined(to, ut)),
     };
     let exps = |b: &model_description::BaseUnit| {
         [b.kg, b.m, b.s, b.a, b.k, b.mol, b.cd, b.rad].map(|e| e.unwrap_or(0))
