@@ -19,6 +19,7 @@ const EXIT_CODES: &str = "Exit codes:
      components given different values of a shared parameter, bad --set or --input
   5  run stopped on fmi2Discard (no FMU-state support for a rollback, or retries exhausted)
   6  an FMU returned fmi2Error or fmi2Fatal (or failed to instantiate)
+  7  check-plant: the FMU breaks the plant contract (each violation is printed)
 Rows computed before a failure are always in the result file.";
 
 #[derive(Parser)]
@@ -55,6 +56,22 @@ enum Command {
     Info { fmu: PathBuf },
     /// Validate an FMU; exit code 3 if there are problems.
     Validate { fmu: PathBuf },
+    /// Check a plant FMU against the plant contract of docs/interface.md (names, causalities,
+    /// types, units, ModelStructure, the state after initialization, a hover with our controller);
+    /// exit code 7 if it breaks it.
+    CheckPlant {
+        plant: PathBuf,
+        /// SharedController.fmu for the hover run (default: SharedController.fmu beside the plant,
+        /// else dist/SharedController.fmu; without one the hover is skipped and said so).
+        #[arg(long)]
+        controller: Option<PathBuf>,
+        /// The world both FMUs are given (the `world` parameter).
+        #[arg(long, default_value = "default.json")]
+        world: String,
+        /// Length of the hover run (s).
+        #[arg(long, default_value_t = 2.0)]
+        hover_seconds: f64,
+    },
 }
 
 #[derive(Args)]
@@ -139,6 +156,12 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Info { fmu } => info(fmu),
         Command::Validate { fmu } => validate(fmu),
+        Command::CheckPlant {
+            plant,
+            controller,
+            world,
+            hover_seconds,
+        } => check_plant(plant, controller.as_deref(), world, *hover_seconds),
         Command::RunSingle { fmu, run } => run_single(fmu, run, cli.quiet),
         Command::Run { system, run } => run_system(system, run, cli.quiet),
     };
@@ -232,6 +255,47 @@ fn validate(path: &Path) -> Result<(), Failure> {
         3,
         format!("{}: {} problem(s)", path.display(), problems.len()),
     ))
+}
+
+fn check_plant(
+    plant: &Path,
+    controller: Option<&Path>,
+    world: &str,
+    hover_seconds: f64,
+) -> Result<(), Failure> {
+    let beside = plant.with_file_name("SharedController.fmu");
+    let dist = Path::new("dist").join("SharedController.fmu");
+    let controller = controller
+        .map(Path::to_path_buf)
+        .or_else(|| [beside, dist].into_iter().find(|p| p.is_file()));
+    let check = co_sim_master::contract::PlantCheck {
+        plant,
+        controller: controller.as_deref(),
+        world,
+        hover_seconds,
+        load: LoadOptions::default(),
+    };
+    let report =
+        co_sim_master::contract::check_plant(&check).map_err(|e| Failure(3, e.to_string()))?;
+    for c in &report.checked {
+        println!("checked: {c}");
+    }
+    for v in &report.violations {
+        println!("violation: {v}");
+    }
+    if report.violations.is_empty() {
+        println!("{}: keeps the plant contract", plant.display());
+        Ok(())
+    } else {
+        Err(Failure(
+            7,
+            format!(
+                "{}: {} violation(s) of the plant contract",
+                plant.display(),
+                report.violations.len()
+            ),
+        ))
+    }
 }
 
 fn run_single(path: &Path, args: &RunArgs, quiet: bool) -> Result<(), Failure> {
