@@ -104,3 +104,15 @@ impl Hover {
         }
     }
 }
+
+/// The inputs that hold the start configuration still, the start values of the plant's thrust and
+/// torque inputs (so that the plant opened alone hovers instead of falling): [`Hover`]'s
+/// feed-forward at the initial pose, thrust |f_i| along body z and the body torque that balances
+/// the cable's pull on the anchor below the centre of mass. Zero if the statics are singular.
+pub fn equilibrium_inputs(plant: &Plant) -> Inputs {
+    let mut u = Inputs::zero(plant.cfg.m());
+    if let Some(t) = static_tensions(&plant.cfg) {
+        Hover::new(plant, &t).inputs(plant, &mut u);
+    }
+    u
+}

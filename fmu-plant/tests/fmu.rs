@@ -179,6 +179,37 @@ fn defaults_are_the_default_world_in_equilibrium() {
     assert!(get(&vars, &f, "truth.quad[1].rpy[2]").abs() > 0.05);
 }
 
+/// Opened alone with no input set (fmpy's `simulate_fmu` on the plant), the inputs start at the
+/// start formation's equilibrium: the payload holds still (before: every thrust started at 0 N and
+/// the system fell 487 m in 10 s). With no controller the quadrotors' attitude is open-loop unstable,
+/// so numerical error makes them tumble after about 3 s; the first 2 s are checked.
+#[test]
+fn opened_alone_the_plant_hovers_on_its_start_inputs() {
+    let vars = CablePlantFmu::variables();
+    let mut f = new_fmu();
+    let ctx = Context::new("plant", None, &logger);
+    let thrust = get(&vars, &f, "quad[1].thrust");
+    assert!(
+        thrust > 8.0 && thrust < 12.0,
+        "quad[1].thrust starts at {thrust} N"
+    );
+    let p0: Vec<f64> = (1..=3)
+        .map(|k| get(&vars, &f, &format!("truth.payload.p[{k}]")))
+        .collect();
+    for k in 0..1000 {
+        f.do_step(&ctx, k as f64 * 0.002, 0.002).unwrap();
+    }
+    f.update_outputs(0.0).unwrap();
+    for (k, x0) in p0.iter().enumerate() {
+        let x = get(&vars, &f, &format!("truth.payload.p[{}]", k + 1));
+        assert!(
+            (x - x0).abs() < 1e-3,
+            "payload p[{}] moved from {x0} to {x} m in 2 s",
+            k + 1
+        );
+    }
+}
+
 /// `rebuild` (the layer calls it after fixed parameters were set) builds the world they define.
 #[test]
 fn parameters_rebuild_the_world_before_initialization() {

@@ -62,7 +62,7 @@ impl CablePlantFmu {
         let (plant, rng, noise, out) = build(&params, resources)?;
         Ok(CablePlantFmu {
             params,
-            inputs: Inputs::zero(M),
+            inputs: crate::hover::equilibrium_inputs(&plant),
             plant,
             rng,
             noise,

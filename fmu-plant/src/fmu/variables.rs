@@ -56,24 +56,24 @@ fn cable_params(t: &mut T) {
         let n = i + 1;
         for (k, ax) in XYZ.iter().enumerate() { t.fixed(indexed("cable[#].b[#]", &[i, k]), "m", format!("cable {n} attachment point B_i, {ax} in F_P"), place!(s.params.cables[i].b[k])); }
         t.fixed(indexed("cable[#].length", &[i]),    "m",   format!("cable {n} length rho_i"),                            place!(s.params.cables[i].length)).min(1e-3);
-        t.fixed(indexed("cable[#].azimuth", &[i]),   "rad", format!("cable {n} initial azimuth alpha_i in F_P (Eq. 26)"), place!(s.params.cables[i].azimuth));
-        t.fixed(indexed("cable[#].elevation", &[i]), "rad", format!("cable {n} initial elevation eta_i in F_P (Eq. 26)"), place!(s.params.cables[i].elevation));
+        t.fixed(indexed("cable[#].alpha", &[i]),     "rad", format!("cable {n} initial azimuth alpha_i in F_P (Eq. 26)"), place!(s.params.cables[i].azimuth));
+        t.fixed(indexed("cable[#].eta", &[i]),       "rad", format!("cable {n} initial elevation eta_i in F_P (Eq. 26)"), place!(s.params.cables[i].elevation));
     }
 }
 
 /// The quadrotor airframe: mass, inertia, anchor, collision shape, saturations.
 #[rustfmt::skip]
 fn airframe_params(t: &mut T) {
-    t.fixed("airframe.mass", "kg", "quadrotor mass m_i", place!(s.params.quad.mass)).min(1e-6);
+    t.fixed("quad.mass", "kg", "quadrotor mass m_i", place!(s.params.quad.mass)).min(1e-6);
     for (k, ax) in XYZ.iter().enumerate() {
-        t.fixed(indexed("airframe.inertia[#]", &[k]),    "kg.m2", format!("quadrotor principal inertia about body {ax}"), place!(s.params.quad.inertia[k])).min(1e-9);
-        t.fixed(indexed("airframe.torque_max[#]", &[k]), "N.m",   format!("quadrotor torque saturation about body {ax}"), place!(s.params.quad.torque_max[k])).min(0.0);
+        t.fixed(indexed("quad.inertia[#]", &[k]),    "kg.m2", format!("quadrotor principal inertia about body {ax}"), place!(s.params.quad.inertia[k])).min(1e-9);
+        t.fixed(indexed("quad.torque_max[#]", &[k]), "N.m",   format!("quadrotor torque saturation about body {ax}"), place!(s.params.quad.torque_max[k])).min(0.0);
     }
-    t.fixed("airframe.anchor_offset", "m", "cable anchor distance below the centre of mass (body -z)", place!(s.params.quad.anchor_offset));
-    t.fixed("airframe.radius",        "m", "quadrotor collision cylinder radius",                      place!(s.params.quad.radius)).min(1e-6);
-    t.fixed("airframe.half_height",   "m", "quadrotor collision cylinder half height",                 place!(s.params.quad.half_height)).min(1e-6);
-    t.fixed("airframe.thrust_min",    "N", "thrust saturation, lower",                                 place!(s.params.quad.thrust_min));
-    t.fixed("airframe.thrust_max",    "N", "thrust saturation, upper",                                 place!(s.params.quad.thrust_max));
+    t.fixed("quad.anchor_offset",     "m", "cable anchor distance below the centre of mass (body -z)", place!(s.params.quad.anchor_offset));
+    t.fixed("quad.radius",            "m", "quadrotor collision cylinder radius",                      place!(s.params.quad.radius)).min(1e-6);
+    t.fixed("quad.half_height",       "m", "quadrotor collision cylinder half height",                 place!(s.params.quad.half_height)).min(1e-6);
+    t.fixed("quad.thrust_min",        "N", "thrust saturation, lower",                                 place!(s.params.quad.thrust_min));
+    t.fixed("quad.thrust_max",        "N", "thrust saturation, upper",                                 place!(s.params.quad.thrust_max));
 }
 
 const HOVER_ATTITUDE: &str = "start the quadrotors tilted along their static hover thrust, the \
@@ -86,7 +86,7 @@ const WORLD: &str =
 /// Gravity, noise, start pose, stepping, seed and world.
 #[rustfmt::skip]
 fn run_params(t: &mut T) {
-    t.fixed("gravity",                "m/s2",  "gravitational acceleration g (along -z of F_W)", place!(s.params.gravity));
+    t.fixed("g",                      "m/s2",  "gravitational acceleration g (along -z of F_W)", place!(s.params.gravity));
     t.fixed("noise.position",         "m",     "std dev of the position noise",                  place!(s.params.noise.position)).min(0.0);
     t.fixed("noise.angle",            "rad",   "std dev of the roll-pitch-yaw noise",            place!(s.params.noise.angle)).min(0.0);
     t.fixed("noise.velocity",         "m/s",   "std dev of the linear velocity noise",           place!(s.params.noise.velocity)).min(0.0);
