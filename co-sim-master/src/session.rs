@@ -26,14 +26,28 @@ pub fn load_fmus(system: &System, options: &LoadOptions) -> Result<Vec<Fmu>, Loa
         .collect()
 }
 
+/// One short line for an algebraic loop, however many variables it runs through: the first few,
+/// how many in all, and what usually removes it.
+fn loop_warning(l: &[String]) -> String {
+    const SHOWN: usize = 4;
+    let head: Vec<&str> = l.iter().take(SHOWN).map(String::as_str).collect();
+    let more = if l.len() > SHOWN {
+        format!(" -> ... ({} variables in all)", l.len())
+    } else {
+        String::new()
+    };
+    format!(
+        "algebraic loop, broken by a one-step delay: {}{more}; if these outputs do not depend on \
+         this step's inputs, declare dependencies=\"\" for them in ModelStructure/Outputs",
+        head.join(" -> ")
+    )
+}
+
 /// Checks the system against its FMUs; algebraic loops are logged as warnings.
 pub fn check(system: &System, fmus: &[Fmu]) -> Result<Wiring, SessionError> {
     let wiring = wiring::resolve(system, fmus).map_err(SessionError::System)?;
     for l in &wiring.algebraic_loops {
-        log::warn!(
-            "algebraic loop (broken by a one-step delay): {}",
-            l.join(" -> ")
-        );
+        log::warn!("{}", loop_warning(l));
     }
     Ok(wiring)
 }

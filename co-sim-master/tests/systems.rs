@@ -80,6 +80,11 @@ fn two_masses_split_across_two_fmus_match_the_analytic_solution() {
         assert!(names.contains(&n), "{names:?}");
     }
     assert!(stderr.contains("algebraic loop"), "{stderr}");
+    // One line that says what usually removes it.
+    assert!(
+        stderr.contains("declare dependencies=\"\" for them in ModelStructure/Outputs"),
+        "{stderr}"
+    );
 }
 
 /// src (y = time) -> a (y = u) -> b (y = u), declared in reverse to exercise the ordering.
