@@ -1,14 +1,18 @@
 //! Project tasks, run as `cargo xtask <task>`:
 //!
-//! - `dist`: build every FMU crate (a workspace package with `[package.metadata.fmu]`) in release mode and
-//!   write `dist/<modelName>.fmu`, with the modelDescription.xml the built library serves itself.
+//! - `dist [--out <dir>]`: build every FMU crate (a workspace package with `[package.metadata.fmu]`) in
+//!   release mode and write `dist/<modelName>.fmu` (or `<dir>/...`), with the modelDescription.xml the
+//!   built library serves itself.
 //! - `test [--fast]`: the one command that runs every test on a fresh machine (Python venv with pinned
 //!   fmpy/libcosimpy/pythonfmu, dist, third-party FMUs, `cargo test --workspace`, pytest).
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
+//! - `bench`: issue 11's loop-speed benchmark (cosim, libcosim, fmpy side by side; m = 6, 8, 12) into
+//!   `results/bench.json` and the README's "Loop speed" block. Not part of `test`.
 //! - `describe <library>`: print the modelDescription.xml a built FMU library serves (to diff an
 //!   FMU's interface before and after a change without packaging everything).
 
 mod archive;
+mod bench;
 mod closed_loop;
 mod demo;
 mod describe;
@@ -33,16 +37,20 @@ use std::process::ExitCode;
 /// Every task fails with a message for the user; the error type only has to print.
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
-const USAGE: &str = "usage: cargo xtask <dist | test [--fast] | demo | describe <library.so>>";
+const USAGE: &str =
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | bench | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let outcome = match args.as_slice() {
         ["dist"] => workspace::Workspace::load().and_then(|ws| dist::dist(&ws).map(drop)),
+        ["dist", "--out", dir] => workspace::Workspace::load()
+            .and_then(|ws| dist::dist(&ws.with_dist_dir(dir.into())).map(drop)),
         ["test"] => test_all::test_all(false),
         ["test", "--fast"] => test_all::test_all(true),
         ["demo"] => demo::demo(),
+        ["bench"] => bench::bench(),
         ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
             .map(|xml| print!("{xml}")),
         ["-h" | "--help" | "help"] => {

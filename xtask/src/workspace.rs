@@ -24,6 +24,8 @@ pub struct Workspace {
     pub root: PathBuf,
     pub target_dir: PathBuf,
     pub fmus: Vec<FmuCrate>,
+    /// Where `cargo xtask dist` packages: `dist/` at the root unless [`Workspace::with_dist_dir`].
+    dist: PathBuf,
 }
 
 #[derive(Deserialize)]
@@ -89,6 +91,7 @@ impl Workspace {
         }
         fmus.sort_by(|a, b| a.package.cmp(&b.package));
         Ok(Workspace {
+            dist: meta.workspace_root.join("dist"),
             root: meta.workspace_root,
             target_dir: meta.target_directory,
             fmus,
@@ -108,9 +111,15 @@ impl Workspace {
         Ok(self.target_dir.join("release").join("cosim"))
     }
 
-    /// `dist/` at the workspace root.
+    /// `dist/` at the workspace root, or the directory given to [`Workspace::with_dist_dir`].
     pub fn dist_dir(&self) -> PathBuf {
-        self.root.join("dist")
+        self.dist.clone()
+    }
+
+    /// The same workspace packaging into `dir` (`cargo xtask dist --out <dir>`: the benchmark's
+    /// builds at other m keep their FMUs apart from `dist/`).
+    pub fn with_dist_dir(self, dir: PathBuf) -> Workspace {
+        Workspace { dist: dir, ..self }
     }
 
     /// The release library of an FMU crate, as `cargo build --release` leaves it.
@@ -170,6 +179,9 @@ mod tests {
         let names: Vec<_> = ws.fmus.iter().map(|f| f.package.as_str()).collect();
         assert_eq!(names, ["alpha-fmu", "zeta-fmu"]);
         assert_eq!(ws.fmus[0].resources, None);
+        assert_eq!(ws.dist_dir(), PathBuf::from("/ws/dist"));
+        let elsewhere = ws.clone().with_dist_dir(PathBuf::from("/tmp/d"));
+        assert_eq!(elsewhere.dist_dir(), PathBuf::from("/tmp/d"));
         assert_eq!(ws.fmus[1].resources, Some(PathBuf::from("/ws/z/res")));
         assert_eq!(
             ws.release_library(&ws.fmus[1]),

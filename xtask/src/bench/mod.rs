@@ -1,0 +1,133 @@
+//! `cargo xtask bench`: issue 11's benchmark. Every master runs the closed loop of
+//! `dist/ClosedLoop/ClosedLoop.ssd` (10 s, h = 2 ms) in its own process: cosim in five
+//! configurations, libcosim and two fmpy masters ([`contenders`]), and cosim at the other m of the
+//! growth table ([`scaling`]). The rounds interleave every run (each round in another order), so a
+//! noisy minute on the shared machine hits every contender; ratios are taken round by round
+//! ([`figures`]). Writes `results/bench.json` and the README's block ([`readme`]). Not part of
+//! `cargo xtask test`: it measures, it does not check behaviour, except that every master must
+//! end the run where the reference run ends ([`same_loop`]).
+
+mod contenders;
+mod figures;
+mod goals;
+mod readme;
+mod scaling;
+mod stats;
+
+use std::collections::BTreeMap;
+
+use contenders::{Contender, Sample, Tools};
+
+use crate::closed_loop;
+use crate::process::phase;
+use crate::python::Venv;
+use crate::workspace::Workspace;
+use crate::{dist, Result};
+
+/// Rounds of every run: 5 keep the whole bench (after the builds) near 2 minutes here.
+const ROUNDS: usize = 5;
+
+/// How far a master's final payload position (m) and cable tensions (N) may be from the reference
+/// run's ([`contenders::SIGNALS`]): Jacobi and libcosim step the controller on the plant's previous
+/// outputs and differ from Gauss-Seidel by about 1e-7 m and 0.03 N after 10 s.
+const SAME_POSITION_M: f64 = 1e-3;
+const SAME_TENSION_N: f64 = 0.1;
+
+pub fn bench() -> Result<()> {
+    let ws = Workspace::load()?;
+    phase("dist");
+    dist::dist(&ws)?;
+    let cosim = ws.build_cosim()?;
+    let venv = Venv::ensure(&ws, true)?;
+    let ssd = closed_loop::ssd_path(&ws.dist_dir());
+    let mut runs = contenders::at_m8(&ssd);
+    for m in scaling::MEASURED {
+        if m == acts_interface::M {
+            continue;
+        }
+        phase(&format!("dist at m = {m} (target/bench-m{m})"));
+        let system = scaling::system(&ws, m)?;
+        scaling::check_m(&system, m)?;
+        runs.push(contenders::at_m(m, &system));
+    }
+    let work = ws.target_dir.join("bench");
+    std::fs::create_dir_all(&work)?;
+    let tools = Tools {
+        cosim: &cosim,
+        python: &venv.python(),
+        scripts: &ws.root.join("xtask").join("python"),
+        work: &work,
+    };
+    let samples = rounds(&runs, &tools)?;
+    let relative = ssd.strip_prefix(&ws.root).unwrap_or(&ssd);
+    let report = figures::Report::new(&relative.display().to_string(), &runs, &samples, ROUNDS)?;
+    let results = ws.root.join("results");
+    std::fs::create_dir_all(&results)?;
+    let json = results.join("bench.json");
+    std::fs::write(&json, serde_json::to_string_pretty(&report)? + "\n")?;
+    let block = readme::render(&report);
+    let readme_path = ws.root.join("README.md");
+    let text = std::fs::read_to_string(&readme_path)?;
+    std::fs::write(&readme_path, readme::splice(&text, &block)?)?;
+    println!("{block}");
+    println!("wrote {} and README.md", json.display());
+    Ok(())
+}
+
+/// [`ROUNDS`] rounds of every contender, round r starting at contender r (so no contender always
+/// runs first or after the same one); `samples[id][round]`.
+fn rounds(runs: &[Contender], tools: &Tools) -> Result<BTreeMap<String, Vec<Sample>>> {
+    let mut samples: BTreeMap<String, Vec<Sample>> = BTreeMap::new();
+    for round in 0..ROUNDS {
+        phase(&format!("round {} of {ROUNDS}", round + 1));
+        let mut this_round = BTreeMap::new();
+        for k in runs
+            .iter()
+            .cycle()
+            .skip(round % runs.len())
+            .take(runs.len())
+        {
+            let sample = k.run(tools)?;
+            println!(
+                "{:<24} {:>8.3} s wall  {:>6.1}x real time",
+                k.id,
+                sample.wall_s,
+                contenders::STOP_TIME / sample.wall_s
+            );
+            this_round.insert(k.id.clone(), sample);
+        }
+        same_loop(runs, &this_round)?;
+        for (id, s) in this_round {
+            samples.entry(id).or_default().push(s);
+        }
+    }
+    Ok(samples)
+}
+
+/// Fails unless every run at m = 8 that recorded the signals ended where the reference run
+/// ([`contenders::SIGNALS`]) ended: a master that simulated another loop is not a contender.
+fn same_loop(runs: &[Contender], round: &BTreeMap<String, Sample>) -> Result<()> {
+    let reference = round
+        .get(contenders::SIGNALS)
+        .ok_or("no reference run this round")?;
+    let at_m8 = runs.iter().filter(|k| k.m == 8);
+    for (id, s) in at_m8.filter_map(|k| Some((&k.id, round.get(&k.id)?))) {
+        for (name, x) in &s.final_values {
+            let Some(r) = reference.final_values.get(name) else {
+                continue;
+            };
+            let bound = if name.contains("tension") {
+                SAME_TENSION_N
+            } else {
+                SAME_POSITION_M
+            };
+            if (x - r).abs() > bound || x.is_nan() {
+                return Err(format!(
+                    "{id} ends with {name} = {x}, the reference run with {r}: not the same loop"
+                )
+                .into());
+            }
+        }
+    }
+    Ok(())
+}
