@@ -20,6 +20,8 @@ pub struct Report {
     /// Communication step h (s).
     pub step_s: f64,
     pub rounds: usize,
+    /// The machine the rounds ran on, and how busy it was.
+    pub machine: Machine,
     /// Every contender, in the order of the table.
     pub runs: Vec<Run>,
     /// The id of cosim's fastest configuration among those recording the same signals as libcosim.
@@ -32,6 +34,15 @@ pub struct Report {
 }
 
 pub const SCHEMA: u32 = 1;
+
+/// How many cores the bench had and how loaded they were (other work shares the machine).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Machine {
+    pub cores: usize,
+    /// The 1-minute load average (/proc/loadavg) before the first round and after the last.
+    pub load_before: Option<f64>,
+    pub load_after: Option<f64>,
+}
 
 /// One contender over the rounds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -93,6 +104,7 @@ impl Report {
         contenders: &[Contender],
         samples: &BTreeMap<String, Vec<Sample>>,
         rounds: usize,
+        machine: Machine,
     ) -> Result<Report, String> {
         let of = |id: &str| samples.get(id).ok_or(format!("no samples of {id}"));
         let walls = |id: &str| -> Result<Vec<f64>, String> {
@@ -138,6 +150,7 @@ impl Report {
             stop_time_s: stop,
             step_s: crate::closed_loop::STEP,
             rounds,
+            machine,
             runs,
             best_cosim,
             scaling,
@@ -242,7 +255,19 @@ pub fn example() -> Report {
             .collect();
         samples.insert(k.id.clone(), rounds);
     }
-    Report::new(&ssd.display().to_string(), &contenders, &samples, 3).unwrap()
+    let machine = Machine {
+        cores: 2,
+        load_before: Some(1.5),
+        load_after: None,
+    };
+    Report::new(
+        &ssd.display().to_string(),
+        &contenders,
+        &samples,
+        3,
+        machine,
+    )
+    .unwrap()
 }
 
 #[cfg(test)]
@@ -323,7 +348,8 @@ mod tests {
     #[test]
     fn a_contender_without_samples_is_an_error() {
         let ssd = std::path::Path::new("x.ssd");
-        let err = Report::new("x", &c::at_m8(ssd), &BTreeMap::new(), 3).unwrap_err();
+        let machine = Machine::default();
+        let err = Report::new("x", &c::at_m8(ssd), &BTreeMap::new(), 3, machine).unwrap_err();
         assert!(err.contains("no samples"), "{err}");
     }
 }

@@ -58,9 +58,16 @@ pub fn bench() -> Result<()> {
         scripts: &ws.root.join("xtask").join("python"),
         work: &work,
     };
+    let load_before = load_average();
     let samples = rounds(&runs, &tools)?;
+    let machine = figures::Machine {
+        cores: std::thread::available_parallelism().map_or(0, usize::from),
+        load_before,
+        load_after: load_average(),
+    };
     let relative = ssd.strip_prefix(&ws.root).unwrap_or(&ssd);
-    let report = figures::Report::new(&relative.display().to_string(), &runs, &samples, ROUNDS)?;
+    let system = relative.display().to_string();
+    let report = figures::Report::new(&system, &runs, &samples, ROUNDS, machine)?;
     let results = ws.root.join("results");
     std::fs::create_dir_all(&results)?;
     let json = results.join("bench.json");
@@ -102,6 +109,12 @@ fn rounds(runs: &[Contender], tools: &Tools) -> Result<BTreeMap<String, Vec<Samp
         }
     }
     Ok(samples)
+}
+
+/// The 1-minute load average of /proc/loadavg (Linux), if there is one.
+fn load_average() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/loadavg").ok()?;
+    text.split_whitespace().next()?.parse().ok()
 }
 
 /// Fails unless every run at m = 8 that recorded the signals ended where the reference run

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::figures::Report;
+use super::figures::{Machine, Report};
 use super::goals::{step_rtf, times};
 
 pub const BEGIN: &str =
@@ -20,11 +20,12 @@ pub fn render(r: &Report) -> String {
          interleaved; medians (min-max over the rounds), ratios taken round by round. Wall time from \
          initialization to the last step: cosim's `--summary`; libcosim's `execution.step`, the fmpy \
          master's loop timed in `xtask/python/bench_*.py` (loading and instantiation not counted). \
-         The 11 signals: payload position p[1..3] and the 8 cable tensions.\n",
+         The 11 signals: payload position p[1..3] and the 8 cable tensions. {}\n",
         r.stop_time_s,
         r.system,
         r.step_s * 1e3,
-        r.rounds
+        r.rounds,
+        machine(&r.machine),
     );
     let _ = writeln!(
         s,
@@ -86,6 +87,18 @@ pub fn render(r: &Report) -> String {
     }
     let _ = writeln!(s, "{END}");
     s
+}
+
+/// "2 cores, load average 7.1 before the rounds and 6.8 after." (the load says how far the
+/// figures are from a quiet machine's).
+fn machine(m: &Machine) -> String {
+    let load = |x: Option<f64>| x.map_or("?".to_string(), |x| format!("{x:.1}"));
+    format!(
+        "Machine: {} cores, 1-minute load average {} before the rounds and {} after.",
+        m.cores,
+        load(m.load_before),
+        load(m.load_after)
+    )
 }
 
 /// `readme` with the text from [`BEGIN`] to [`END`] replaced by `block`; an error when the markers
