@@ -34,6 +34,13 @@ const SAME_POSITION_M: f64 = 1e-3;
 const SAME_TENSION_N: f64 = 0.1;
 
 pub fn bench() -> Result<()> {
+    if acts_interface::M != 8 {
+        let m = acts_interface::M;
+        return Err(format!(
+            "issue 11's table is at m = 8: this xtask is built for m = {m} (unset ACTS_QUADROTORS)"
+        )
+        .into());
+    }
     let ws = Workspace::load()?;
     phase("dist");
     dist::dist(&ws)?;
