@@ -15,6 +15,7 @@ mod scaling;
 mod stats;
 
 use std::collections::BTreeMap;
+use std::path::Path;
 
 use contenders::{Contender, Sample, Tools};
 
@@ -24,7 +25,7 @@ use crate::python::Venv;
 use crate::workspace::Workspace;
 use crate::{dist, Result};
 
-/// Rounds of every run: 5 keep the whole bench (after the builds) near 2 minutes here.
+/// Rounds of every run: 5 keep the rounds near 2 minutes here (load 6 on 2 cores).
 const ROUNDS: usize = 5;
 
 /// How far a master's final payload position (m) and cable tensions (N) may be from the reference
@@ -47,16 +48,7 @@ pub fn bench() -> Result<()> {
     let cosim = ws.build_cosim()?;
     let venv = Venv::ensure(&ws, true)?;
     let ssd = closed_loop::ssd_path(&ws.dist_dir());
-    let mut runs = contenders::at_m8(&ssd);
-    for m in scaling::MEASURED {
-        if m == acts_interface::M {
-            continue;
-        }
-        phase(&format!("dist at m = {m} (target/bench-m{m})"));
-        let system = scaling::system(&ws, m)?;
-        scaling::check_m(&system, m)?;
-        runs.push(contenders::at_m(m, &system));
-    }
+    let runs = all_contenders(&ws, &ssd)?;
     let work = ws.target_dir.join("bench");
     std::fs::create_dir_all(&work)?;
     let tools = Tools {
@@ -75,11 +67,32 @@ pub fn bench() -> Result<()> {
     let relative = ssd.strip_prefix(&ws.root).unwrap_or(&ssd);
     let system = relative.display().to_string();
     let report = figures::Report::new(&system, &runs, &samples, ROUNDS, machine)?;
+    write(&ws, &report)
+}
+
+/// Issue 11's table at m = 8 on `ssd`, and the loop at every other m of [`scaling::MEASURED`]
+/// (built first).
+fn all_contenders(ws: &Workspace, ssd: &Path) -> Result<Vec<Contender>> {
+    let mut runs = contenders::at_m8(ssd);
+    for m in scaling::MEASURED {
+        if m == acts_interface::M {
+            continue;
+        }
+        phase(&format!("dist at m = {m} (target/bench-m{m})"));
+        let system = scaling::system(ws, m)?;
+        scaling::check_m(&system, m)?;
+        runs.push(contenders::at_m(m, &system));
+    }
+    Ok(runs)
+}
+
+/// results/bench.json, and the README's block regenerated.
+fn write(ws: &Workspace, report: &figures::Report) -> Result<()> {
     let results = ws.root.join("results");
     std::fs::create_dir_all(&results)?;
     let json = results.join("bench.json");
-    std::fs::write(&json, serde_json::to_string_pretty(&report)? + "\n")?;
-    let block = readme::render(&report);
+    std::fs::write(&json, serde_json::to_string_pretty(report)? + "\n")?;
+    let block = readme::render(report);
     let readme_path = ws.root.join("README.md");
     let text = std::fs::read_to_string(&readme_path)?;
     std::fs::write(&readme_path, readme::splice(&text, &block)?)?;
