@@ -10,6 +10,7 @@
 //! The `cosim` binary (src/bin/cosim.rs) is a thin CLI over [`session`].
 
 pub mod archive;
+pub mod compare;
 pub mod contract;
 pub mod fmi2;
 pub mod fmu;

@@ -12,6 +12,7 @@ use acts_test_support::table::Table;
 use acts_test_support::thirdparty;
 use common::{c_fmu, run_cosim, CFmu};
 use std::ffi::OsStr;
+use std::path::Path;
 
 #[test]
 fn help_documents_the_exit_codes() {
@@ -154,4 +155,49 @@ fn no_progress_bar_when_piped() {
         stderr.is_empty(),
         "piped and -q: nothing on stderr, got {stderr:?}"
     );
+}
+
+/// `cosim compare`: 0 inside the tube, 1 outside or missing, 4 unreadable; the JUnit XML names each
+/// signal, with a failure element for those outside.
+#[test]
+fn compare_exits_by_verdict_and_writes_junit() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let reference = write("ref.csv", "\"time\",\"a\",\"b\"\n0,1,2\n0.5,1.5,2\n1,2,2\n");
+    let same = write(
+        "same.csv",
+        "\"time\",\"a\",\"b\",\"c\"\n0,1,2,9\n0.25,1.25,2,9\n1,2,2,9\n",
+    );
+    let off = write("off.csv", "\"time\",\"a\",\"b\"\n0,1,2\n0.5,1.6,2\n1,2,2\n");
+    let missing = write("missing.csv", "\"time\",\"a\"\n0,1\n1,2\n");
+    let junit = dir.path().join("report.xml");
+    let run = |result: &Path, extra: &[&str]| {
+        let mut args: Vec<&OsStr> = vec![
+            "compare".as_ref(),
+            result.as_os_str(),
+            reference.as_os_str(),
+            "--junit".as_ref(),
+            junit.as_os_str(),
+        ];
+        args.extend(extra.iter().map(OsStr::new));
+        run_cosim(false, &args)
+    };
+    assert_eq!(run(&same, &[]).0, 0, "another grid, an extra column");
+    let (code, stderr) = run(&off, &[]);
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stderr.contains("1 of 2 signal(s) outside their tubes"),
+        "{stderr}"
+    );
+    let xml = std::fs::read_to_string(&junit).unwrap();
+    assert!(xml.contains("tests=\"2\" failures=\"1\""), "{xml}");
+    assert!(xml.contains("a: leaves its tube at t = 0.5 s"), "{xml}");
+    assert_eq!(run(&off, &["--rel-tol", "0.1"]).0, 0, "a wider tube");
+    assert_eq!(run(&missing, &[]).0, 1);
+    let (code, stderr) = run(&dir.path().join("none.csv"), &[]);
+    assert_eq!(code, 4, "{stderr}");
 }

@@ -20,6 +20,7 @@ const EXIT_CODES: &str = "Exit codes:
   5  run stopped on fmi2Discard (no FMU-state support for a rollback, or retries exhausted)
   6  an FMU returned fmi2Error or fmi2Fatal (or failed to instantiate)
   7  check-plant: the FMU breaks the plant contract (each violation is printed)
+compare: 0 every signal inside its tube, 1 some signal outside it (or missing), 4 a file unreadable.
 Rows computed before a failure are always in the result file.";
 
 #[derive(Parser)]
@@ -71,6 +72,27 @@ enum Command {
         /// Length of the hover run (s).
         #[arg(long, default_value_t = 2.0)]
         hover_seconds: f64,
+    },
+    /// Compare a result CSV with a reference CSV within a tube (csv-compare / FMI Cross-Check
+    /// manner): exit 0 if every reference signal stays inside its tube, 1 if not.
+    Compare {
+        result: PathBuf,
+        reference: PathBuf,
+        /// Absolute tolerance (signal units): the tube is at least this wide on each side.
+        #[arg(long, default_value_t = 1e-6)]
+        abs_tol: f64,
+        /// Relative tolerance: the tube is at least this fraction of the reference signal's range.
+        #[arg(long, default_value_t = 1e-3)]
+        rel_tol: f64,
+        /// Time tolerance (s): how far the reference may shift in time (steps, events).
+        #[arg(long, default_value_t = 0.0)]
+        time_tol: f64,
+        /// Comma-separated signals to compare (default: every column of the reference).
+        #[arg(long, value_delimiter = ',')]
+        signals: Option<Vec<String>>,
+        /// Write the comparison as JUnit XML here (one test case per signal).
+        #[arg(long)]
+        junit: Option<PathBuf>,
     },
 }
 
@@ -156,6 +178,25 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Command::Info { fmu } => info(fmu),
         Command::Validate { fmu } => validate(fmu),
+        Command::Compare {
+            result,
+            reference,
+            abs_tol,
+            rel_tol,
+            time_tol,
+            signals,
+            junit,
+        } => compare(
+            result,
+            reference,
+            &co_sim_master::compare::Tolerance {
+                abs: *abs_tol,
+                rel: *rel_tol,
+                time: *time_tol,
+            },
+            signals.as_deref(),
+            junit.as_deref(),
+        ),
         Command::CheckPlant {
             plant,
             controller,
@@ -255,6 +296,37 @@ fn validate(path: &Path) -> Result<(), Failure> {
         3,
         format!("{}: {} problem(s)", path.display(), problems.len()),
     ))
+}
+
+fn compare(
+    result: &Path,
+    reference: &Path,
+    tol: &co_sim_master::compare::Tolerance,
+    signals: Option<&[String]>,
+    junit: Option<&Path>,
+) -> Result<(), Failure> {
+    let reports = co_sim_master::compare::compare_files(result, reference, tol, signals)
+        .map_err(|e| Failure(4, e.to_string()))?;
+    for r in &reports {
+        println!("{r}");
+    }
+    if let Some(path) = junit {
+        let xml = co_sim_master::compare::junit::junit(&result.display().to_string(), &reports);
+        std::fs::write(path, xml).map_err(|e| Failure(4, format!("{}: {e}", path.display())))?;
+    }
+    let failed = reports.iter().filter(|r| !r.passed()).count();
+    if failed == 0 {
+        println!("{} signal(s) inside their tubes", reports.len());
+        Ok(())
+    } else {
+        Err(Failure(
+            1,
+            format!(
+                "{failed} of {} signal(s) outside their tubes",
+                reports.len()
+            ),
+        ))
+    }
 }
 
 fn check_plant(

@@ -53,6 +53,8 @@ pub struct Run<'a> {
     pub variables: Option<Vec<String>>,
     /// modelDescription.xml problems are fatal (`--strict`).
     pub strict: bool,
+    /// A result row every this many steps (`--output-interval` = this times the step).
+    pub output_every: u64,
 }
 
 impl<'a> Run<'a> {
@@ -66,6 +68,7 @@ impl<'a> Run<'a> {
             inputs: None,
             variables: None,
             strict: false,
+            output_every: 1,
         }
     }
 }
@@ -97,6 +100,7 @@ pub fn run(system: &System, how: Run<'_>) -> Outcome {
         settings.step_size = h;
     }
     settings.algorithm = how.algorithm;
+    settings.output_every = how.output_every;
     let recording = Recording {
         variables: how.variables,
         csv: Some(how.csv),
