@@ -1,7 +1,7 @@
 //! A loaded FMU: unpacked archive, parsed and validated description, resolved binary.
 
 use crate::archive::{self, ArchiveError, Limits, Unpacked};
-use crate::fmi2::{CallError, Instance, InstantiateArgs, Library, LibraryError};
+use crate::fmi2::{python, CallError, Instance, InstantiateArgs, Library, LibraryError};
 use model_description::{ModelDescription, Problem};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -49,6 +49,30 @@ pub struct Fmu {
     pub problems: Vec<Problem>,
     library: Arc<Library>,
     unpacked: Unpacked,
+}
+
+/// Loads an FMU binary; one that fails for want of the Python C API (a pythonfmu FMU) is loaded
+/// again after libpython has been found and preloaded ([`crate::fmi2::python`]).
+fn open_library(so: &Path, needs_state: bool) -> Result<Library, LibraryError> {
+    match Library::open(so, needs_state) {
+        Err(LibraryError::Open { path, message }) if python::needs_python(&message) => {
+            let lib = python::find_libpython().map_err(|why| LibraryError::Open {
+                path: path.clone(),
+                message: format!(
+                    "{message}: a pythonfmu FMU, it needs libpython loaded first, and none was found ({why}); \
+                     pass --preload /path/to/libpython3.X.so.1.0, or set COSIM_LIBPYTHON or COSIM_PYTHON"
+                ),
+            })?;
+            log::info!(
+                "{}: needs the Python C API (pythonfmu); preloading {}",
+                so.display(),
+                lib.display()
+            );
+            crate::fmi2::preload_global(&lib)?;
+            Library::open(so, needs_state)
+        }
+        other => other,
+    }
 }
 
 /// Reads and parses `modelDescription.xml` of an unpacked FMU.
@@ -109,7 +133,7 @@ impl Fmu {
             });
         }
         let needs_state = cs.common.can_get_and_set_fmu_state.unwrap_or(false);
-        let library = Library::open(&so, needs_state).map_err(|error| LoadError::Library {
+        let library = open_library(&so, needs_state).map_err(|error| LoadError::Library {
             fmu: path.to_path_buf(),
             error,
         })?;

@@ -201,3 +201,46 @@ fn compare_exits_by_verdict_and_writes_junit() {
     let (code, stderr) = run(&dir.path().join("none.csv"), &[]);
     assert_eq!(code, 4, "{stderr}");
 }
+
+/// A pythonfmu FMU runs without `--preload`: cosim sees the binary want the Python C API, finds
+/// libpython through the interpreter ($COSIM_PYTHON here, python3 on PATH by default) and loads it;
+/// when none is found the error names the option and the variables to set.
+#[test]
+fn pythonfmu_fmus_find_their_libpython() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = thirdparty::fmu("SpringMass");
+    let csv = dir.path().join("out.csv");
+    let args = [
+        OsStr::new("run-single"),
+        fmu.as_os_str(),
+        "--stop-time".as_ref(),
+        "0.1".as_ref(),
+        "-o".as_ref(),
+        csv.as_os_str(),
+    ];
+    let out = common::cosim(false)
+        .args(args)
+        .env("COSIM_PYTHON", thirdparty::python())
+        .env_remove("COSIM_LIBPYTHON")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("needs the Python C API (pythonfmu); preloading"),
+        "{stderr}"
+    );
+    assert!(Table::read(&csv).col("time").len() > 10, "rows written");
+    let out = common::cosim(false)
+        .args(args)
+        .env("COSIM_LIBPYTHON", dir.path().join("no-libpython.so"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("a pythonfmu FMU, it needs libpython loaded first")
+            && stderr.contains("pass --preload /path/to/libpython3.X.so.1.0"),
+        "{stderr}"
+    );
+}

@@ -5,6 +5,7 @@ pub mod ffi;
 pub mod instance;
 pub mod library;
 pub mod logger;
+pub mod python;
 pub mod status;
 
 pub use instance::{FmuState, Instance, InstantiateArgs};
