@@ -150,6 +150,13 @@ impl Instance {
         self.component.as_ptr()
     }
 
+    /// The fmi2Component, for tools that call the FMU's functions directly (the misuse suite of
+    /// `tests/`: NULL arrays, lying sizes, calls out of order). Calls made through it bypass every
+    /// check of this type; the instance stays owned here and is freed on drop.
+    pub fn component_ptr(&self) -> Fmi2Component {
+        self.raw()
+    }
+
     fn check(&self, function: &'static str, raw: ffi::Fmi2StatusRaw) -> Result<Status, CallError> {
         let status = Status::from_raw(raw);
         if status.is_failure() {
