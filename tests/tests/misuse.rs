@@ -8,7 +8,6 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::print_stdout)]
 
 use acts_test_support::dist;
-use model_description::{BaseType, Causality, ModelDescription};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::sync::Mutex;
@@ -17,83 +16,23 @@ use std::time::{Duration, Instant};
 /// How long one case may take before it counts as a hang.
 const TIMEOUT: Duration = Duration::from_secs(60);
 
-const FUNCTIONS: &[&str] = &[
-    "SetupExperiment",
-    "EnterInitializationMode",
-    "ExitInitializationMode",
-    "Terminate",
-    "Reset",
-    "DoStep",
-    "CancelStep",
-    "GetReal",
-    "GetInteger",
-    "GetBoolean",
-    "GetString",
-    "SetReal",
-    "SetInteger",
-    "SetBoolean",
-    "SetString",
-    "GetFMUstate",
-    "GetStatus",
-    "GetRealStatus",
-    "GetBooleanStatus",
-    "GetDirectionalDerivative",
-    "SetRealInputDerivatives",
-    "GetRealOutputDerivatives",
-    "SetDebugLogging",
-];
-const STATES: &[&str] = &["instantiated", "init", "stepping", "terminated"];
-const NULL_INSTANCE: &[&str] = &[
-    "EnterInitializationMode",
-    "ExitInitializationMode",
-    "Terminate",
-    "Reset",
-    "CancelStep",
-    "DoStep",
-    "GetReal",
-    "SetReal",
-    "GetInteger",
-    "GetFMUstate",
-    "SetFMUstate",
-    "FreeInstance",
-];
-const TYPED: &[&str] = &[
-    "GetReal",
-    "SetReal",
-    "GetInteger",
-    "SetInteger",
-    "GetBoolean",
-    "SetBoolean",
-    "GetString",
-    "SetString",
-];
-
-fn cases(md: &ModelDescription) -> Vec<String> {
-    let mut v = Vec::new();
-    for s in STATES {
-        for f in FUNCTIONS {
-            v.push(format!("state:{s}:{f}"));
-        }
-    }
-    v.extend(NULL_INSTANCE.iter().map(|f| format!("null-instance:{f}")));
-    for f in TYPED {
-        v.push(format!("null-array:{f}:vr"));
-        v.push(format!("null-array:{f}:values"));
-        v.push(format!("bad-vr:{f}"));
-    }
-    for var in &md.model_variables {
-        let settable = matches!(var.causality(), Causality::Input | Causality::Parameter);
-        match var.kind.base_type() {
-            BaseType::Real if settable => v.push(format!("extreme:{}", var.name)),
-            BaseType::String if var.causality() == Causality::Parameter => {
-                v.push(format!("not-utf8:{}", var.name))
-            }
-            _ => {}
-        }
-    }
-    v.push("free-without-terminate".into());
-    v.push("cycles:1000".into());
-    v
+/// The driver's cases for one FMU (`fmi_misuse FMU.fmu --list`).
+fn cases(driver: &Path, fmu: &Path) -> Vec<String> {
+    let out = Command::new(driver)
+        .arg(fmu)
+        .arg("--list")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(str::to_owned)
+        .collect()
 }
 
 /// Runs one case in its own process: `None` if the FMU answered as it should, else what went wrong.
@@ -136,7 +75,7 @@ fn every_fmu_answers_every_misuse_without_crashing() {
     for fmu in dist::fmus() {
         let (md, _, _unpacked) =
             co_sim_master::fmu::inspect(&fmu, &Default::default()).expect("readable FMU");
-        let all = cases(&md);
+        let all = cases(&driver, &fmu);
         let next = Mutex::new(0usize);
         std::thread::scope(|s| {
             for _ in 0..2 {

@@ -1,5 +1,5 @@
 //! One case of the FMI misuse suite (`tests/tests/misuse.rs`), in its own process so that a crash
-//! counts as a crash: `fmi_misuse FMU.fmu CASE`. Prints one line and exits 0 when the FMU answered as
+//! counts as a crash: `fmi_misuse FMU.fmu CASE` (`fmi_misuse FMU.fmu --list` prints every case). Prints one line and exits 0 when the FMU answered as
 //! FMI 2.0 asks (a refused call: fmi2Error with a log message; an allowed call: any status, with a
 //! message if it failed), 1 when it answered wrongly. A crash or hang is the harness's to see.
 //!
@@ -33,6 +33,12 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if case == "--list" {
+        for c in cases(&fmu.description) {
+            println!("{c}");
+        }
+        return ExitCode::SUCCESS;
+    }
     match run(&fmu, case) {
         Ok(note) => {
             println!("ok {case}: {note}");
@@ -58,6 +64,62 @@ fn run(fmu: &Fmu, case: &str) -> Result<String, String> {
         ["cycles", n] => states::cycles(fmu, n.parse().map_err(|_| format!("{n}: not a count"))?),
         _ => Err(format!("unknown case {case:?}")),
     }
+}
+
+/// The functions called with a NULL instance.
+const NULL_INSTANCE: &[&str] = &[
+    "EnterInitializationMode",
+    "ExitInitializationMode",
+    "Terminate",
+    "Reset",
+    "CancelStep",
+    "DoStep",
+    "GetReal",
+    "SetReal",
+    "GetInteger",
+    "GetFMUstate",
+    "SetFMUstate",
+    "FreeInstance",
+];
+/// The typed accessors, for NULL arrays and unknown value references.
+const TYPED: &[&str] = &[
+    "GetReal",
+    "SetReal",
+    "GetInteger",
+    "SetInteger",
+    "GetBoolean",
+    "SetBoolean",
+    "GetString",
+    "SetString",
+];
+
+/// Every case of the suite for the FMU described by `md`.
+fn cases(md: &ModelDescription) -> Vec<String> {
+    let mut v = Vec::new();
+    for s in states::STATES {
+        for f in states::FUNCTIONS {
+            v.push(format!("state:{s}:{f}"));
+        }
+    }
+    v.extend(NULL_INSTANCE.iter().map(|f| format!("null-instance:{f}")));
+    for f in TYPED {
+        v.push(format!("null-array:{f}:vr"));
+        v.push(format!("null-array:{f}:values"));
+        v.push(format!("bad-vr:{f}"));
+    }
+    for var in &md.model_variables {
+        let settable = matches!(var.causality(), Causality::Input | Causality::Parameter);
+        match var.kind.base_type() {
+            BaseType::Real if settable => v.push(format!("extreme:{}", var.name)),
+            BaseType::String if var.causality() == Causality::Parameter => {
+                v.push(format!("not-utf8:{}", var.name))
+            }
+            _ => {}
+        }
+    }
+    v.push("free-without-terminate".into());
+    v.push("cycles:1000".into());
+    v
 }
 
 /// A fresh instance, logging on.
