@@ -3,10 +3,16 @@
 //!
 //! Measured: the plant world (rapier steps, forces, tensions), plus clearance against the default
 //! world's obstacles and the outputs (also with rapier's default CCD, the baseline of the
-//! plant's CCD-off setting); and the whole FMU model at this build's m (default world, noise,
-//! all outputs). Thread CPU time is the figure to read on a shared machine; instruction counts
-//! (`valgrind --tool=callgrind --toggle-collect='*CablePlantFmu*advance*'` on this binary) are
-//! the repeatable one.
+//! plant's CCD-off setting); the whole FMU model at this build's m (default world, noise,
+//! all outputs); and the step as an importer sees it, through the export layer's FMI functions
+//! (`fmi_export::harness`: the same `abi` functions the .so exports, called in process): fmi2SetReal
+//! of the 32 actuator inputs, fmi2DoStep, fmi2GetReal of every Real output, with its parts
+//! (rapier world, noise, outputs and clearance, fmi2GetReal, fmi2SetReal). Thread CPU time is the
+//! figure to read on a shared machine; instruction counts (`valgrind --tool=callgrind
+//! --toggle-collect='*CablePlantFmu*advance*'` on this binary) are the repeatable one.
+//!
+//! `PLANT_BENCH_FMI_ONLY=1`: only the FMI step and its parts, one line each
+//! (`name min_us median_us`), for comparing two builds run alternately.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -17,11 +23,16 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use acts_interface::World;
+use acts_interface::{signals as sig, World, M};
+use fmi_export::harness::{Harness, Step};
+use fmi_export::{Access, Causality, Model};
 use fmu_plant::clearance::Clearance;
 use fmu_plant::hover::{self, Hover};
+use fmu_plant::outputs::{Noise, Outputs};
 use fmu_plant::params::Params;
+use fmu_plant::sensors::Gaussian;
 use fmu_plant::{CablePlantFmu, Inputs, Plant, PlantConfig};
+use rapier3d_f64::math::{Rotation, Vector};
 
 const H: f64 = 0.002;
 const STEPS: usize = 2000;
@@ -313,6 +324,199 @@ fn bench_state() {
     );
 }
 
+/// The plant behind the export layer's FMI functions at its defaults (default world), held at
+/// hover by [`Hover`] from its own truth outputs, as a master and a controller would drive it.
+struct FmiLoop {
+    fmu: Harness<CablePlantFmu>,
+    hover: Hover,
+    /// Value references of the 32 actuator inputs (thrust, then torque, per quadrotor).
+    inputs: Vec<u32>,
+    u: Vec<f64>,
+    /// Value references of every Real output, and their values after the last step.
+    outputs: Vec<u32>,
+    y: Vec<f64>,
+    /// Per quadrotor: where its truth p, q, v, omega (body rates) are in `y`.
+    truth: Vec<[usize; 13]>,
+    t: f64,
+}
+
+impl FmiLoop {
+    fn new() -> Self {
+        let reference = CablePlantFmu::standalone(Params::default()).unwrap();
+        let t = hover::static_tensions(&reference.plant().cfg).unwrap();
+        let hover = Hover::new(reference.plant(), &t);
+        let vars = CablePlantFmu::variables();
+        let vr = |name: &str| vars.iter().position(|v| v.name == name).unwrap() as u32;
+        let inputs = (0..M)
+            .flat_map(|i| {
+                std::iter::once(sig::quad_thrust(i))
+                    .chain((0..3).map(move |k| sig::quad_torque(i, k)))
+            })
+            .map(|n| vr(&n))
+            .collect::<Vec<_>>();
+        let outputs = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.causality == Causality::Output && matches!(v.access, Access::Real { .. })
+            })
+            .map(|(i, _)| i as u32)
+            .collect::<Vec<_>>();
+        let at = |name: String| outputs.iter().position(|o| *o == vr(&name)).unwrap();
+        let truth = (0..M)
+            .map(|i| {
+                let mut idx = [0; 13];
+                let names = (0..3)
+                    .map(|k| sig::quad_position(i, k))
+                    .chain((0..4).map(|k| sig::quad_quaternion(i, k)))
+                    .chain((0..3).map(|k| sig::quad_velocity(i, k)))
+                    .chain((0..3).map(|k| sig::quad_body_rates(i, k)));
+                for (slot, n) in idx.iter_mut().zip(names) {
+                    *slot = at(format!("truth.{n}"));
+                }
+                idx
+            })
+            .collect();
+        let mut fmu = Harness::<CablePlantFmu>::instantiate("bench", None).unwrap();
+        fmu.initialize(0.0, None).unwrap();
+        let mut l = FmiLoop {
+            fmu,
+            hover,
+            u: vec![0.0; inputs.len()],
+            inputs,
+            y: vec![0.0; outputs.len()],
+            outputs,
+            truth,
+            t: 0.0,
+        };
+        l.fmu.get_reals(&l.outputs, &mut l.y).unwrap();
+        l
+    }
+
+    /// The hover inputs from the truth outputs of the last step.
+    fn command(&mut self) {
+        for (i, idx) in self.truth.iter().enumerate() {
+            let y = |k: usize| self.y[idx[k]];
+            let rot = Rotation::from_xyzw(y(4), y(5), y(6), y(3));
+            let omega = rot * Vector::new(y(10), y(11), y(12));
+            let p = Vector::new(y(0), y(1), y(2));
+            let v = Vector::new(y(7), y(8), y(9));
+            let (tau, zeta) = self.hover.command(i, p, rot, v, omega).unwrap();
+            self.u[4 * i] = tau;
+            self.u[4 * i + 1..4 * i + 4].copy_from_slice(&zeta);
+        }
+    }
+
+    /// One communication step as an importer makes it: set the inputs, step, get every output.
+    fn step(&mut self) {
+        self.command();
+        self.fmu.set_reals(&self.inputs, &self.u).unwrap();
+        assert_eq!(self.fmu.do_step(self.t, H).unwrap(), Step::Completed);
+        self.t += H;
+        self.fmu.get_reals(&self.outputs, &mut self.y).unwrap();
+    }
+}
+
+/// The parts of one FMU step, each timed over `STEPS` repetitions on a hovering plant of the
+/// FMU's defaults: the rapier world's step (forces, pipeline, tensions), the noise draw, the
+/// outputs with the clearance, the clearance alone, and on the FMI loop fmi2GetReal of every Real
+/// output (fresh outputs: the getters alone) and fmi2SetReal of the inputs.
+struct Parts {
+    plant: Plant,
+    hover: Hover,
+    u: Inputs,
+    rng: Gaussian,
+    noise: Noise,
+    out: Outputs,
+    clearance: Clearance,
+    fmi: FmiLoop,
+}
+
+const PARTS: [&str; 5] = [
+    "rapier world step",
+    "noise",
+    "outputs + clearance",
+    "  clearance",
+    "fmi2GetReal (all Real outputs)",
+];
+
+impl Parts {
+    fn new() -> Self {
+        let cfg = Params::default().config(None).unwrap();
+        let t = hover::static_tensions(&cfg).unwrap();
+        let plant = Plant::new(cfg).unwrap();
+        let hover = Hover::new(&plant, &t);
+        let mut rng = Gaussian::new(1);
+        let noise = Noise::sample(&mut rng, &plant.cfg.noise);
+        let mut fmi = FmiLoop::new();
+        for _ in 0..100 {
+            fmi.step();
+        }
+        Parts {
+            hover,
+            u: Inputs::zero(M),
+            rng,
+            noise,
+            out: Outputs::default(),
+            clearance: Clearance::new(M),
+            plant,
+            fmi,
+        }
+    }
+
+    /// CPU seconds per repetition of part j (see [`PARTS`]; the last index: fmi2SetReal).
+    fn round(&mut self, j: usize) -> f64 {
+        match j {
+            0 => timed(|| {
+                self.hover.inputs(&self.plant, &mut self.u);
+                self.plant.step(&self.u, H).unwrap();
+            }),
+            1 => timed(|| self.noise = Noise::sample(&mut self.rng, &self.plant.cfg.noise)),
+            2 => timed(|| {
+                self.out
+                    .update(black_box(&self.plant), &self.noise)
+                    .unwrap()
+            }),
+            3 => timed(|| self.clearance.update(black_box(&self.plant))),
+            4 => timed(|| {
+                let f = &mut self.fmi;
+                f.fmu.get_reals(&f.outputs, &mut f.y).unwrap();
+            }),
+            _ => timed(|| {
+                let f = &mut self.fmi;
+                f.fmu.set_reals(&f.inputs, black_box(&f.u)).unwrap();
+            }),
+        }
+    }
+}
+
+/// The FMI step (SetReal + DoStep + GetReal) and its parts, interleaved round by round; prints
+/// `name min_us median_us` lines.
+fn bench_fmi() {
+    let mut fmi = FmiLoop::new();
+    let mut parts = Parts::new();
+    let all: [(f64, f64); 7] = interleaved(|j| match j {
+        0 => timed(|| fmi.step()),
+        j => parts.round(j - 1),
+    });
+    assert!(fmi.y.iter().all(|y| y.is_finite()), "the FMI loop diverged");
+    let names = std::iter::once("fmi step (SetReal + DoStep + GetReal)")
+        .chain(PARTS)
+        .chain(["fmi2SetReal (32 inputs)"]);
+    println!(
+        "m = {M}, {} Real outputs per fmi2GetReal",
+        fmi.outputs.len()
+    );
+    for (name, (min, median)) in names.zip(all) {
+        println!(
+            "{:40} {:7.2} {:7.2}",
+            name.replace(' ', "_"),
+            min * 1e6,
+            median * 1e6
+        );
+    }
+}
+
 fn main() {
     // One configuration of the whole FMU step alone, for instruction counts under callgrind
     // (`valgrind --tool=callgrind --toggle-collect='*CablePlantFmu*advance*'`): `default` or
@@ -323,6 +527,10 @@ fn main() {
             _ => Params::default(),
         };
         println!("{} steps: {:.1} us", STEPS, fmu_round(&params) * 1e6);
+        return;
+    }
+    if std::env::var_os("PLANT_BENCH_FMI_ONLY").is_some() {
+        bench_fmi();
         return;
     }
     if std::env::var_os("PLANT_BENCH_EXPLORE").is_some() {
@@ -359,4 +567,5 @@ fn main() {
         fmu.1 / baseline.1
     );
     bench_state();
+    bench_fmi();
 }

@@ -2,7 +2,7 @@
 //! feed-forward + PD hold of every quadrotor at its initial pose, driven by the true state.
 //! (Not the paper's controller: that is `SharedController.fmu`.)
 
-use rapier3d_f64::math::Vector;
+use rapier3d_f64::math::{Rotation, Vector};
 use rapier3d_f64::na;
 
 use crate::config::PlantConfig;
@@ -84,23 +84,34 @@ impl Hover {
 
     /// Thrust and body torques for the current true state.
     pub fn inputs(&self, plant: &Plant, u: &mut Inputs) {
-        for (i, ((a0, f_ff), zeta_ff)) in self
-            .a0
-            .iter()
-            .zip(&self.f_ff)
-            .zip(&self.zeta_ff)
-            .enumerate()
-        {
+        for i in 0..self.a0.len() {
             let Some(q) = plant.quad(i) else { continue };
-            let rot = *q.rotation();
-            let f = *f_ff + 20.0 * (*a0 - q.translation()) - 8.0 * q.linvel();
-            let z = rot * Vector::Z;
-            let zeta_w = *zeta_ff + 0.5 * z.cross(f.normalize()) - 0.07 * q.angvel();
-            let zb = rot.inverse() * zeta_w;
-            if let (Some(tau), Some(zeta)) = (u.thrust.get_mut(i), u.torque.get_mut(i)) {
-                *tau = f.dot(z);
-                *zeta = [zb.x, zb.y, zb.z];
+            let command = self.command(i, q.translation(), *q.rotation(), q.linvel(), q.angvel());
+            if let (Some((tau, zeta)), Some(u_tau), Some(u_zeta)) =
+                (command, u.thrust.get_mut(i), u.torque.get_mut(i))
+            {
+                *u_tau = tau;
+                *u_zeta = zeta;
             }
         }
+    }
+
+    /// Thrust tau_i (N) and body torque zeta_i (N m, F_Qi) of quadrotor i at centre of mass `p`
+    /// (F_W, m), attitude `rot` (body -> F_W), velocity `v` (F_W, m/s) and angular velocity
+    /// `omega` (F_W, rad/s); `None` past the last quadrotor.
+    pub fn command(
+        &self,
+        i: usize,
+        p: Vector,
+        rot: Rotation,
+        v: Vector,
+        omega: Vector,
+    ) -> Option<(f64, [f64; 3])> {
+        let (a0, f_ff, zeta_ff) = (self.a0.get(i)?, self.f_ff.get(i)?, self.zeta_ff.get(i)?);
+        let f = *f_ff + 20.0 * (*a0 - p) - 8.0 * v;
+        let z = rot * Vector::Z;
+        let zeta_w = *zeta_ff + 0.5 * z.cross(f.normalize()) - 0.07 * omega;
+        let zb = rot.inverse() * zeta_w;
+        Some((f.dot(z), [zb.x, zb.y, zb.z]))
     }
 }
