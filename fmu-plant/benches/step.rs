@@ -490,9 +490,24 @@ impl Parts {
     }
 }
 
+/// A digest of every Real output's bits over `STEPS` FMI steps of a fresh loop: two builds print
+/// the same one only if they give the same results, bit for bit.
+fn output_digest() -> u64 {
+    let mut fmi = FmiLoop::new();
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for _ in 0..STEPS {
+        fmi.step();
+        for y in &fmi.y {
+            h = (h ^ y.to_bits()).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    h
+}
+
 /// The FMI step (SetReal + DoStep + GetReal) and its parts, interleaved round by round; prints
 /// `name min_us median_us` lines.
 fn bench_fmi() {
+    println!("output digest over {STEPS} steps: {:016x}", output_digest());
     let mut fmi = FmiLoop::new();
     let mut parts = Parts::new();
     let all: [(f64, f64); 7] = interleaved(|j| match j {
