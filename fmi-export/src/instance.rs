@@ -92,6 +92,9 @@ pub struct Instance<M: Model> {
     pub(crate) magic: u64,
     pub(crate) logger: Logger,
     vars: Vec<Variable<M>>,
+    /// By value reference: the slot in `Model::real_outputs` of a slotted Real output, else
+    /// [`NO_SLOT`] (fmi2GetReal's fast path, without touching the variable).
+    real_slots: Vec<u32>,
     pub(crate) guid: String,
     resources: Option<PathBuf>,
     pub(crate) model: M,
@@ -109,6 +112,9 @@ pub struct Instance<M: Model> {
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
+
+/// `real_slots` of a variable without a slot.
+const NO_SLOT: u32 = u32::MAX;
 
 /// What instantiation needs besides the model type.
 pub(crate) struct Instantiation<'a> {
@@ -140,10 +146,18 @@ impl<M: Model> Instance<M> {
             );
             return Err((logger, msg));
         }
+        let real_slots = vars
+            .iter()
+            .map(|v| match (&v.access, v.slot) {
+                (Access::Real { .. }, Some(s)) => u32::try_from(s).unwrap_or(NO_SLOT),
+                _ => NO_SLOT,
+            })
+            .collect();
         Ok(Instance {
             magic: MAGIC,
             logger,
             vars,
+            real_slots,
             guid: md.guid,
             resources: args.resources,
             model,
@@ -325,7 +339,16 @@ impl<M: Model> Instance<M> {
 
     pub(crate) fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
         self.refresh("fmi2GetReal")?;
+        let slotted = self.model.real_outputs();
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let fast = usize::try_from(*vr)
+                .ok()
+                .and_then(|i| self.real_slots.get(i))
+                .and_then(|s| slotted.get(usize::try_from(*s).ok()?));
+            if let Some(x) = fast {
+                *slot = *x;
+                continue;
+            }
             match &self.variable("fmi2GetReal", *vr)?.access {
                 Access::Real { get, .. } => *slot = get(&self.model),
                 _ => return Err(format!("fmi2GetReal: value reference {vr} is not a Real")),

@@ -173,6 +173,14 @@ pub trait Model: Sized + Send + 'static {
         Ok(())
     }
 
+    /// The Real outputs declared with [`crate::table::Table::output_slot`], by slot, as of the last
+    /// [`Model::update_outputs`] or [`Model::do_step`]. fmi2GetReal copies them from this slice
+    /// (one load a value) instead of calling a boxed getter a value: with hundreds of outputs the
+    /// calls cost more than the model's own output computation. Default: none.
+    fn real_outputs(&self) -> &[f64] {
+        &[]
+    }
+
     /// Advances from `t` to `t + h`, then leaves the outputs at `t + h`.
     fn do_step(&mut self, ctx: &Context, t: f64, h: f64) -> Result<StepOutcome, String>;
 

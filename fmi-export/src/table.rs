@@ -259,6 +259,24 @@ impl<M: 'static> Table<M> {
     }
 }
 
+impl<M: crate::Model> Table<M> {
+    /// A Real output depending directly on the named inputs, whose value the model keeps at
+    /// `M::real_outputs()[slot]` (read there by fmi2GetReal; NaN if the slice is shorter).
+    pub fn output_slot<D: AsRef<str>>(
+        &mut self,
+        name: impl Into<String>,
+        unit: &str,
+        text: impl Into<String>,
+        depends_on: &[D],
+        slot: usize,
+    ) -> &mut Variable<M> {
+        let get = move |m: &M| m.real_outputs().get(slot).copied().unwrap_or(f64::NAN);
+        let v = self.output(name, unit, text, depends_on, get);
+        v.slot = Some(slot);
+        v
+    }
+}
+
 impl<M> Variable<M> {
     /// Inclusive lower bound of a Real; a set below it is refused.
     pub fn min(&mut self, min: f64) -> &mut Self {

@@ -56,6 +56,10 @@ pub struct Variable<M> {
     /// value (the obstacle world of the closed loop): declared in modelDescription.xml as the tool
     /// annotation of [`model_description::shared_parameter`] so that a master can check it.
     pub shared_with_peers: bool,
+    /// A Real output whose value is `Model::real_outputs()[slot]`
+    /// ([`crate::table::Table::output_slot`]): fmi2GetReal copies it from there instead of calling
+    /// its getter (which reads the same element).
+    pub slot: Option<usize>,
     pub access: Access<M>,
 }
 
@@ -78,6 +82,7 @@ impl<M: 'static> Variable<M> {
             max: None,
             depends_on: None,
             shared_with_peers: false,
+            slot: None,
             access,
         }
     }

@@ -37,6 +37,44 @@ pub struct CableOut {
     pub slack: bool,
 }
 
+/// Where each Real output sits in [`Outputs::reals`] (the FMU's `Model::real_outputs`, read
+/// directly by fmi2GetReal): the bodies' blocks (payload, then quadrotors; measured, then truth),
+/// then per cable its tension, peak tension and stretch, then the clearances (payload, per
+/// quadrotor its own and its cable's, the minimum). `variables.rs` declares each output at its slot.
+pub mod slot {
+    use acts_interface::M;
+
+    /// One body's block: p (3), q (4), v (3), omega (3), rpy (3).
+    pub const BODY: usize = 16;
+    pub const P: usize = 0;
+    pub const Q: usize = 3;
+    pub const V: usize = 7;
+    pub const OMEGA: usize = 10;
+    pub const RPY: usize = 13;
+
+    /// The first slot of body `body` (0 the payload, 1 + i quadrotor i), measured or `truth`.
+    pub const fn body(truth: bool, body: usize) -> usize {
+        ((truth as usize) * (M + 1) + body) * BODY
+    }
+
+    const CABLES: usize = body(true, M + 1);
+    /// Cable i's tension; its peak and stretch follow.
+    pub const fn cable(i: usize) -> usize {
+        CABLES + 3 * i
+    }
+
+    pub const CLEARANCE_PAYLOAD: usize = cable(M);
+    pub const fn clearance_quad(i: usize) -> usize {
+        CLEARANCE_PAYLOAD + 1 + 2 * i
+    }
+    pub const fn clearance_cable(i: usize) -> usize {
+        clearance_quad(i) + 1
+    }
+    pub const CLEARANCE_MIN: usize = clearance_quad(M);
+    /// How many there are.
+    pub const REALS: usize = CLEARANCE_MIN + 1;
+}
+
 #[derive(Clone, Debug)]
 pub struct Outputs {
     pub payload: BodyState,
@@ -47,6 +85,8 @@ pub struct Outputs {
     pub clearance: Clearance,
     /// Contacts started so far, in total and by kind.
     pub contacts: ContactCounts,
+    /// The Real ones among the above, laid out by [`slot`].
+    pub reals: [f64; slot::REALS],
 }
 
 impl Default for Outputs {
@@ -59,6 +99,7 @@ impl Default for Outputs {
             cables: [CableOut::default(); M],
             clearance: Clearance::new(M),
             contacts: ContactCounts::default(),
+            reals: [f64::NAN; slot::REALS],
         }
     }
 }
@@ -97,6 +138,57 @@ impl Outputs {
         self.clearance
             .update_with(plant, |i| cables.get(i).map(|c| (c.b, c.a)));
         self.contacts = plant.state.contacts;
+        self.pack();
         Ok(())
+    }
+
+    /// Copies the Real outputs into [`Outputs::reals`].
+    fn pack(&mut self) {
+        let r = &mut self.reals;
+        let bodies = [
+            (false, &self.payload, &self.quads),
+            (true, &self.payload_truth, &self.quads_truth),
+        ];
+        for (truth, payload, quads) in bodies {
+            // The payload's angular velocity in F_W, the quadrotors' in their body frames.
+            payload.write(r, slot::body(truth, 0), false);
+            for (i, q) in quads.iter().enumerate() {
+                q.write(r, slot::body(truth, 1 + i), true);
+            }
+        }
+        for (i, c) in self.cables.iter().enumerate() {
+            let at = slot::cable(i);
+            put(r, at, &[c.tension, c.tension_peak, c.stretch]);
+        }
+        let c = &self.clearance;
+        put(r, slot::CLEARANCE_PAYLOAD, &[c.payload]);
+        for (i, (q, cable)) in c.quads.iter().zip(&c.cables).enumerate() {
+            put(r, slot::clearance_quad(i), &[*q, *cable]);
+        }
+        put(r, slot::CLEARANCE_MIN, &[c.min]);
+    }
+}
+
+/// `values` into `reals` from slot `at` on (as much as fits).
+fn put(reals: &mut [f64], at: usize, values: &[f64]) {
+    if let Some(dst) = reals.get_mut(at..) {
+        dst.iter_mut().zip(values).for_each(|(d, v)| *d = *v);
+    }
+}
+
+impl BodyState {
+    /// This body's block of [`Outputs::reals`] from slot `at` (see [`slot::BODY`]), with the
+    /// angular velocity in the body frame if `body_rates`, else in F_W.
+    fn write(&self, reals: &mut [f64], at: usize, body_rates: bool) {
+        let omega = if body_rates {
+            &self.omega_body
+        } else {
+            &self.omega
+        };
+        put(reals, at + slot::P, &self.p);
+        put(reals, at + slot::Q, &self.q);
+        put(reals, at + slot::V, &self.v);
+        put(reals, at + slot::OMEGA, omega);
+        put(reals, at + slot::RPY, &self.rpy);
     }
 }

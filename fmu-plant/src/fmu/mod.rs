@@ -121,6 +121,10 @@ impl Model for CablePlantFmu {
         Ok(())
     }
 
+    fn real_outputs(&self) -> &[f64] {
+        &self.out.reals
+    }
+
     fn do_step(&mut self, _ctx: &Context, _t: f64, h: f64) -> Result<StepOutcome, String> {
         // No Discard: a failed step has already moved the world, a retry could not start from t.
         self.advance(h)?;

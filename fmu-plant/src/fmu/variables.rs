@@ -9,17 +9,12 @@ use fmi_export::table::{indexed, Table, NO_INPUTS};
 use fmi_export::Variable;
 
 use super::CablePlantFmu;
+use crate::outputs::slot;
 use crate::physics::ContactCounts;
-use crate::truth::BodyState;
 
 type T = Table<CablePlantFmu>;
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
-
-/// Component k of an output vector (NaN if there is none).
-fn at(a: &[f64], k: usize) -> f64 {
-    a.get(k).copied().unwrap_or(f64::NAN)
-}
 
 pub(super) fn all() -> Vec<Variable<CablePlantFmu>> {
     let mut t = T::new();
@@ -117,33 +112,33 @@ fn inputs(t: &mut T) {
 
 /// One body's outputs under `base` (the interface's name of the body, e.g. `quad[3]`): its p, q,
 /// v, omega (F_W for the payload, body rates for a quadrotor) and our roll-pitch-yaw, under
-/// `prefix` ("" measured, "truth." noise-free).
+/// `prefix` ("" measured, "truth." noise-free), at the slots from `at` on (`outputs::slot`).
 #[rustfmt::skip]
-fn body(
-    t: &mut T,
-    prefix: &str,
-    base: &str,
-    body_rates: bool,
-    sel: impl Fn(&CablePlantFmu) -> &BodyState + Copy + Send + Sync + 'static,
-) {
+fn body(t: &mut T, prefix: &str, base: &str, body_rates: bool, at: usize) {
     let what = if prefix.is_empty() { "measured" } else { "true" };
-    let (frame, omega): (&str, fn(&BodyState) -> &[f64; 3]) = if body_rates { ("body frame", |b| &b.omega_body) } else { ("F_W", |b| &b.omega) };
+    let frame = if body_rates { "body frame" } else { "F_W" };
     let name = |part: &str, k: usize| indexed(&format!("{prefix}{base}.{part}[#]"), &[k]);
-    for k in 0..3 { t.output(name("p", k),     "m",     format!("{what} {base} position, F_W"),                              NO_INPUTS, move |s| at(&sel(s).p, k)); }
-    for k in 0..4 { t.output(name("q", k),     "1",     format!("{what} {base} attitude quaternion (w,x,y,z), body -> F_W"), NO_INPUTS, move |s| at(&sel(s).q, k)); }
-    for k in 0..3 { t.output(name("v", k),     "m/s",   format!("{what} {base} velocity, F_W"),                              NO_INPUTS, move |s| at(&sel(s).v, k)); }
-    for k in 0..3 { t.output(name("omega", k), "rad/s", format!("{what} {base} angular velocity, {frame}"),                  NO_INPUTS, move |s| at(omega(sel(s)), k)); }
-    for k in 0..3 { t.output(name("rpy", k),   "rad",   format!("{what} {base} roll-pitch-yaw (Z-Y-X)"),                     NO_INPUTS, move |s| at(&sel(s).rpy, k)); }
+    for k in 0..3 { t.output_slot(name("p", k),     "m",     format!("{what} {base} position, F_W"),                              NO_INPUTS, at + slot::P + k); }
+    for k in 0..4 { t.output_slot(name("q", k),     "1",     format!("{what} {base} attitude quaternion (w,x,y,z), body -> F_W"), NO_INPUTS, at + slot::Q + k); }
+    for k in 0..3 { t.output_slot(name("v", k),     "m/s",   format!("{what} {base} velocity, F_W"),                              NO_INPUTS, at + slot::V + k); }
+    for k in 0..3 { t.output_slot(name("omega", k), "rad/s", format!("{what} {base} angular velocity, {frame}"),                  NO_INPUTS, at + slot::OMEGA + k); }
+    for k in 0..3 { t.output_slot(name("rpy", k),   "rad",   format!("{what} {base} roll-pitch-yaw (Z-Y-X)"),                     NO_INPUTS, at + slot::RPY + k); }
 }
 
 /// The payload's and every quadrotor's outputs, measured (`prefix` "") or true ("truth.").
-#[rustfmt::skip]
 fn measured(t: &mut T, prefix: &str) {
     let truth = !prefix.is_empty();
     let base = |name: String| name.trim_end_matches(".p[1]").to_string();
-    body(t, prefix, &base(sig::payload_position(0)), false, move |s| if truth { &s.out.payload_truth } else { &s.out.payload });
+    body(
+        t,
+        prefix,
+        &base(sig::payload_position(0)),
+        false,
+        slot::body(truth, 0),
+    );
     for i in 0..M {
-        body(t, prefix, &base(sig::quad_position(i, 0)), true, move |s| (if truth { &s.out.quads_truth } else { &s.out.quads }).get(i).unwrap_or(&s.out.payload));
+        let at = slot::body(truth, 1 + i);
+        body(t, prefix, &base(sig::quad_position(i, 0)), true, at);
     }
 }
 
@@ -157,19 +152,19 @@ fn contacts(s: &CablePlantFmu, count: fn(&ContactCounts) -> u64) -> i32 {
 fn diagnostics(t: &mut T) {
     for i in 0..M {
         let n = i + 1;
-        let c = move |s: &CablePlantFmu| s.out.cables.get(i).copied().unwrap_or_default();
-        t.output(sig::cable_tension(i),                  "N", format!("cable {n} tension, mean over the last step (0 when slack)"), NO_INPUTS, move |s| c(s).tension);
-        t.output(indexed("cable[#].tension_peak", &[i]), "N", format!("cable {n} peak tension in the last step"),                   NO_INPUTS, move |s| c(s).tension_peak);
-        t.output(indexed("cable[#].stretch", &[i]),      "m", format!("cable {n} length minus rho_i (negative: sagging)"),          NO_INPUTS, move |s| c(s).stretch);
-        t.output(indexed("cable[#].slack", &[i]),        "",  format!("cable {n} slack"),                                           NO_INPUTS, move |s| c(s).slack);
+        let at = slot::cable(i);
+        t.output_slot(sig::cable_tension(i),                  "N", format!("cable {n} tension, mean over the last step (0 when slack)"), NO_INPUTS, at);
+        t.output_slot(indexed("cable[#].tension_peak", &[i]), "N", format!("cable {n} peak tension in the last step"),                   NO_INPUTS, at + 1);
+        t.output_slot(indexed("cable[#].stretch", &[i]),      "m", format!("cable {n} length minus rho_i (negative: sagging)"),          NO_INPUTS, at + 2);
+        t.output(indexed("cable[#].slack", &[i]),             "",  format!("cable {n} slack"),                                           NO_INPUTS, move |s| s.out.cables.get(i).is_some_and(|c| c.slack));
     }
-    t.output("clearance.payload", "m", "minimum distance payload <-> obstacles", NO_INPUTS, |s| s.out.clearance.payload);
+    t.output_slot("clearance.payload", "m", "minimum distance payload <-> obstacles", NO_INPUTS, slot::CLEARANCE_PAYLOAD);
     for i in 0..M {
         let n = i + 1;
-        t.output(indexed("clearance.quad[#]", &[i]),  "m", format!("minimum distance quadrotor {n} <-> obstacles"),       NO_INPUTS, move |s| at(&s.out.clearance.quads, i));
-        t.output(indexed("clearance.cable[#]", &[i]), "m", format!("minimum distance cable {n} (segment) <-> obstacles"), NO_INPUTS, move |s| at(&s.out.clearance.cables, i));
+        t.output_slot(indexed("clearance.quad[#]", &[i]),  "m", format!("minimum distance quadrotor {n} <-> obstacles"),       NO_INPUTS, slot::clearance_quad(i));
+        t.output_slot(indexed("clearance.cable[#]", &[i]), "m", format!("minimum distance cable {n} (segment) <-> obstacles"), NO_INPUTS, slot::clearance_cable(i));
     }
-    t.output("clearance.min",               "m", "minimum distance system <-> obstacles (1000 without obstacles)",              NO_INPUTS, |s| s.out.clearance.min);
+    t.output_slot("clearance.min",          "m", "minimum distance system <-> obstacles (1000 without obstacles)",              NO_INPUTS, slot::CLEARANCE_MIN);
     t.output("contacts",                    "",  "contacts started so far (payload, quadrotors, obstacles)",                    NO_INPUTS, |s| contacts(s, |c| c.total));
     t.output("contacts_with_obstacles",     "",  "contacts started so far between the payload or a quadrotor and an obstacle", NO_INPUTS, |s| contacts(s, |c| c.obstacles));
     t.output("contacts_between_quadrotors", "",  "contacts started so far between two quadrotors",                              NO_INPUTS, |s| contacts(s, |c| c.quadrotors));
@@ -186,6 +181,22 @@ fn diagnostics(t: &mut T) {
 mod tests {
     use super::*;
     use fmi_export::Causality;
+
+    /// Every slot of `Outputs::reals` is exactly one Real output's, and every Real output has one:
+    /// fmi2GetReal reads them all from the slice.
+    #[test]
+    fn real_outputs_fill_the_slots() {
+        let vars = all();
+        let mut slots: Vec<usize> = vars.iter().filter_map(|v| v.slot).collect();
+        let reals = vars
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .filter(|v| matches!(v.access, fmi_export::Access::Real { .. }))
+            .count();
+        assert_eq!(slots.len(), reals, "a Real output without a slot");
+        slots.sort_unstable();
+        assert_eq!(slots, (0..slot::REALS).collect::<Vec<_>>());
+    }
 
     /// The interface's names, units and causalities are the FMU's: one source, no second copy.
     #[test]
