@@ -12,7 +12,8 @@
 //! --toggle-collect='*CablePlantFmu*advance*'` on this binary) are the repeatable one.
 //!
 //! `PLANT_BENCH_FMI_ONLY=1`: only the FMI step and its parts, one line each
-//! (`name min_us median_us`), for comparing two builds run alternately.
+//! (`name min_us median_us`), for comparing two builds run alternately. `PLANT_BENCH_STATE_ONLY=1`:
+//! only the FMU state's save and restore (for callgrind: `--toggle-collect='*get_state_into*'`).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -295,32 +296,33 @@ fn explore_world() {
 }
 
 /// fmi2GetFMUstate / fmi2SetFMUstate cost (the master's rollback: saving over the state saved
-/// before, restoring it), through the export layer as an importer calls it, and the size of the
-/// serialized state.
+/// before, restoring it), through the export layer as an importer calls it, thread CPU time
+/// (minimum and median of the rounds), and the size of the serialized state.
 fn bench_state() {
-    use fmi_export::harness::Harness;
     let mut f = Harness::<CablePlantFmu>::instantiate("bench", None).unwrap();
     f.initialize(0.0, None).unwrap();
     f.do_step(0.0, H).unwrap();
     let mut state = f.get_state().unwrap();
     let n = 200;
-    let t0 = Instant::now();
-    for _ in 0..n {
-        f.get_state_into(&mut state).unwrap();
-    }
-    let save = t0.elapsed().as_secs_f64() / n as f64;
-    let t0 = Instant::now();
-    for _ in 0..n {
-        f.set_state(black_box(&state)).unwrap();
-    }
-    let load = t0.elapsed().as_secs_f64() / n as f64;
+    let [save, restore] = interleaved(|j| {
+        let c0 = cpu_time();
+        for _ in 0..n {
+            match j {
+                0 => f.get_state_into(&mut state).unwrap(),
+                _ => f.set_state(black_box(&state)).unwrap(),
+            }
+        }
+        (cpu_time() - c0) / n as f64
+    });
     let bytes = f.serialize_state(&state).unwrap();
     println!(
-        "FMU state, m = {:2}: {} bytes, save {:.1} us, restore {:.1} us",
+        "FMU state, m = {:2}: {} bytes, save {:.1} us (median {:.1}), restore {:.1} us (median {:.1})",
         acts_interface::M,
         bytes.len(),
-        save * 1e6,
-        load * 1e6
+        save.0 * 1e6,
+        save.1 * 1e6,
+        restore.0 * 1e6,
+        restore.1 * 1e6
     );
 }
 
@@ -542,6 +544,10 @@ fn main() {
             _ => Params::default(),
         };
         println!("{} steps: {:.1} us", STEPS, fmu_round(&params) * 1e6);
+        return;
+    }
+    if std::env::var_os("PLANT_BENCH_STATE_ONLY").is_some() {
+        bench_state();
         return;
     }
     if std::env::var_os("PLANT_BENCH_FMI_ONLY").is_some() {

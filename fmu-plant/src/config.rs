@@ -106,7 +106,7 @@ pub struct PlantConfig {
     /// Rigid ropes or elastic cables (every cable alike).
     pub cable_model: CableModel,
     /// Fixed obstacles, from the world file (`acts_interface::World`).
-    #[serde(with = "obstacles_as_json")]
+    #[serde(with = "obstacles_in_state")]
     pub obstacles: Vec<Obstacle>,
     /// g, m/s^2 (along -e3).
     pub gravity: f64,
@@ -204,19 +204,59 @@ impl Default for PlantConfig {
     }
 }
 
-/// Obstacles as their world JSON inside the saved FMU state (bincode): the world format tags
-/// each obstacle with a "type" field, which only self-describing formats can read back.
-mod obstacles_as_json {
+/// Obstacles inside the saved FMU state (bincode): the world format tags each obstacle with a
+/// "type" field, which only self-describing formats can read back, so the state holds each as a
+/// plain tuple instead, written straight from the slice (no text, no allocation per save).
+mod obstacles_in_state {
     use acts_interface::Obstacle;
     use serde::{Deserialize, Deserializer, Serializer};
 
+    /// Kind (0 box, 1 cylinder, 2 sphere), centre (F_W, m), sizes: a box's half extents (m) and
+    /// yaw (rad), a cylinder's radius and height (m), a sphere's radius (m); zeros after.
+    type Saved = (u8, [f64; 3], [f64; 4]);
+
+    fn saved(o: &Obstacle) -> Saved {
+        match *o {
+            Obstacle::Box {
+                centre,
+                half_extents: [x, y, z],
+                yaw,
+            } => (0, centre, [x, y, z, yaw]),
+            Obstacle::Cylinder {
+                centre,
+                radius,
+                height,
+            } => (1, centre, [radius, height, 0.0, 0.0]),
+            Obstacle::Sphere { centre, radius } => (2, centre, [radius, 0.0, 0.0, 0.0]),
+        }
+    }
+
+    fn obstacle((kind, centre, [a, b, c, d]): Saved) -> Result<Obstacle, String> {
+        match kind {
+            0 => Ok(Obstacle::Box {
+                centre,
+                half_extents: [a, b, c],
+                yaw: d,
+            }),
+            1 => Ok(Obstacle::Cylinder {
+                centre,
+                radius: a,
+                height: b,
+            }),
+            2 => Ok(Obstacle::Sphere { centre, radius: a }),
+            k => Err(format!("unknown obstacle kind {k} in the FMU state")),
+        }
+    }
+
     pub fn serialize<S: Serializer>(obstacles: &[Obstacle], s: S) -> Result<S::Ok, S::Error> {
-        let text = serde_json::to_string(obstacles).map_err(serde::ser::Error::custom)?;
-        s.serialize_str(&text)
+        s.collect_seq(obstacles.iter().map(saved))
     }
 
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Obstacle>, D::Error> {
-        let text = String::deserialize(d)?;
-        serde_json::from_str(&text).map_err(serde::de::Error::custom)
+        Vec::<Saved>::deserialize(d)?
+            .into_iter()
+            .map(obstacle)
+            .collect::<Result<_, _>>()
+            .map_err(serde::de::Error::custom)
     }
 }

@@ -1,8 +1,9 @@
 //! Heap allocations per communication step, counted by a global allocator: the plant's own per-step
 //! work (noise, outputs, clearance) allocates nothing; rapier 0.36's step allocates a fixed few
 //! temporary buffers per step inside its pipeline (not reachable from here), which must not grow.
-//! Saving the FMU state over the one saved before (a master's rollback, every step) allocates a
-//! fixed few too: the obstacles' JSON text and a sorted copy of one of rapier's maps.
+//! Saving the FMU state over the one saved before (a master's rollback, every step) allocates once:
+//! rapier's serializer writes its maps through a sorted copy (its island manager's joint links; the
+//! broad phase's pair map too when parts overlap), which nothing outside rapier can avoid.
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -122,5 +123,5 @@ fn allocations_per_step() {
         first as f64 / 200.0
     );
     assert_eq!(first, second, "allocations per save changed");
-    assert!(first <= 200 * 4, "{first} allocations in 200 saves");
+    assert!(first <= 200, "{first} allocations in 200 saves");
 }

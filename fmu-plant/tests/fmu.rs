@@ -103,6 +103,33 @@ fn state_save_restore_reproduces_the_run() {
     assert_eq!(hover(&mut g, 100, 200), first);
 }
 
+/// Every kind of obstacle comes back from the saved state's bytes as it went in.
+#[test]
+fn obstacles_round_trip_through_the_state_format() {
+    let cfg = fmu_plant::PlantConfig {
+        obstacles: vec![
+            acts_interface::Obstacle::Box {
+                centre: [1.0, -2.0, 3.0],
+                half_extents: [0.5, 0.25, 2.0],
+                yaw: 0.3,
+            },
+            acts_interface::Obstacle::Cylinder {
+                centre: [0.0, 1.6, 2.0],
+                radius: 0.2,
+                height: 4.0,
+            },
+            acts_interface::Obstacle::Sphere {
+                centre: [15.0, 2.6, 4.5],
+                radius: 0.5,
+            },
+        ],
+        ..fmu_plant::PlantConfig::default()
+    };
+    let bytes = bincode::serialize(&cfg).unwrap();
+    let back: fmu_plant::PlantConfig = bincode::deserialize(&bytes).unwrap();
+    assert_eq!(back, cfg);
+}
+
 #[test]
 fn noise_has_the_configured_spread_and_truth_has_none() {
     let vars = CablePlantFmu::variables();

@@ -132,8 +132,9 @@ impl Model for CablePlantFmu {
     }
 
     const CAN_SAVE_STATE: bool = true;
-    // 2: the cable model in the parameters and the configuration.
-    const STATE_FORMAT: u32 = 2;
+    // 2: the cable model in the parameters and the configuration. 3: the obstacles as bincode
+    // values, not JSON text.
+    const STATE_FORMAT: u32 = 3;
 
     fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
         out.put(&(
