@@ -2,15 +2,19 @@
 //! quoted, `time` first), written row by row. The stepping thread only copies a row's values into
 //! one of [`POOL`] preallocated buffers and hands it over; a writer thread formats and writes it and
 //! gives the buffer back (no allocation per row, and formatting every output no longer costs the
-//! loop its time). The writer flushes to the file at most [`FLUSH_EVERY`] of wall time apart, also
-//! when no new row comes, and at [`CsvWriter::flush`] and drop, as every end of a run does: a run
-//! that ends in an FMU's error keeps every row computed before it, a process killed outright loses
-//! at most the last [`FLUSH_EVERY`] of rows.
+//! loop its time). The writer sleeps until [`BATCH`] rows wait for it (a wake-up is a system call
+//! on the stepping thread: one per row cost more than the row), or a flush is asked, or its timer
+//! runs out; it flushes to the file at most [`FLUSH_EVERY`] of wall time apart, also when no new row
+//! comes, and at [`CsvWriter::flush`] and drop, as every end of a run does: a run that ends in an
+//! FMU's error keeps every row computed before it, a process killed outright loses at most the last
+//! [`FLUSH_EVERY`] of rows.
+
+mod number;
 
 use std::io::{BufWriter, Write};
 use std::path::Path;
-use std::sync::mpsc::{sync_channel, Receiver, RecvTimeoutError, SyncSender};
-use std::thread::JoinHandle;
+use std::sync::mpsc::{sync_channel, Receiver, SyncSender, TryRecvError};
+use std::thread::{JoinHandle, Thread};
 use std::time::{Duration, Instant};
 
 /// The longest wall time a written row waits before it reaches the file.
@@ -19,6 +23,9 @@ pub const FLUSH_EVERY: Duration = Duration::from_millis(50);
 /// Row buffers in flight between the stepping thread and the writer: the stepping thread waits
 /// for one when the writer lags this far behind (bounded memory).
 pub const POOL: usize = 64;
+
+/// Rows handed over before the writer is woken (it also wakes on its own every [`FLUSH_EVERY`]).
+pub const BATCH: usize = POOL / 4;
 
 /// Buffer size of the file: a few rows of every output of the closed loop (about 10 kB a row).
 const BUFFER: usize = 1 << 20;
@@ -34,6 +41,10 @@ pub struct CsvWriter {
     to_writer: Option<SyncSender<Msg>>,
     free: Receiver<Vec<Value>>,
     writer: Option<JoinHandle<std::io::Result<()>>>,
+    /// The writer thread, to wake it.
+    thread: Thread,
+    /// Rows handed over since the writer was last woken.
+    unsignalled: usize,
     columns: usize,
 }
 
@@ -71,28 +82,47 @@ impl CsvWriter {
         Ok(CsvWriter {
             to_writer: Some(to_writer),
             free,
+            thread: writer.thread().clone(),
             writer: Some(writer),
+            unsignalled: 0,
             columns: columns.len(),
         })
     }
 
-    /// Hands `time` and the values to the writer (waiting for a free buffer if it lags
-    /// [`POOL`] rows behind).
-    pub fn row(&mut self, time: f64, values: &[Value]) -> std::io::Result<()> {
-        debug_assert_eq!(values.len(), self.columns);
-        let sent = match (self.free.recv(), &self.to_writer) {
-            (Ok(mut buffer), Some(tx)) => {
+    /// Hands `time` and a row to the writer: `fill` writes the row's values into an emptied buffer
+    /// (which has room for every column). Waits for a free buffer if the writer lags [`POOL`]
+    /// rows behind.
+    pub fn row(&mut self, time: f64, fill: impl FnOnce(&mut Vec<Value>)) -> std::io::Result<()> {
+        let free = match self.free.try_recv() {
+            Err(TryRecvError::Empty) => {
+                self.wake();
+                self.free.recv().ok()
+            }
+            other => other.ok(),
+        };
+        let sent = match (free, &self.to_writer) {
+            (Some(mut buffer), Some(tx)) => {
                 buffer.clear();
-                buffer.extend_from_slice(values);
+                fill(&mut buffer);
+                debug_assert_eq!(buffer.len(), self.columns);
                 tx.send(Msg::Row(time, buffer)).is_ok()
             }
             _ => false,
         };
+        self.unsignalled += 1;
+        if self.unsignalled >= BATCH {
+            self.wake();
+        }
         if sent {
             Ok(())
         } else {
             Err(self.writer_error())
         }
+    }
+
+    fn wake(&mut self) {
+        self.unsignalled = 0;
+        self.thread.unpark();
     }
 
     /// Waits until every row handed over is in the file.
@@ -102,6 +132,7 @@ impl CsvWriter {
             .to_writer
             .as_ref()
             .is_some_and(|tx| tx.send(Msg::Flush(ack)).is_ok());
+        self.wake();
         match (asked, done.recv()) {
             (true, Ok(result)) => result,
             _ => Err(self.writer_error()),
@@ -111,6 +142,7 @@ impl CsvWriter {
     /// The writer thread stopped: its error (it stops only on one).
     fn writer_error(&mut self) -> std::io::Error {
         self.to_writer = None;
+        self.thread.unpark();
         match self.writer.take().map(JoinHandle::join) {
             Some(Ok(Err(e))) => e,
             Some(Err(_)) => std::io::Error::other("CSV writer thread panicked"),
@@ -123,39 +155,34 @@ impl Drop for CsvWriter {
     /// Closes the channel: the writer writes what it has, flushes and ends.
     fn drop(&mut self) {
         self.to_writer = None;
+        self.thread.unpark();
         if let Some(w) = self.writer.take() {
             let _ = w.join();
         }
     }
 }
 
-/// The writer thread: formats and writes rows, flushes by time, on request and at the end.
+/// The writer thread: formats and writes rows, flushes by time, on request and at the end. It
+/// sleeps (parked) when no row waits; the stepping thread wakes it.
 fn write_rows(
     mut out: BufWriter<Box<dyn Write + Send>>,
     columns: usize,
     rows: &Receiver<Msg>,
     give_back: &SyncSender<Vec<Value>>,
 ) -> std::io::Result<()> {
-    use std::fmt::Write as _;
-    // The longest number is 24 characters ("-1.2345678901234567e-300"): a line never outgrows this.
-    let mut line = String::with_capacity(26 * (columns + 1));
+    // The longest number is 24 characters ("-1.2345678901234567e-300"): a line never outgrows this
+    // (Strings aside).
+    let mut line = Vec::with_capacity(26 * (columns + 1));
     let mut last_flush = Instant::now();
     let mut pending = false;
     loop {
-        let wait = FLUSH_EVERY.saturating_sub(last_flush.elapsed());
-        match rows.recv_timeout(wait) {
+        match rows.try_recv() {
             Ok(Msg::Row(time, values)) => {
-                line.clear();
-                let _ = write!(line, "{}", Num(time));
-                for v in &values {
-                    line.push(',');
-                    let _ = write!(line, "{v}");
-                }
-                line.push('\n');
+                format_row(&mut line, time, &values);
                 // The buffer goes back before the write so that the stepping thread never waits
                 // on the disk; a full pool cannot happen (as many buffers as slots).
                 let _ = give_back.try_send(values);
-                out.write_all(line.as_bytes())?;
+                out.write_all(&line)?;
                 pending = true;
             }
             Ok(Msg::Flush(ack)) => {
@@ -169,17 +196,48 @@ fn write_rows(
                     return Err(e);
                 }
                 (last_flush, pending) = (Instant::now(), false);
-                continue;
             }
-            Err(RecvTimeoutError::Timeout) => {}
-            Err(RecvTimeoutError::Disconnected) => return out.flush(),
+            Err(TryRecvError::Empty) => {
+                if !pending {
+                    last_flush = Instant::now();
+                }
+                std::thread::park_timeout(FLUSH_EVERY.saturating_sub(last_flush.elapsed()));
+            }
+            Err(TryRecvError::Disconnected) => return out.flush(),
         }
         if pending && last_flush.elapsed() >= FLUSH_EVERY {
             out.flush()?;
             (last_flush, pending) = (Instant::now(), false);
         }
-        if !pending {
-            last_flush = Instant::now();
+    }
+}
+
+/// One CSV line: time, the values, newline.
+fn format_row(line: &mut Vec<u8>, time: f64, values: &[Value]) {
+    line.clear();
+    number::push_real(line, time);
+    for v in values {
+        line.push(b',');
+        push_value(line, v);
+    }
+    line.push(b'\n');
+}
+
+/// Appends a value as the CSV has it (see [`Value`]'s Display, which gives the same text).
+fn push_value(out: &mut Vec<u8>, v: &Value) {
+    match v {
+        Value::Real(x) => number::push_real(out, *x),
+        Value::Integer(i) => number::push_integer(out, *i),
+        Value::Boolean(b) => out.push(if *b { b'1' } else { b'0' }),
+        Value::String(s) => {
+            out.push(b'"');
+            for c in s.bytes() {
+                if c == b'"' {
+                    out.push(b'"');
+                }
+                out.push(c);
+            }
+            out.push(b'"');
         }
     }
 }
@@ -236,8 +294,10 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("r.csv");
         let mut w = CsvWriter::create(&path, &["a.x".into(), "b".into()]).unwrap();
-        w.row(0.1, &[Value::Real(1.0 / 3.0), Value::Boolean(true)])
-            .unwrap();
+        w.row(0.1, |r| {
+            r.extend([Value::Real(1.0 / 3.0), Value::Boolean(true)]);
+        })
+        .unwrap();
         w.flush().unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
         assert_eq!(text, "\"time\",\"a.x\",\"b\"\n0.1,0.3333333333333333,1\n");
@@ -259,13 +319,13 @@ mod tests {
         let path = dir.path().join("r.csv");
         let mut w = CsvWriter::create(&path, &["x".into()]).unwrap();
         let lines = || std::fs::read_to_string(&path).unwrap().lines().count();
-        w.row(0.0, &[Value::Real(1.0)]).unwrap();
-        w.row(0.1, &[Value::Real(2.0)]).unwrap();
+        w.row(0.0, |r| r.push(Value::Real(1.0))).unwrap();
+        w.row(0.1, |r| r.push(Value::Real(2.0))).unwrap();
         // No new row: the writer flushes on its own within the interval.
         std::thread::sleep(FLUSH_EVERY * 4);
         assert_eq!(lines(), 3, "flushed within the interval");
         for k in 0..(3 * POOL) {
-            w.row(0.2 + k as f64, &[Value::Real(3.0)]).unwrap();
+            w.row(0.2 + k as f64, |r| r.push(Value::Real(3.0))).unwrap();
         }
         drop(w);
         assert_eq!(

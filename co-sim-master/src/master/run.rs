@@ -25,9 +25,8 @@ pub struct Recorder {
     columns: Vec<(usize, Place)>,
     pub headers: Vec<String>,
     writer: Option<CsvWriter>,
-    row: Vec<Value>,
     pub rows: u64,
-    /// The last row, kept for callers that record in memory.
+    /// The last row, when recording in memory (no CSV).
     pub last: Vec<Value>,
 }
 
@@ -38,12 +37,11 @@ impl Recorder {
         writer: Option<CsvWriter>,
     ) -> Recorder {
         Recorder {
-            row: Vec::with_capacity(columns.len()),
+            last: Vec::with_capacity(columns.len()),
             columns,
             headers,
             writer,
             rows: 0,
-            last: Vec::new(),
         }
     }
 
@@ -55,19 +53,22 @@ impl Recorder {
         }
     }
 
+    /// The recorded outputs, copied straight into the writer's row buffer.
     fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
-        self.row.clear();
-        for (slot, place) in &self.columns {
-            let v = outputs
-                .get(*slot)
-                .and_then(|o| o.get(*place))
-                .unwrap_or(Value::Real(f64::NAN));
-            self.row.push(v);
+        let columns = &self.columns;
+        let fill = |row: &mut Vec<Value>| {
+            row.clear();
+            row.extend(columns.iter().map(|(slot, place)| {
+                outputs
+                    .get(*slot)
+                    .and_then(|o| o.get(*place))
+                    .unwrap_or(Value::Real(f64::NAN))
+            }));
+        };
+        match &mut self.writer {
+            Some(w) => w.row(time, fill)?,
+            None => fill(&mut self.last),
         }
-        if let Some(w) = &mut self.writer {
-            w.row(time, &self.row)?;
-        }
-        std::mem::swap(&mut self.last, &mut self.row);
         self.rows += 1;
         Ok(())
     }
