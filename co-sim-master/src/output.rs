@@ -10,7 +10,11 @@
 //! [`FLUSH_EVERY`] of rows.
 
 mod number;
+mod row;
 
+pub use row::Row;
+
+use model_description::BaseType;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 use std::sync::mpsc::{sync_channel, Receiver, SyncSender, TryRecvError};
@@ -31,7 +35,7 @@ pub const BATCH: usize = POOL / 4;
 const BUFFER: usize = 1 << 20;
 
 enum Msg {
-    Row(f64, Vec<Value>),
+    Row(f64, Row),
     /// Flush and answer with the outcome.
     Flush(SyncSender<std::io::Result<()>>),
 }
@@ -39,7 +43,7 @@ enum Msg {
 /// A CSV result writer; `row` hands one line to the writer thread.
 pub struct CsvWriter {
     to_writer: Option<SyncSender<Msg>>,
-    free: Receiver<Vec<Value>>,
+    free: Receiver<Row>,
     writer: Option<JoinHandle<std::io::Result<()>>>,
     /// The writer thread, to wake it.
     thread: Thread,
@@ -49,13 +53,29 @@ pub struct CsvWriter {
 }
 
 impl CsvWriter {
-    pub fn create(path: &Path, columns: &[String]) -> std::io::Result<CsvWriter> {
+    /// A CSV of the columns named `columns`, of types `kinds`.
+    pub fn create(
+        path: &Path,
+        columns: &[String],
+        kinds: &[BaseType],
+    ) -> std::io::Result<CsvWriter> {
         let file = std::fs::File::create(path)?;
-        CsvWriter::new(Box::new(file), columns)
+        CsvWriter::new(Box::new(file), columns, kinds)
     }
 
     /// Writes the header (errors surface here) and starts the writer thread.
-    pub fn new(sink: Box<dyn Write + Send>, columns: &[String]) -> std::io::Result<CsvWriter> {
+    pub fn new(
+        sink: Box<dyn Write + Send>,
+        columns: &[String],
+        kinds: &[BaseType],
+    ) -> std::io::Result<CsvWriter> {
+        if columns.len() != kinds.len() {
+            return Err(std::io::Error::other(format!(
+                "CSV writer: {} column names but {} column types",
+                columns.len(),
+                kinds.len()
+            )));
+        }
         let mut out = BufWriter::with_capacity(BUFFER, sink);
         let mut header = String::from("\"time\"");
         for c in columns {
@@ -67,17 +87,17 @@ impl CsvWriter {
         out.write_all(header.as_bytes())?;
         out.flush()?;
         let (to_writer, rows) = sync_channel::<Msg>(POOL);
-        let (give_back, free) = sync_channel::<Vec<Value>>(POOL);
+        let (give_back, free) = sync_channel::<Row>(POOL);
         for _ in 0..POOL {
             give_back
-                .try_send(Vec::with_capacity(columns.len()))
+                .try_send(Row::with_capacity(columns.len()))
                 .map_err(|_| std::io::Error::other("CSV writer: row pool"))?;
         }
         let writer = std::thread::Builder::new()
             .name("csv-writer".into())
             .spawn({
-                let n = columns.len();
-                move || write_rows(out, n, &rows, &give_back)
+                let kinds = kinds.to_vec();
+                move || write_rows(out, &kinds, &rows, &give_back)
             })?;
         Ok(CsvWriter {
             to_writer: Some(to_writer),
@@ -92,7 +112,7 @@ impl CsvWriter {
     /// Hands `time` and a row to the writer: `fill` writes the row's values into an emptied buffer
     /// (which has room for every column). Waits for a free buffer if the writer lags [`POOL`]
     /// rows behind.
-    pub fn row(&mut self, time: f64, fill: impl FnOnce(&mut Vec<Value>)) -> std::io::Result<()> {
+    pub fn row(&mut self, time: f64, fill: impl FnOnce(&mut Row)) -> std::io::Result<()> {
         let free = match self.free.try_recv() {
             Err(TryRecvError::Empty) => {
                 self.wake();
@@ -104,7 +124,7 @@ impl CsvWriter {
             (Some(mut buffer), Some(tx)) => {
                 buffer.clear();
                 fill(&mut buffer);
-                debug_assert_eq!(buffer.len(), self.columns);
+                debug_assert_eq!(buffer.numbers.len(), self.columns);
                 tx.send(Msg::Row(time, buffer)).is_ok()
             }
             _ => false,
@@ -166,19 +186,19 @@ impl Drop for CsvWriter {
 /// sleeps (parked) when no row waits; the stepping thread wakes it.
 fn write_rows(
     mut out: BufWriter<Box<dyn Write + Send>>,
-    columns: usize,
+    kinds: &[BaseType],
     rows: &Receiver<Msg>,
-    give_back: &SyncSender<Vec<Value>>,
+    give_back: &SyncSender<Row>,
 ) -> std::io::Result<()> {
     // The longest number is 24 characters ("-1.2345678901234567e-300"): a line never outgrows this
     // (Strings aside).
-    let mut line = Vec::with_capacity(26 * (columns + 1));
+    let mut line = Vec::with_capacity(26 * (kinds.len() + 1));
     let mut last_flush = Instant::now();
     let mut pending = false;
     loop {
         match rows.try_recv() {
             Ok(Msg::Row(time, values)) => {
-                format_row(&mut line, time, &values);
+                values.write_line(&mut line, time, kinds);
                 // The buffer goes back before the write so that the stepping thread never waits
                 // on the disk; a full pool cannot happen (as many buffers as slots).
                 let _ = give_back.try_send(values);
@@ -208,36 +228,6 @@ fn write_rows(
         if pending && last_flush.elapsed() >= FLUSH_EVERY {
             out.flush()?;
             (last_flush, pending) = (Instant::now(), false);
-        }
-    }
-}
-
-/// One CSV line: time, the values, newline.
-fn format_row(line: &mut Vec<u8>, time: f64, values: &[Value]) {
-    line.clear();
-    number::push_real(line, time);
-    for v in values {
-        line.push(b',');
-        push_value(line, v);
-    }
-    line.push(b'\n');
-}
-
-/// Appends a value as the CSV has it (see [`Value`]'s Display, which gives the same text).
-fn push_value(out: &mut Vec<u8>, v: &Value) {
-    match v {
-        Value::Real(x) => number::push_real(out, *x),
-        Value::Integer(i) => number::push_integer(out, *i),
-        Value::Boolean(b) => out.push(if *b { b'1' } else { b'0' }),
-        Value::String(s) => {
-            out.push(b'"');
-            for c in s.bytes() {
-                if c == b'"' {
-                    out.push(b'"');
-                }
-                out.push(c);
-            }
-            out.push(b'"');
         }
     }
 }
@@ -293,9 +283,11 @@ mod tests {
     fn header_is_quoted_and_rows_round_trip() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("r.csv");
-        let mut w = CsvWriter::create(&path, &["a.x".into(), "b".into()]).unwrap();
+        let kinds = [BaseType::Real, BaseType::Boolean];
+        let mut w = CsvWriter::create(&path, &["a.x".into(), "b".into()], &kinds).unwrap();
         w.row(0.1, |r| {
-            r.extend([Value::Real(1.0 / 3.0), Value::Boolean(true)]);
+            r.push_number(1.0 / 3.0);
+            r.push_number(1.0);
         })
         .unwrap();
         w.flush().unwrap();
@@ -317,15 +309,15 @@ mod tests {
     fn rows_reach_the_file_within_the_flush_interval_and_at_drop() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("r.csv");
-        let mut w = CsvWriter::create(&path, &["x".into()]).unwrap();
+        let mut w = CsvWriter::create(&path, &["x".into()], &[BaseType::Real]).unwrap();
         let lines = || std::fs::read_to_string(&path).unwrap().lines().count();
-        w.row(0.0, |r| r.push(Value::Real(1.0))).unwrap();
-        w.row(0.1, |r| r.push(Value::Real(2.0))).unwrap();
+        w.row(0.0, |r| r.push_number(1.0)).unwrap();
+        w.row(0.1, |r| r.push_number(2.0)).unwrap();
         // No new row: the writer flushes on its own within the interval.
         std::thread::sleep(FLUSH_EVERY * 4);
         assert_eq!(lines(), 3, "flushed within the interval");
         for k in 0..(3 * POOL) {
-            w.row(0.2 + k as f64, |r| r.push(Value::Real(3.0))).unwrap();
+            w.row(0.2 + k as f64, |r| r.push_number(3.0)).unwrap();
         }
         drop(w);
         assert_eq!(
@@ -347,6 +339,6 @@ mod tests {
             }
         }
         // The header is written and flushed in `new`: the error is there.
-        assert!(CsvWriter::new(Box::new(Full), &["x".into()]).is_err());
+        assert!(CsvWriter::new(Box::new(Full), &["x".into()], &[BaseType::Real]).is_err());
     }
 }

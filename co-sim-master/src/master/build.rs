@@ -153,13 +153,16 @@ fn recorder(
         columns.push((slot, place));
         headers.push(header);
     }
+    let kinds: Vec<BaseType> = columns.iter().map(|(_, p): &(usize, _)| p.base).collect();
     let writer = match recording.csv {
-        Some(path) => Some(
-            CsvWriter::create(path, &headers).map_err(|e| BuildError::Output {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?,
-        ),
+        Some(path) => {
+            Some(
+                CsvWriter::create(path, &headers, &kinds).map_err(|e| BuildError::Output {
+                    path: path.display().to_string(),
+                    message: e.to_string(),
+                })?,
+            )
+        }
         None => None,
     };
     Ok(Recorder::new(columns, headers, writer))

@@ -5,7 +5,7 @@ use super::settings::{End, FmuSummary, Settings, Summary};
 use super::slot::{Place, Slot, Values};
 use crate::fmi2::{CallError, Status};
 use crate::input::InputTable;
-use crate::output::{CsvWriter, Value};
+use crate::output::{CsvWriter, Row, Value};
 use crate::wiring::StartSetting;
 use model_description::BaseType;
 use std::time::Instant;
@@ -27,7 +27,7 @@ pub struct Recorder {
     writer: Option<CsvWriter>,
     pub rows: u64,
     /// The last row, when recording in memory (no CSV).
-    pub last: Vec<Value>,
+    pub last: Row,
 }
 
 impl Recorder {
@@ -37,7 +37,7 @@ impl Recorder {
         writer: Option<CsvWriter>,
     ) -> Recorder {
         Recorder {
-            last: Vec::with_capacity(columns.len()),
+            last: Row::with_capacity(columns.len()),
             columns,
             headers,
             writer,
@@ -56,14 +56,16 @@ impl Recorder {
     /// The recorded outputs, copied straight into the writer's row buffer.
     fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
         let columns = &self.columns;
-        let fill = |row: &mut Vec<Value>| {
+        let fill = |row: &mut Row| {
             row.clear();
-            row.extend(columns.iter().map(|(slot, place)| {
-                outputs
-                    .get(*slot)
-                    .and_then(|o| o.get(*place))
-                    .unwrap_or(Value::Real(f64::NAN))
-            }));
+            for (slot, place) in columns {
+                let values = outputs.get(*slot);
+                if place.base == BaseType::String {
+                    row.push_text(values.and_then(|o| o.text(*place)).unwrap_or_default());
+                } else {
+                    row.push_number(values.map_or(f64::NAN, |o| o.number(*place)));
+                }
+            }
         };
         match &mut self.writer {
             Some(w) => w.row(time, fill)?,

@@ -58,22 +58,29 @@ impl Values {
         }
     }
 
-    pub fn get(&self, p: Place) -> Option<Value> {
-        match p.base {
-            BaseType::Real => self.real.values.get(p.index).map(|x| Value::Real(*x)),
+    /// A recorded column's number: a Real, or an Integer or Boolean (0/1) exactly as f64; NaN for a
+    /// String or a place out of range.
+    pub fn number(&self, p: Place) -> f64 {
+        let found = match p.base {
+            BaseType::Real => self.real.values.get(p.index).copied(),
             BaseType::Integer | BaseType::Enumeration => {
-                self.integer.values.get(p.index).map(|x| Value::Integer(*x))
+                self.integer.values.get(p.index).map(|x| f64::from(*x))
             }
             BaseType::Boolean => self
                 .boolean
                 .values
                 .get(p.index)
-                .map(|x| Value::Boolean(*x != 0)),
-            BaseType::String => self
-                .string
-                .values
-                .get(p.index)
-                .map(|x| Value::String(x.clone())),
+                .map(|x| f64::from(u8::from(*x != 0))),
+            BaseType::String => None,
+        };
+        found.unwrap_or(f64::NAN)
+    }
+
+    /// A String variable's text.
+    pub fn text(&self, p: Place) -> Option<&str> {
+        match p.base {
+            BaseType::String => self.string.values.get(p.index).map(String::as_str),
+            _ => None,
         }
     }
 
