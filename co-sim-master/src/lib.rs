@@ -19,6 +19,7 @@ pub mod output;
 pub mod session;
 pub mod ssp;
 pub mod system;
+pub mod threads;
 pub mod uri;
 pub mod wiring;
 

@@ -31,19 +31,25 @@ pub const POOL: usize = 64;
 /// Rows handed over before the writer is woken (it also wakes on its own every [`FLUSH_EVERY`]).
 pub const BATCH: usize = POOL / 4;
 
+/// How often the stepping thread looks for a buffer back when the writer lags [`POOL`] rows, or
+/// for the answer to a flush.
+const LAG_POLL: Duration = Duration::from_micros(100);
+
 /// Buffer size of the file: a few rows of every output of the closed loop (about 10 kB a row).
 const BUFFER: usize = 1 << 20;
 
 enum Msg {
     Row(f64, Row),
     /// Flush and answer with the outcome.
-    Flush(SyncSender<std::io::Result<()>>),
+    Flush,
 }
 
 /// A CSV result writer; `row` hands one line to the writer thread.
 pub struct CsvWriter {
     to_writer: Option<SyncSender<Msg>>,
     free: Receiver<Row>,
+    /// The writer's answers to [`Msg::Flush`].
+    flushed: Receiver<std::io::Result<()>>,
     writer: Option<JoinHandle<std::io::Result<()>>>,
     /// The writer thread, to wake it.
     thread: Thread,
@@ -86,22 +92,27 @@ impl CsvWriter {
         header.push('\n');
         out.write_all(header.as_bytes())?;
         out.flush()?;
-        let (to_writer, rows) = sync_channel::<Msg>(POOL);
+        // Room for every row of the pool and a flush: sending never blocks.
+        let (to_writer, rows) = sync_channel::<Msg>(POOL + 1);
         let (give_back, free) = sync_channel::<Row>(POOL);
+        let (answer, flushed) = sync_channel(1);
         for _ in 0..POOL {
             give_back
                 .try_send(Row::with_capacity(columns.len()))
                 .map_err(|_| std::io::Error::other("CSV writer: row pool"))?;
         }
-        let writer = std::thread::Builder::new()
-            .name("csv-writer".into())
-            .spawn({
-                let kinds = kinds.to_vec();
-                move || write_rows(out, &kinds, &rows, &give_back)
-            })?;
+        // The longest number is 24 characters ("-1.2345678901234567e-300"): a line never outgrows
+        // this (Strings aside). Allocated here, not by the thread: nothing the writer allocates
+        // falls into the run.
+        let line = Vec::with_capacity(26 * (kinds.len() + 1));
+        let writer = crate::threads::spawn_running("csv-writer", {
+            let kinds = kinds.to_vec();
+            move || write_rows(out, line, &kinds, &rows, &give_back, &answer)
+        })?;
         Ok(CsvWriter {
             to_writer: Some(to_writer),
             free,
+            flushed,
             thread: writer.thread().clone(),
             writer: Some(writer),
             unsignalled: 0,
@@ -113,13 +124,7 @@ impl CsvWriter {
     /// (which has room for every column). Waits for a free buffer if the writer lags [`POOL`]
     /// rows behind.
     pub fn row(&mut self, time: f64, fill: impl FnOnce(&mut Row)) -> std::io::Result<()> {
-        let free = match self.free.try_recv() {
-            Err(TryRecvError::Empty) => {
-                self.wake();
-                self.free.recv().ok()
-            }
-            other => other.ok(),
-        };
+        let free = self.free_buffer();
         let sent = match (free, &self.to_writer) {
             (Some(mut buffer), Some(tx)) => {
                 buffer.clear();
@@ -140,6 +145,32 @@ impl CsvWriter {
         }
     }
 
+    /// A buffer back from the writer; when the pool is empty, the writer is woken and polled (a
+    /// thread waiting inside a channel allocates its wait entry, and this is the stepping thread).
+    fn free_buffer(&mut self) -> Option<Row> {
+        loop {
+            match self.free.try_recv() {
+                Ok(row) => return Some(row),
+                Err(TryRecvError::Disconnected) => return None,
+                Err(TryRecvError::Empty) => {
+                    self.wake();
+                    std::thread::sleep(LAG_POLL);
+                }
+            }
+        }
+    }
+
+    /// The writer's answer to a flush, polled like a free buffer.
+    fn answer(&mut self) -> Option<std::io::Result<()>> {
+        loop {
+            match self.flushed.try_recv() {
+                Ok(result) => return Some(result),
+                Err(TryRecvError::Disconnected) => return None,
+                Err(TryRecvError::Empty) => std::thread::sleep(LAG_POLL),
+            }
+        }
+    }
+
     fn wake(&mut self) {
         self.unsignalled = 0;
         self.thread.unpark();
@@ -147,14 +178,13 @@ impl CsvWriter {
 
     /// Waits until every row handed over is in the file.
     pub fn flush(&mut self) -> std::io::Result<()> {
-        let (ack, done) = sync_channel(1);
         let asked = self
             .to_writer
             .as_ref()
-            .is_some_and(|tx| tx.send(Msg::Flush(ack)).is_ok());
+            .is_some_and(|tx| tx.send(Msg::Flush).is_ok());
         self.wake();
-        match (asked, done.recv()) {
-            (true, Ok(result)) => result,
+        match (asked, self.answer()) {
+            (true, Some(result)) => result,
             _ => Err(self.writer_error()),
         }
     }
@@ -186,13 +216,12 @@ impl Drop for CsvWriter {
 /// sleeps (parked) when no row waits; the stepping thread wakes it.
 fn write_rows(
     mut out: BufWriter<Box<dyn Write + Send>>,
+    mut line: Vec<u8>,
     kinds: &[BaseType],
     rows: &Receiver<Msg>,
     give_back: &SyncSender<Row>,
+    answer: &SyncSender<std::io::Result<()>>,
 ) -> std::io::Result<()> {
-    // The longest number is 24 characters ("-1.2345678901234567e-300"): a line never outgrows this
-    // (Strings aside).
-    let mut line = Vec::with_capacity(26 * (kinds.len() + 1));
     let mut last_flush = Instant::now();
     let mut pending = false;
     loop {
@@ -205,13 +234,13 @@ fn write_rows(
                 out.write_all(&line)?;
                 pending = true;
             }
-            Ok(Msg::Flush(ack)) => {
+            Ok(Msg::Flush) => {
                 let result = out.flush();
                 let failed = result
                     .as_ref()
                     .err()
                     .map(|e| std::io::Error::new(e.kind(), e.to_string()));
-                let _ = ack.send(result);
+                let _ = answer.send(result);
                 if let Some(e) = failed {
                     return Err(e);
                 }

@@ -711,11 +711,10 @@ fn mapped_connections_through_nested_systems_allocate_nothing_per_step() {
                 assert!(summary.end.is_success());
             })
         };
+        count(10); // warm-up: what the first run allocates once
         let (short, long) = (count(100), count(2100));
-        // The first wait of a thread on a channel (the CSV writer's hand-over) allocates its wait
-        // context once (std's mpmc): one allocation at most, never one per step.
         assert!(
-            long.abs_diff(short) <= 1,
+            long.abs_diff(short) == 0,
             "{algorithm:?}: {} allocations per 2000 extra steps",
             long.abs_diff(short)
         );
