@@ -1,7 +1,8 @@
 //! No heap allocation per step: a counting global allocator sees the same number of allocations for a
 //! run of 100 and of 2100 steps, but for one-time allocations whose count depends on timing (Jacobi,
-//! Gauss-Seidel, parallel Jacobi; three connected FMUs, FMU states saved before every step for
-//! rollback, CSV written every step by the writer thread).
+//! Gauss-Seidel, parallel Jacobi with its helper thread; three connected FMUs, FMU states saved
+//! before every step for rollback, CSV rows of Reals and Integers handed to the writer thread every
+//! step).
 #![allow(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -68,30 +69,24 @@ fn stepping_allocates_nothing() {
                 ..Recording::default()
             };
             let mut run = Run::build(&system, &fmus, &wiring, settings, &recording).unwrap();
-            // Globally: parallel Jacobi steps the FMUs on rayon's threads.
+            // Globally: the helper thread of parallel Jacobi and the CSV writer's thread too. (How
+            // many steps the helper takes depends on the machine's load: with these no-op FMUs,
+            // this thread's half is done in a microsecond and it takes the other half back
+            // whenever the helper has not started it. Either way nothing is allocated.)
             Counting::count_global(|| {
                 let summary = run.execute(&wiring.starts, &mut |_| {});
                 assert!(summary.end.is_success());
+                assert!(parallel || summary.parallel_steps == 0);
             })
         };
-        count(10); // warm-up: rayon starts its pool on first use
+        count(10); // warm-up: what the first run allocates once (this thread's handle)
         let (short, long) = (count(100), count(2100));
+        // The threads a run starts are running (their start-up allocations done) when it is built,
+        // and the stepping thread never waits inside a channel (which allocates a wait entry).
         let extra = long.abs_diff(short);
-        if parallel {
-            // rayon's pool allocates now and then for its own bookkeeping (about 30 times in 2000
-            // steps here), never per step; the master's part allocates nothing.
-            assert!(
-                extra < 200,
-                "parallel Jacobi: {extra} allocations per 2000 extra steps"
-            );
-        } else {
-            // The CSV writer's thread allocates its channel wait context (std's mpmc) the first
-            // time it waits for a row, once a run or not at all depending on timing: one
-            // allocation, never one per step.
-            assert!(
-                extra <= 1,
-                "{algorithm:?}: {extra} allocations per 2000 extra steps"
-            );
-        }
+        assert!(
+            extra == 0,
+            "{algorithm:?}, parallel {parallel}: {extra} allocations per 2000 extra steps"
+        );
     }
 }

@@ -2,6 +2,7 @@
 //! multiples, initialization with a fixed-point pass, rollback after fmi2Discard.
 
 mod build;
+mod helper;
 mod run;
 mod settings;
 mod slot;

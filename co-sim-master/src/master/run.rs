@@ -1,7 +1,8 @@
 //! The run: initialization (FMI 2.0 Section 4.2.4 calling sequence) and the fixed-step loop on the
 //! integer time base t_k = t0 + k h (the last step ends exactly at the stop time).
 
-use super::settings::{End, FmuSummary, Settings, Summary};
+use super::helper::Helper;
+use super::settings::{Algorithm, End, FmuSummary, Settings, Summary};
 use super::slot::{Place, Slot, Values};
 use crate::fmi2::{CallError, Status};
 use crate::input::InputTable;
@@ -101,7 +102,10 @@ pub struct Run {
     table: Option<InputTable>,
     pub(super) rollback: bool,
     pub(super) retries: u64,
+    pub(super) parallel_steps: u64,
     pub(super) spans: Vec<Span>,
+    /// The second stepping thread of Jacobi `--parallel`.
+    pub(super) helper: Option<Helper>,
 }
 
 impl Run {
@@ -117,6 +121,15 @@ impl Run {
         table: Option<InputTable>,
     ) -> Run {
         let spans = Vec::with_capacity(slots.len());
+        let parallel =
+            settings.parallel && settings.algorithm == Algorithm::Jacobi && slots.len() > 1;
+        let helper = if parallel {
+            Helper::start()
+                .map_err(|e| log::warn!("--parallel: no helper thread ({e}); stepping in turn"))
+                .ok()
+        } else {
+            None
+        };
         Run {
             slots,
             outputs,
@@ -127,7 +140,9 @@ impl Run {
             table,
             rollback,
             retries: 0,
+            parallel_steps: 0,
             spans,
+            helper,
         }
     }
 
@@ -302,6 +317,7 @@ impl Run {
             end,
             steps,
             retries: self.retries,
+            parallel_steps: self.parallel_steps,
             rows: self.recorder.rows,
             final_time,
             wall_seconds,

@@ -101,6 +101,9 @@ pub struct Summary {
     pub steps: u64,
     /// Step halvings after fmi2Discard.
     pub retries: u64,
+    /// Steps whose FMUs stepped on two threads at once (Jacobi `--parallel`; the others, when the
+    /// helper thread had no core in time, stepped in turn).
+    pub parallel_steps: u64,
     pub rows: u64,
     pub final_time: f64,
     pub wall_seconds: f64,

@@ -141,7 +141,7 @@ impl Run {
                         slot.pull(&self.outputs);
                     }
                 }
-                if self.settings.parallel && spans.len() > 1 {
+                if self.helper.is_some() && spans.len() > 1 {
                     self.step_parallel(spans, no_set_prior);
                     for s in spans {
                         let status = self.slots.get_mut(s.slot).and_then(|x| x.outcome.take());
@@ -164,23 +164,35 @@ impl Run {
         }
     }
 
-    /// Steps the spans' components on rayon's persistent worker threads (no thread spawned, nothing
-    /// allocated per step); each slot keeps its status in `outcome`.
+    /// Steps the spans' components in two halves at once, the later half on the helper thread
+    /// (nothing spawned or allocated per step; this thread steps it too if the helper has not
+    /// started it by the time the first half is done); each slot keeps its status in `outcome`.
     fn step_parallel(&mut self, spans: &[Span], no_set_prior: bool) {
-        use rayon::prelude::*;
         for s in spans {
             if let Some(slot) = self.slots.get_mut(s.slot) {
                 slot.pending = Some((s.t, s.h));
             }
         }
-        self.slots
-            .par_iter_mut()
-            .zip(self.outputs.par_iter_mut())
-            .for_each(|(slot, out)| {
-                if let Some((t, h)) = slot.pending.take() {
-                    slot.outcome = Some(step_slot(slot, out, t, h, no_set_prior));
-                }
-            });
+        let Some(helper) = &mut self.helper else {
+            return;
+        };
+        // The first slot past half of the stepping ones starts the helper's half.
+        let mut seen = 0;
+        let mid = self
+            .slots
+            .iter()
+            .position(|slot| {
+                seen += usize::from(slot.pending.is_some());
+                2 * seen > spans.len()
+            })
+            .unwrap_or(self.slots.len());
+        let (mine, theirs) = self.slots.split_at_mut(mid);
+        let (my_outputs, their_outputs) = self.outputs.split_at_mut(mid);
+        let helped = helper.join(
+            &mut || step_pending(theirs, their_outputs, no_set_prior),
+            || step_pending(mine, my_outputs, no_set_prior),
+        );
+        self.parallel_steps += u64::from(helped);
     }
 
     /// Turns a component's step status into a fault: Discard asks fmi2Terminated.
@@ -205,6 +217,15 @@ impl Run {
             }
             Ok(_) => Ok(()),
             Err(error) => Err(Fault::Failed { slot, error }),
+        }
+    }
+}
+
+/// Steps every slot that has a step pending.
+fn step_pending(slots: &mut [Slot], outputs: &mut [Values], no_set_prior: bool) {
+    for (slot, out) in slots.iter_mut().zip(outputs) {
+        if let Some((t, h)) = slot.pending.take() {
+            slot.outcome = Some(step_slot(slot, out, t, h, no_set_prior));
         }
     }
 }

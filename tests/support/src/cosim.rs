@@ -53,6 +53,8 @@ pub struct Run<'a> {
     pub variables: Option<Vec<String>>,
     /// modelDescription.xml problems are fatal (`--strict`).
     pub strict: bool,
+    /// Jacobi steps the FMUs on two threads (`--parallel`).
+    pub parallel: bool,
 }
 
 impl<'a> Run<'a> {
@@ -66,6 +68,7 @@ impl<'a> Run<'a> {
             inputs: None,
             variables: None,
             strict: false,
+            parallel: false,
         }
     }
 }
@@ -97,6 +100,7 @@ pub fn run(system: &System, how: Run<'_>) -> Outcome {
         settings.step_size = h;
     }
     settings.algorithm = how.algorithm;
+    settings.parallel = how.parallel;
     let recording = Recording {
         variables: how.variables,
         csv: Some(how.csv),
