@@ -137,9 +137,11 @@ impl Wait<'_> {
 }
 
 impl Drop for Wait<'_> {
+    /// The caller's part is unwinding: its panic goes on, the job's (if any) is dropped with it.
     fn drop(&mut self) {
         if !self.finished {
             self.finish();
+            self.shared.panicked.store(false, SeqCst);
         }
     }
 }
@@ -279,5 +281,24 @@ mod tests {
         let mut ran = false;
         helper.join(&mut || ran = true, || {});
         assert!(ran);
+    }
+
+    #[test]
+    fn a_panic_of_the_callers_part_waits_for_the_job_and_leaves_no_trace() {
+        let mut helper = Helper::start().unwrap();
+        let mut ran = false;
+        let caught = catch_unwind(AssertUnwindSafe(|| {
+            helper.join(&mut || ran = true, || panic!("in the caller's part"));
+        }));
+        assert!(caught.is_err());
+        assert!(ran, "the job was done before join unwound");
+        // Both parts panic: the caller's panic goes on, and nothing is left for the next join.
+        let caught = catch_unwind(AssertUnwindSafe(|| {
+            helper.join(&mut || panic!("in the job"), || {
+                panic!("in the caller's part")
+            });
+        }));
+        assert!(caught.is_err());
+        helper.join(&mut || {}, || {});
     }
 }
