@@ -1,10 +1,10 @@
 //! How the result CSV prints numbers. A Real is printed in its shortest form that reads back to
 //! the same f64, in exactly the text Rust's `{:?}` gives (so result files are byte-identical to
 //! those of earlier versions and to what any reader expects): `0.1`, `1.0`, `-0.0`, `1e16`,
-//! `1.5e-5`, `5e-324`; non-finite as `nan`, `inf`, `-inf`. zmij finds the digits (about 5x faster
-//! than std's Grisu/Dragon); its notation is turned into std's here, and the only numbers where the
-//! two may pick different digits (two shortest candidates exactly as near, which zmij rounds to even
-//! and std away from zero) go to std itself.
+//! `1.5e-5`, `5e-324`; non-finite as `nan`, `inf`, `-inf`. zmij finds the digits (a line of 500
+//! Reals about 3x faster than with std's Grisu/Dragon: benches/csv.rs); its notation is turned into
+//! std's here, and the only numbers where the two may pick different digits (two shortest
+//! candidates exactly as near, which zmij rounds to even and std away from zero) go to std itself.
 
 use std::io::Write as _;
 
