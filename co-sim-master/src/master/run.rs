@@ -1,11 +1,12 @@
 //! The run: initialization (FMI 2.0 Section 4.2.4 calling sequence) and the fixed-step loop on the
 //! integer time base t_k = t0 + k h (the last step ends exactly at the stop time).
 
-use super::settings::{End, FmuSummary, Settings, Summary};
+use super::helper::Helper;
+use super::settings::{Algorithm, End, FmuSummary, Settings, Summary};
 use super::slot::{Place, Slot, Values};
 use crate::fmi2::{CallError, Status};
 use crate::input::InputTable;
-use crate::output::{CsvWriter, Value};
+use crate::output::{CsvWriter, Row, Value};
 use crate::wiring::StartSetting;
 use model_description::BaseType;
 use std::time::Instant;
@@ -25,10 +26,9 @@ pub struct Recorder {
     columns: Vec<(usize, Place)>,
     pub headers: Vec<String>,
     writer: Option<CsvWriter>,
-    row: Vec<Value>,
     pub rows: u64,
-    /// The last row, kept for callers that record in memory.
-    pub last: Vec<Value>,
+    /// The last row, when recording in memory (no CSV).
+    pub last: Row,
 }
 
 impl Recorder {
@@ -38,12 +38,11 @@ impl Recorder {
         writer: Option<CsvWriter>,
     ) -> Recorder {
         Recorder {
-            row: Vec::with_capacity(columns.len()),
+            last: Row::with_capacity(columns.len()),
             columns,
             headers,
             writer,
             rows: 0,
-            last: Vec::new(),
         }
     }
 
@@ -55,19 +54,24 @@ impl Recorder {
         }
     }
 
+    /// The recorded outputs, copied straight into the writer's row buffer.
     fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
-        self.row.clear();
-        for (slot, place) in &self.columns {
-            let v = outputs
-                .get(*slot)
-                .and_then(|o| o.get(*place))
-                .unwrap_or(Value::Real(f64::NAN));
-            self.row.push(v);
+        let columns = &self.columns;
+        let fill = |row: &mut Row| {
+            row.clear();
+            for (slot, place) in columns {
+                let values = outputs.get(*slot);
+                if place.base == BaseType::String {
+                    row.push_text(values.and_then(|o| o.text(*place)).unwrap_or_default());
+                } else {
+                    row.push_number(values.map_or(f64::NAN, |o| o.number(*place)));
+                }
+            }
+        };
+        match &mut self.writer {
+            Some(w) => w.row(time, fill)?,
+            None => fill(&mut self.last),
         }
-        if let Some(w) = &mut self.writer {
-            w.row(time, &self.row)?;
-        }
-        std::mem::swap(&mut self.last, &mut self.row);
         self.rows += 1;
         Ok(())
     }
@@ -98,7 +102,10 @@ pub struct Run {
     table: Option<InputTable>,
     pub(super) rollback: bool,
     pub(super) retries: u64,
+    pub(super) parallel_steps: u64,
     pub(super) spans: Vec<Span>,
+    /// The second stepping thread of Jacobi `--parallel`.
+    pub(super) helper: Option<Helper>,
 }
 
 impl Run {
@@ -114,6 +121,15 @@ impl Run {
         table: Option<InputTable>,
     ) -> Run {
         let spans = Vec::with_capacity(slots.len());
+        let parallel =
+            settings.parallel && settings.algorithm == Algorithm::Jacobi && slots.len() > 1;
+        let helper = if parallel {
+            Helper::start()
+                .map_err(|e| log::warn!("--parallel: no helper thread ({e}); stepping in turn"))
+                .ok()
+        } else {
+            None
+        };
         Run {
             slots,
             outputs,
@@ -124,7 +140,9 @@ impl Run {
             table,
             rollback,
             retries: 0,
+            parallel_steps: 0,
             spans,
+            helper,
         }
     }
 
@@ -299,6 +317,7 @@ impl Run {
             end,
             steps,
             retries: self.retries,
+            parallel_steps: self.parallel_steps,
             rows: self.recorder.rows,
             final_time,
             wall_seconds,

@@ -55,6 +55,8 @@ pub struct Run<'a> {
     pub strict: bool,
     /// A result row every this many steps (`--output-interval` = this times the step).
     pub output_every: u64,
+    /// Jacobi steps the FMUs on two threads (`--parallel`).
+    pub parallel: bool,
 }
 
 impl<'a> Run<'a> {
@@ -69,6 +71,7 @@ impl<'a> Run<'a> {
             variables: None,
             strict: false,
             output_every: 1,
+            parallel: false,
         }
     }
 }
@@ -101,6 +104,7 @@ pub fn run(system: &System, how: Run<'_>) -> Outcome {
     }
     settings.algorithm = how.algorithm;
     settings.output_every = how.output_every;
+    settings.parallel = how.parallel;
     let recording = Recording {
         variables: how.variables,
         csv: Some(how.csv),
