@@ -8,6 +8,8 @@
  * mode 1: fmi2Discard (not terminated) for a step across t_event longer than max_step
  * mode 2: fmi2Error, with a formatted log message, for the step across t_event
  * mode 3: fmi2Discard + fmi2Terminated at t_event (fmi2LastSuccessfulTime = t_event)
+ * mode 4: as mode 2, but fmi2SetupExperiment resets t_event to its default, as FMUs that
+ *         (re)initialize their parameters there do: t_event counts only if set after it
  * Get/SetFMUstate copy {time, u, y}. */
 #include <stddef.h>
 #include <string.h>
@@ -84,6 +86,7 @@ EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean tolDef, fmi2R
     Instance *i = (Instance *)c;
     (void)tolDef; (void)tol; (void)stopDef; (void)stop;
     i->s.time = start;
+    if (i->mode == 4) i->t_event = 1e300;
     return fmi2OK;
 }
 
@@ -218,7 +221,7 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolea
         i->rejected++;
         return fmi2Discard;
     }
-    if (i->mode == 2 && crosses) {
+    if ((i->mode == 2 || i->mode == 4) && crosses) {
         if (i->cb.logger != NULL)
             i->cb.logger(i->cb.componentEnvironment, i->name, fmi2Error, "logStatusError",
                          "failing at t = %g as configured (mode %d, %s)", i->t_event, i->mode, "on purpose");

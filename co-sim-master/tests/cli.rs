@@ -244,3 +244,73 @@ fn pythonfmu_fmus_find_their_libpython() {
         "{stderr}"
     );
 }
+
+/// Times are numbers the master judges: a negative stop time is read (not refused by the parser as
+/// an unknown argument), negative start times run, a step the f64 time base cannot resolve is
+/// refused, and an absurd step count is warned about before the run starts.
+#[test]
+fn times_are_read_as_numbers_and_judged_by_the_masters_rules() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = c_fmu(dir.path(), "Times", &CFmu::default());
+    let csv = dir.path().join("out.csv");
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&OsStr> = vec![
+            "run-single".as_ref(),
+            fmu.as_os_str(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+        ];
+        args.extend(extra.iter().map(OsStr::new));
+        run_cosim(false, &args)
+    };
+    let (code, stderr) = run(&["--stop-time", "-1"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("stop time -1 is before the start time 0"),
+        "{stderr}"
+    );
+    let (code, stderr) = run(&["--start-time", "-2", "--stop-time", "-1", "--step", "0.5"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert_eq!(
+        Table::read(&csv).col("time").to_vec(),
+        vec![-2.0, -1.5, -1.0]
+    );
+    let (code, stderr) = run(&["--stop-time", "1e300", "--step", "1"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("below what f64 times near 1e300 can resolve"),
+        "{stderr}"
+    );
+    let (code, stderr) = run(&["--step", "-0.1"]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.contains("the step -0.1 must be a positive number"),
+        "{stderr}"
+    );
+    // 1e10 steps: warned before the first step, then (here) stopped.
+    let mut child = common::cosim(false)
+        .args([
+            "run-single".as_ref(),
+            fmu.as_os_str(),
+            "-o".as_ref(),
+            csv.as_os_str(),
+        ])
+        .args(["--step", "1e-300", "--stop-time", "1e-290"])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    std::io::BufRead::read_line(
+        &mut std::io::BufReader::new(child.stderr.take().unwrap()),
+        &mut first,
+    )
+    .unwrap();
+    let _ = child.kill();
+    let _ = child.wait();
+    assert!(
+        first.contains(
+            "1e10 steps from 0 to 1e-290 at h = 1e-300: is the step or the stop time a mistake?"
+        ),
+        "{first}"
+    );
+}

@@ -267,3 +267,79 @@ fn pythonfmu_exception_is_reported_with_the_fmu_log() {
     );
     assert_eq!(Table::read_text_as_nan(&csv).col("time").len(), 4);
 }
+
+/// Start values are set after fmi2SetupExperiment, as fmpy and libcosim set them: an FMU that
+/// resets its parameters there (the C test FMU's mode 4 resets t_event) keeps the values cosim set,
+/// so the configured error at t_event happens, as under fmpy (which fails the same run).
+#[test]
+fn start_values_survive_an_fmu_that_resets_parameters_in_setup_experiment() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = c_fmu(dir.path(), "Resets", &CFmu::default());
+    let (code, stderr, csv, _) = run(
+        &fmu,
+        dir.path(),
+        &["--set", "mode=4", "--set", "t_event=0.35"],
+    );
+    assert_eq!(
+        code, 6,
+        "t_event set after fmi2SetupExperiment was kept: {stderr}"
+    );
+    assert!(stderr.contains("failing at t = 0.35"), "{stderr}");
+    assert_eq!(csv.col("time").len(), 4);
+    let out = std::process::Command::new(acts_test_support::thirdparty::python())
+        .args(["-m", "fmpy", "simulate"])
+        .arg(&fmu)
+        .args([
+            "--stop-time",
+            "1",
+            "--step-size",
+            "0.1",
+            "--start-values",
+            "mode",
+            "4",
+            "t_event",
+            "0.35",
+        ])
+        .output()
+        .unwrap();
+    let fmpy = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        !out.status.success(),
+        "fmpy kept t_event too, and failed: {fmpy}"
+    );
+}
+
+/// A model-requested end at a time already recorded adds no row: pythonfmu's `do_step` returning
+/// False reports fmi2Discard + fmi2Terminated with the last successful time at the step's start,
+/// the time of the row before. Result time strictly increases on every end path.
+#[test]
+fn a_model_requested_end_at_a_recorded_time_writes_no_second_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("out.csv");
+    let fmu = acts_test_support::thirdparty::fmu("Discard");
+    let args: Vec<std::ffi::OsString> = vec![
+        "run-single".into(),
+        fmu.into(),
+        "--stop-time".into(),
+        "1".into(),
+        "-o".into(),
+        csv.clone().into(),
+    ];
+    let (code, stderr) = run_cosim(true, &args);
+    assert_eq!(code, 0, "{stderr}");
+    let t = Table::read(&csv).col("time").to_vec();
+    assert!(
+        t.windows(2).all(|w| w[1] > w[0]),
+        "time not strictly increasing at the end: {:?}",
+        &t[t.len() - 3..]
+    );
+    assert!(
+        (t[t.len() - 1] - 0.499).abs() < 1e-12,
+        "{:?}",
+        &t[t.len() - 3..]
+    );
+}

@@ -98,12 +98,14 @@ enum Command {
 
 #[derive(Args)]
 struct RunArgs {
-    #[arg(long)]
+    /// Start time (s); negative times are legal in FMI.
+    #[arg(long, allow_negative_numbers = true)]
     start_time: Option<f64>,
-    #[arg(long)]
+    /// Stop time (s).
+    #[arg(long, allow_negative_numbers = true)]
     stop_time: Option<f64>,
     /// Base communication step (s).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     step: Option<f64>,
     #[arg(long, value_enum, default_value = "jacobi")]
     algorithm: AlgorithmArg,
@@ -418,14 +420,9 @@ fn settings(
     if let Some(h) = args.step {
         s.step_size = h;
     }
-    if !(s.step_size > 0.0 && s.stop_time >= s.start_time) {
-        return Err(Failure(
-            2,
-            format!(
-                "need step > 0 and stop >= start (step {}, start {}, stop {})",
-                s.step_size, s.start_time, s.stop_time
-            ),
-        ));
+    // The master's rules (Settings::check, again at Run::build): refused before any FMU runs.
+    if let Some(warning) = s.check().map_err(|e| Failure(2, e))? {
+        log::warn!("{warning}");
     }
     s.algorithm = match args.algorithm {
         AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,

@@ -57,6 +57,8 @@ impl Run {
         settings: Settings,
         recording: &Recording<'_>,
     ) -> Result<Run, BuildError> {
+        // Library callers get the master's rules too (the CLI has warned already).
+        settings.check().map_err(BuildError::Setup)?;
         let mut slots = Vec::with_capacity(fmus.len());
         for (component, fmu) in system.components.iter().zip(fmus) {
             slots.push(Slot {

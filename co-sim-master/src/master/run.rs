@@ -184,16 +184,11 @@ impl Run {
         }
     }
 
-    /// Instantiated -> start values -> setup -> Initialization Mode (inputs, fixed point over the
-    /// connections) -> exit; then the outputs at t0 are read and recorded.
+    /// Instantiated -> setup -> start values -> Initialization Mode (inputs, fixed point over the
+    /// connections) -> exit; then the outputs at t0 are read and recorded. Start values come after
+    /// fmi2SetupExperiment, as fmpy and libcosim set them: FMUs that (re)initialize their parameters
+    /// in fmi2SetupExperiment would lose values set before it.
     pub fn initialize(&mut self, starts: &[StartSetting]) -> Result<(), (usize, CallError)> {
-        for s in starts {
-            let Some(slot) = self.slots.get_mut(s.target.slot) else {
-                continue;
-            };
-            set_one(&mut slot.instance, s.target.base, s.target.vr, &s.value)
-                .map_err(|e| (s.target.slot, e))?;
-        }
         let (tol, t0, stop) = (
             self.settings.tolerance,
             self.settings.start_time,
@@ -203,6 +198,15 @@ impl Run {
             slot.instance
                 .setup_experiment(tol, t0, Some(stop))
                 .map_err(|e| (i, e))?;
+        }
+        for s in starts {
+            let Some(slot) = self.slots.get_mut(s.target.slot) else {
+                continue;
+            };
+            set_one(&mut slot.instance, s.target.base, s.target.vr, &s.value)
+                .map_err(|e| (s.target.slot, e))?;
+        }
+        for (i, slot) in self.slots.iter_mut().enumerate() {
             slot.instance
                 .enter_initialization_mode()
                 .map_err(|e| (i, e))?;
@@ -343,6 +347,8 @@ impl Run {
     fn loop_steps(&mut self, progress: &mut dyn FnMut(f64)) -> (End, u64, f64) {
         let n = self.step_count();
         let every = self.settings.output_every.max(1);
+        // Result time strictly increases: an end at a time already recorded adds no row.
+        let mut last_row = self.settings.start_time;
         for k in 0..n {
             let t = self.time_of(k, n);
             match self.macro_step(k, n) {
@@ -350,7 +356,12 @@ impl Run {
                 Err(Fault::Terminated { slot, time }) => {
                     let _ = self.read_all();
                     let name = self.slot_name(slot);
-                    return match self.record(time) {
+                    let row = if time > last_row {
+                        self.record(time)
+                    } else {
+                        Ok(())
+                    };
+                    return match row {
                         Err(end) => (end, k, time),
                         Ok(()) => (
                             End::TerminatedByModel {
@@ -391,6 +402,7 @@ impl Run {
                 if let Err(end) = self.record(t_next) {
                     return (end, k + 1, t_next);
                 }
+                last_row = t_next;
                 progress(t_next);
             }
         }

@@ -114,3 +114,68 @@ pub struct Summary {
     pub fmus: Vec<FmuSummary>,
     pub algebraic_loops: Vec<Vec<String>>,
 }
+
+/// More steps than this and the run is probably a mistake (a warning, not a refusal).
+pub const MANY_STEPS: u64 = 100_000_000;
+/// The time base t_k = t0 + k h counts k exactly in f64 only up to 2^53.
+pub const MAX_STEPS: f64 = 9_007_199_254_740_992.0;
+
+impl Settings {
+    /// Whether the experiment can run on the integer time base: finite times, stop >= start, a
+    /// positive step the f64 times can resolve, a step count f64 can count. `Ok(Some(warning))`
+    /// for an absurd but possible number of steps.
+    pub fn check(&self) -> Result<Option<String>, String> {
+        let (t0, t1, h) = (self.start_time, self.stop_time, self.step_size);
+        if !t0.is_finite() || !t1.is_finite() {
+            return Err(format!(
+                "start time {} and stop time {} must be finite",
+                num(t0),
+                num(t1)
+            ));
+        }
+        if t1 < t0 {
+            return Err(format!(
+                "stop time {} is before the start time {}",
+                num(t1),
+                num(t0)
+            ));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("the step {} must be a positive number", num(h)));
+        }
+        let resolution = t0.abs().max(t1.abs()) * 4.0 * f64::EPSILON;
+        if h < resolution {
+            return Err(format!(
+                "the step {} is below what f64 times near {} can resolve ({resolution:e}): t0 + h would equal t0",
+                num(h),
+                num(t0.abs().max(t1.abs()))
+            ));
+        }
+        let n = ((t1 - t0) / h).ceil();
+        if n > MAX_STEPS {
+            return Err(format!(
+                "{n:e} steps from {} to {} at h = {}: more than 2^53, which the integer time base cannot count",
+                num(t0),
+                num(t1),
+                num(h)
+            ));
+        }
+        Ok((n > MANY_STEPS as f64).then(|| {
+            format!(
+                "{n:e} steps from {} to {} at h = {}: is the step or the stop time a mistake?",
+                num(t0),
+                num(t1),
+                num(h)
+            )
+        }))
+    }
+}
+
+/// A time or step for a message: plain, or in exponent notation when very large or small.
+fn num(x: f64) -> String {
+    if x != 0.0 && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
