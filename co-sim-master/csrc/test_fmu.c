@@ -10,6 +10,8 @@
  * mode 3: fmi2Discard + fmi2Terminated at t_event (fmi2LastSuccessfulTime = t_event)
  * mode 4: as mode 2, but fmi2SetupExperiment resets t_event to its default, as FMUs that
  *         (re)initialize their parameters there do: t_event counts only if set after it
+ * mode 5: fmi2GetFMUstate is not free of side effects, as in FMUs whose state capture disturbs
+ *         their solver: y = t + (number of fmi2GetFMUstate calls so far)
  * Get/SetFMUstate copy {time, u, y}. */
 #include <stddef.h>
 #include <string.h>
@@ -48,7 +50,7 @@ typedef struct {
 typedef struct {
     State s;
     double t_event, max_step;
-    int mode, rejected, terminated;
+    int mode, rejected, terminated, captures;
     double last_successful;
     fmi2CallbackFunctions cb;
     char name[64];
@@ -164,6 +166,7 @@ EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], 
 
 EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *state) {
     Instance *i = (Instance *)c;
+    if (i->mode == 5) i->captures++;
     if (*state == NULL) *state = i->cb.allocateMemory(1, sizeof(State));
     if (*state == NULL) return fmi2Error;
     memcpy(*state, &i->s, sizeof(State));
@@ -236,7 +239,7 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolea
     }
     i->s.time = t + h;
     i->last_successful = t + h;
-    if (i->mode != 0) i->s.y = t + h;
+    if (i->mode != 0) i->s.y = t + h + (i->mode == 5 ? i->captures : 0);
     return fmi2OK;
 }
 

@@ -343,3 +343,43 @@ fn a_model_requested_end_at_a_recorded_time_writes_no_second_row() {
         &t[t.len() - 3..]
     );
 }
+
+/// FMU states are not free of side effects in real FMUs (the C test FMU's mode 5: each
+/// fmi2GetFMUstate shifts its output, as state capture disturbs some FMUs' solvers). With its
+/// defaults cosim saves no states, so it gives fmpy's results; the opt-in rollback (`--max-retries`)
+/// saves one before every step, and such an FMU's results then change: the documented price.
+#[test]
+fn with_its_defaults_cosim_gives_fmpys_results_on_an_fmu_whose_state_capture_has_side_effects() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = c_fmu(dir.path(), "Captures", &CFmu::default());
+    let (code, stderr, csv, _) = run(&fmu, dir.path(), &["--set", "mode=5"]);
+    assert_eq!(code, 0, "{stderr}");
+    let ours = csv.col("y").to_vec();
+    let theirs = dir.path().join("fmpy.csv");
+    thirdparty::fmpy_simulate(
+        &fmu,
+        &[
+            "--stop-time",
+            "1",
+            "--step-size",
+            "0.1",
+            "--output-interval",
+            "0.1",
+            "--start-values",
+            "mode",
+            "5",
+        ],
+        &theirs,
+    );
+    let fmpy = Table::read(&theirs).col("y").to_vec();
+    assert_eq!(ours.len(), fmpy.len());
+    for (a, b) in ours.iter().zip(&fmpy) {
+        assert!((a - b).abs() < 1e-12, "cosim {ours:?}\nfmpy {fmpy:?}");
+    }
+    let (code, stderr, csv, _) = run(&fmu, dir.path(), &["--set", "mode=5", "--max-retries", "2"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        csv.col("y").last() > ours.last(),
+        "states saved every step shift this FMU's output"
+    );
+}
