@@ -1,4 +1,5 @@
 //! The shared controller component library (paper Sections 3-4, Appendices A-B).
+pub mod blocks;
 pub mod control;
 pub mod haptic;
 pub mod haptic_device;

@@ -1,0 +1,443 @@
+//! The static block FMUs of Fig. 5 (`HapticFeedback`, `QuadrotorController`,
+//! `TaskSpaceController`) through the export layer's FMI functions, each against the Rust component
+//! `SharedController` calls: the same random parameters and inputs give bit-identical outputs,
+//! after a set and after a doStep; ModelStructure is exact (an output changes with an input iff it
+//! declares it); a saved state restores the outputs.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+
+mod common;
+
+use common::random::Rng;
+use common::{restore, serialized_state, step};
+use fmi_export::harness::Harness;
+use fmi_export::{Causality, Model};
+use fmu_controller::blocks::haptic_feedback::HapticFeedbackFmu;
+use fmu_controller::blocks::quadrotor_controller::QuadrotorControllerFmu;
+use fmu_controller::blocks::task_space_controller::TaskSpaceControllerFmu;
+use fmu_controller::control::{
+    JointSpaceController, JointSpaceGains, PayloadReference, PayloadState, TaskSpaceController,
+    TaskSpaceGains, UavReference, UavState,
+};
+use fmu_controller::haptic::HapticController;
+use fmu_controller::model::rotation::rotation_from_quaternion;
+use fmu_controller::model::{PayloadParams, QuadParams};
+use nalgebra::{Matrix3, Vector3, Vector6};
+
+const TRIALS: usize = 200;
+
+/// Names of the variables of `M` with this causality, in value-reference order.
+fn names<M: Model>(causality: Causality) -> Vec<String> {
+    M::variables()
+        .into_iter()
+        .filter(|v| v.causality == causality)
+        .map(|v| v.name)
+        .collect()
+}
+
+/// Every output of the FMU, in value-reference order.
+fn outputs<M: Model>(h: &mut Harness<M>) -> Vec<f64> {
+    let vrs = h.value_references(&names::<M>(Causality::Output)).unwrap();
+    let mut out = vec![f64::NAN; vrs.len()];
+    h.get_reals(&vrs, &mut out).unwrap();
+    out
+}
+
+fn set_all<M: Model>(h: &mut Harness<M>, values: &[(String, f64)]) {
+    for (name, x) in values {
+        h.set_real(name, *x).unwrap();
+    }
+}
+
+/// Bit-identical, with the trial that differs.
+fn assert_bits(fmu: &[f64], library: &[f64], what: &str) {
+    assert_eq!(fmu.len(), library.len(), "{what}");
+    for (k, (a, b)) in fmu.iter().zip(library).enumerate() {
+        assert_eq!(
+            a.to_bits(),
+            b.to_bits(),
+            "{what}: output {k}: FMU {a}, library {b}"
+        );
+    }
+}
+
+/// Instantiated with `parameters`, initialized, then every trial's inputs set (outputs compared
+/// after the set and after a doStep with them held).
+fn compare<M: Model>(
+    parameters: &[(String, f64)],
+    mut trial: impl FnMut(&mut Rng) -> (Vec<(String, f64)>, Vec<f64>),
+) {
+    let mut h = Harness::<M>::instantiate("test", None).unwrap();
+    set_all(&mut h, parameters);
+    h.initialize(0.0, None).unwrap();
+    let mut rng = Rng(13);
+    for k in 0..TRIALS {
+        let (inputs, expected) = trial(&mut rng);
+        set_all(&mut h, &inputs);
+        assert_bits(&outputs(&mut h), &expected, "after the set");
+        step(&mut h, k as f64 * 0.002, 0.002);
+        assert_bits(&outputs(&mut h), &expected, "after doStep");
+    }
+}
+
+/// For random inputs, perturbing input j changes output i iff output i declares input j.
+fn dependencies_are_exact<M: Model>(
+    parameters: &[(String, f64)],
+    inputs: impl Fn(&mut Rng) -> Vec<(String, f64)>,
+) {
+    let vars = M::variables();
+    let mut h = Harness::<M>::instantiate("test", None).unwrap();
+    set_all(&mut h, parameters);
+    h.initialize(0.0, None).unwrap();
+    let mut rng = Rng(5);
+    let base = inputs(&mut rng);
+    set_all(&mut h, &base);
+    let before = outputs(&mut h);
+    let outs: Vec<_> = vars
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    for (name, x) in &base {
+        h.set_real(name, x + 0.37).unwrap();
+        let after = outputs(&mut h);
+        h.set_real(name, *x).unwrap();
+        for (o, (a, b)) in outs.iter().zip(after.iter().zip(&before)) {
+            let declared = o.depends_on.as_ref().unwrap().contains(name);
+            assert_eq!(
+                a != b,
+                declared,
+                "{} on {name}: declared {declared}",
+                o.name
+            );
+        }
+    }
+    assert_bits(&outputs(&mut h), &before, "the base point again");
+}
+
+/// Outputs after a restore are those saved, in this instance and in a fresh one.
+fn state_restores<M: Model>(inputs: impl Fn(&mut Rng) -> Vec<(String, f64)>) {
+    let mut rng = Rng(7);
+    let mut h = Harness::<M>::instantiate("test", None).unwrap();
+    h.initialize(0.0, None).unwrap();
+    set_all(&mut h, &inputs(&mut rng));
+    step(&mut h, 0.0, 0.01);
+    let (saved, expected) = (serialized_state(&mut h), outputs(&mut h));
+    set_all(&mut h, &inputs(&mut rng));
+    step(&mut h, 0.01, 0.01);
+    assert_ne!(outputs(&mut h), expected);
+    restore(&mut h, &saved).unwrap();
+    assert_bits(&outputs(&mut h), &expected, "restored");
+    let mut fresh = Harness::<M>::instantiate("test", None).unwrap();
+    restore(&mut fresh, &saved).unwrap();
+    assert_bits(
+        &outputs(&mut fresh),
+        &expected,
+        "restored in a fresh instance",
+    );
+}
+
+fn named(pattern: &str, v: &[f64]) -> Vec<(String, f64)> {
+    v.iter()
+        .enumerate()
+        .map(|(k, x)| (pattern.replace('#', &(k + 1).to_string()), *x))
+        .collect()
+}
+
+fn vec6(rng: &mut Rng, s: f64) -> Vector6<f64> {
+    Vector6::from_fn(|_, _| rng.uniform(-s, s))
+}
+
+fn vec3(rng: &mut Rng, s: f64) -> Vector3<f64> {
+    Vector3::from_fn(|_, _| rng.uniform(-s, s))
+}
+
+/// A random, not normalised quaternion (the blocks normalise, as SharedController does).
+fn quaternion(rng: &mut Rng) -> [f64; 4] {
+    [
+        rng.uniform(0.5, 1.5),
+        rng.uniform(-0.4, 0.4),
+        rng.uniform(-0.4, 0.4),
+        rng.uniform(-1.0, 1.0),
+    ]
+}
+
+// ---- HapticFeedback (Eq. 47) ----
+
+fn haptic_inputs(rng: &mut Rng) -> (Vector6<f64>, Vector6<f64>, Vector6<f64>) {
+    (vec6(rng, 2.0), vec6(rng, 1.0), vec6(rng, 1.0))
+}
+
+fn haptic_named(
+    q_dot: &Vector6<f64>,
+    hmn: &Vector6<f64>,
+    x_dot: &Vector6<f64>,
+) -> Vec<(String, f64)> {
+    let mut out = named("haptic.q_dot[#]", q_dot.as_slice());
+    out.extend(named("p_dot_hmn[#]", &hmn.as_slice()[..3]));
+    out.extend(named("omega_hmn[#]", &hmn.as_slice()[3..]));
+    out.extend(named("payload.v[#]", &x_dot.as_slice()[..3]));
+    out.extend(named("payload.omega[#]", &x_dot.as_slice()[3..]));
+    out
+}
+
+#[test]
+fn haptic_feedback_is_the_library_haptic_controller() {
+    let gains = HapticController { k1: 0.37, k2: 3.1 };
+    let parameters = vec![
+        ("haptic.k1".to_string(), gains.k1),
+        ("haptic.k2".to_string(), gains.k2),
+    ];
+    compare::<HapticFeedbackFmu>(&parameters, |rng| {
+        let (q_dot, hmn, x_dot) = haptic_inputs(rng);
+        let expected = gains.wrench(&q_dot, &hmn, &x_dot);
+        (
+            haptic_named(&q_dot, &hmn, &x_dot),
+            expected.as_slice().to_vec(),
+        )
+    });
+}
+
+#[test]
+fn haptic_feedback_retunes_between_steps() {
+    let mut h = Harness::<HapticFeedbackFmu>::instantiate("test", None).unwrap();
+    h.initialize(0.0, None).unwrap();
+    let mut rng = Rng(3);
+    let (q_dot, hmn, x_dot) = haptic_inputs(&mut rng);
+    set_all(&mut h, &haptic_named(&q_dot, &hmn, &x_dot));
+    let default = HapticController::default();
+    assert_bits(
+        &outputs(&mut h),
+        default.wrench(&q_dot, &hmn, &x_dot).as_slice(),
+        "default gains",
+    );
+    step(&mut h, 0.0, 0.002);
+    h.set_real("haptic.k2", 0.5).unwrap();
+    let retuned = HapticController { k2: 0.5, ..default };
+    assert_bits(
+        &outputs(&mut h),
+        retuned.wrench(&q_dot, &hmn, &x_dot).as_slice(),
+        "retuned",
+    );
+}
+
+#[test]
+fn haptic_feedback_dependencies_and_state() {
+    let inputs = |rng: &mut Rng| {
+        let (q_dot, hmn, x_dot) = haptic_inputs(rng);
+        haptic_named(&q_dot, &hmn, &x_dot)
+    };
+    dependencies_are_exact::<HapticFeedbackFmu>(&[], inputs);
+    state_restores::<HapticFeedbackFmu>(inputs);
+}
+
+#[test]
+fn haptic_feedback_refuses_a_zero_information_gain() {
+    let mut h = Harness::<HapticFeedbackFmu>::instantiate("test", None).unwrap();
+    h.set_real("haptic.k2", 0.0).unwrap();
+    h.enter_initialization_mode().unwrap();
+    assert!(h.exit_initialization_mode().is_err());
+}
+
+// ---- QuadrotorController (Eq. 43-44) ----
+
+fn quad_parameters() -> (QuadParams, JointSpaceGains, f64, Vec<(String, f64)>) {
+    let quad = QuadParams {
+        mass: 0.61,
+        inertia: Vector3::new(0.0071, 0.0069, 0.013),
+    };
+    let gains = JointSpaceGains {
+        k1: 7.0,
+        k2: 13.0,
+        kp: 350.0,
+        kd: 37.0,
+        max_tilt: 0.6,
+    };
+    let g = 9.79;
+    let mut named_ = vec![("quad.mass".to_string(), quad.mass), ("g".to_string(), g)];
+    named_.extend(named("quad.inertia[#]", quad.inertia.as_slice()));
+    for (name, x) in [
+        ("k1", gains.k1),
+        ("k2", gains.k2),
+        ("kp", gains.kp),
+        ("kd", gains.kd),
+        ("max_tilt", gains.max_tilt),
+    ] {
+        named_.push((format!("joint.{name}"), x));
+    }
+    (quad, gains, g, named_)
+}
+
+struct QuadInputs {
+    reference: UavReference,
+    p: Vector3<f64>,
+    v: Vector3<f64>,
+    q: [f64; 4],
+    omega: Vector3<f64>,
+    n: Vector3<f64>,
+    t_r: f64,
+}
+
+fn quad_inputs(rng: &mut Rng) -> QuadInputs {
+    let reference = UavReference {
+        a: vec3(rng, 3.0),
+        a_dot: vec3(rng, 1.0),
+        a_ddot: vec3(rng, 1.0),
+        yaw: rng.uniform(-3.0, 3.0),
+    };
+    QuadInputs {
+        reference,
+        p: vec3(rng, 3.0),
+        v: vec3(rng, 1.0),
+        q: quaternion(rng),
+        omega: vec3(rng, 2.0),
+        n: rng.unit_vector(),
+        t_r: rng.uniform(0.0, 10.0),
+    }
+}
+
+/// Random inputs near hover (f_i within 50 deg of vertical), where no saturation of Eq. 43-44 is
+/// active.
+fn near_hover(rng: &mut Rng) -> QuadInputs {
+    let mut x = quad_inputs(rng);
+    x.reference.a = x.p + vec3(rng, 0.1);
+    x.reference.a_dot = x.v + vec3(rng, 0.1);
+    x.reference.a_ddot = vec3(rng, 0.5);
+    x.t_r = rng.uniform(0.5, 2.0);
+    x
+}
+
+fn quad_named(x: &QuadInputs) -> Vec<(String, f64)> {
+    let r = &x.reference;
+    let mut out = named("a_ref[#]", r.a.as_slice());
+    out.extend(named("a_dot_ref[#]", r.a_dot.as_slice()));
+    out.extend(named("a_ddot_ref[#]", r.a_ddot.as_slice()));
+    out.push(("yaw_ref".to_string(), r.yaw));
+    out.extend(named("quad.p[#]", x.p.as_slice()));
+    out.extend(named("quad.v[#]", x.v.as_slice()));
+    out.extend(named("quad.q[#]", &x.q));
+    out.extend(named("quad.omega[#]", x.omega.as_slice()));
+    out.extend(named("n[#]", x.n.as_slice()));
+    out.push(("t_r".to_string(), x.t_r));
+    out
+}
+
+#[test]
+fn quadrotor_controller_is_the_library_joint_space_controller() {
+    let (quad, gains, g, parameters) = quad_parameters();
+    let controller = JointSpaceController { quad, gains, g };
+    compare::<QuadrotorControllerFmu>(&parameters, |rng| {
+        let x = quad_inputs(rng);
+        let state = UavState {
+            a: x.p,
+            a_dot: x.v,
+            r: rotation_from_quaternion(x.q),
+            omega_b: x.omega,
+        };
+        let c = controller.command(&x.reference, &state, &x.n, x.t_r);
+        let mut expected = vec![c.thrust];
+        expected.extend(c.torque.iter());
+        expected.extend(c.rpy_ref.iter());
+        (quad_named(&x), expected)
+    });
+}
+
+#[test]
+fn quadrotor_controller_dependencies_and_state() {
+    // No tilt saturation at the test point: a clamped angle would hide a dependency.
+    let mut parameters = quad_parameters().3;
+    parameters.push(("joint.max_tilt".to_string(), 1.57));
+    dependencies_are_exact::<QuadrotorControllerFmu>(&parameters, |rng| {
+        quad_named(&near_hover(rng))
+    });
+    state_restores::<QuadrotorControllerFmu>(|rng| quad_named(&quad_inputs(rng)));
+}
+
+// ---- TaskSpaceController (Eq. 35) ----
+
+fn payload_parameters() -> (PayloadParams, TaskSpaceGains, f64, Vec<(String, f64)>) {
+    let payload = PayloadParams {
+        mass: 1.3,
+        inertia_c: Matrix3::from_diagonal(&Vector3::new(0.11, 0.13, 0.2)),
+        c_p: Vector3::new(0.02, -0.03, 0.05),
+    };
+    let gains = TaskSpaceGains {
+        k1: Vector6::new(3.0, 4.0, 5.0, 14.0, 15.0, 16.0),
+        k2: Vector6::new(2.0, 3.0, 4.0, 50.0, 60.0, 70.0),
+    };
+    let g = 9.81;
+    let mut named_ = vec![
+        ("payload.mass".to_string(), payload.mass),
+        ("g".to_string(), g),
+    ];
+    named_.extend(named("payload.inertia[#]", &[0.11, 0.13, 0.2]));
+    named_.extend(named("payload.c[#]", payload.c_p.as_slice()));
+    named_.extend(named("task.K1[#]", gains.k1.as_slice()));
+    named_.extend(named("task.K2[#]", gains.k2.as_slice()));
+    (payload, gains, g, named_)
+}
+
+fn payload_inputs(rng: &mut Rng) -> (PayloadReference, PayloadState, [f64; 4]) {
+    let r_ref = rotation_from_quaternion(quaternion(rng));
+    let reference = PayloadReference {
+        p: vec3(rng, 3.0),
+        r: r_ref,
+        x_dot: vec6(rng, 1.0),
+        x_ddot: vec6(rng, 1.0),
+    };
+    let q = quaternion(rng);
+    let state = PayloadState {
+        p: vec3(rng, 3.0),
+        r: rotation_from_quaternion(q),
+        x_dot: vec6(rng, 1.0),
+    };
+    (reference, state, q)
+}
+
+fn payload_named(
+    reference: &PayloadReference,
+    state: &PayloadState,
+    q: &[f64; 4],
+) -> Vec<(String, f64)> {
+    let mut out = named("p_ref[#]", reference.p.as_slice());
+    for r in 0..3 {
+        for c in 0..3 {
+            out.push((format!("R_ref[{},{}]", r + 1, c + 1), reference.r[(r, c)]));
+        }
+    }
+    out.extend(named("x_dot_ref[#]", reference.x_dot.as_slice()));
+    out.extend(named("x_ddot_ref[#]", reference.x_ddot.as_slice()));
+    out.extend(named("payload.p[#]", state.p.as_slice()));
+    out.extend(named("payload.q[#]", q));
+    out.extend(named("payload.v[#]", &state.x_dot.as_slice()[..3]));
+    out.extend(named("payload.omega[#]", &state.x_dot.as_slice()[3..]));
+    out
+}
+
+#[test]
+fn task_space_controller_is_the_library_task_space_controller() {
+    let (payload, gains, g, parameters) = payload_parameters();
+    let controller = TaskSpaceController { payload, gains, g };
+    compare::<TaskSpaceControllerFmu>(&parameters, |rng| {
+        let (reference, state, q) = payload_inputs(rng);
+        let expected = controller.wrench(&reference, &state);
+        (
+            payload_named(&reference, &state, &q),
+            expected.as_slice().to_vec(),
+        )
+    });
+}
+
+#[test]
+fn task_space_controller_dependencies_and_state() {
+    let parameters = payload_parameters().3;
+    let inputs = |rng: &mut Rng| {
+        let (reference, state, q) = payload_inputs(rng);
+        payload_named(&reference, &state, &q)
+    };
+    dependencies_are_exact::<TaskSpaceControllerFmu>(&parameters, inputs);
+    state_restores::<TaskSpaceControllerFmu>(inputs);
+}
