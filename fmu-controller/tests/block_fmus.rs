@@ -1,7 +1,7 @@
 //! The static block FMUs of Fig. 5 (`HapticFeedback`, `QuadrotorController`,
-//! `TaskSpaceController`) through the export layer's FMI functions, each against the Rust component
+//! `TaskSpaceController`, `AnchorReferences`) through the export layer's FMI functions, each against the Rust component
 //! `SharedController` calls: the same random parameters and inputs give bit-identical outputs,
-//! after a set and after a doStep; ModelStructure is exact (an output changes with an input iff it
+//! after a set and after a doStep; a step allocates nothing; ModelStructure is exact (an output changes with an input iff it
 //! declares it); a saved state restores the outputs.
 #![allow(
     clippy::unwrap_used,
@@ -12,10 +12,13 @@
 
 mod common;
 
+use acts_interface::M;
+use acts_test_support::alloc::Counting;
 use common::random::Rng;
 use common::{restore, serialized_state, step};
 use fmi_export::harness::Harness;
 use fmi_export::{Causality, Model};
+use fmu_controller::blocks::anchor_references::AnchorReferencesFmu;
 use fmu_controller::blocks::haptic_feedback::HapticFeedbackFmu;
 use fmu_controller::blocks::quadrotor_controller::QuadrotorControllerFmu;
 use fmu_controller::blocks::task_space_controller::TaskSpaceControllerFmu;
@@ -24,9 +27,17 @@ use fmu_controller::control::{
     TaskSpaceGains, UavReference, UavState,
 };
 use fmu_controller::haptic::HapticController;
+use fmu_controller::input_shaper::Saturation;
 use fmu_controller::model::rotation::rotation_from_quaternion;
 use fmu_controller::model::{PayloadParams, QuadParams};
+use fmu_controller::reference::{
+    anchor_reference, CableReference, PayloadReference as TrajectorySample,
+};
 use nalgebra::{Matrix3, Vector3, Vector6};
+
+// Counted per thread: the other tests of this binary run at the same time.
+#[global_allocator]
+static A: Counting = Counting;
 
 const TRIALS: usize = 200;
 
@@ -116,6 +127,30 @@ fn dependencies_are_exact<M: Model>(
         }
     }
     assert_bits(&outputs(&mut h), &before, "the base point again");
+}
+
+/// Setting every input, stepping and saving over a saved state allocate nothing once built.
+fn steps_without_allocating<M: Model>(inputs: impl Fn(&mut Rng) -> Vec<(String, f64)>) {
+    let mut rng = Rng(9);
+    let mut h = Harness::<M>::instantiate("test", None).unwrap();
+    h.initialize(0.0, None).unwrap();
+    let values = inputs(&mut rng);
+    let names: Vec<&str> = values.iter().map(|(n, _)| n.as_str()).collect();
+    let vrs = h.value_references(&names).unwrap();
+    let mut x: Vec<f64> = values.iter().map(|(_, x)| *x).collect();
+    let mut out = vec![0.0; vrs.len()];
+    let mut state = h.get_state().unwrap();
+    let allocations = Counting::count_on_this_thread(|| {
+        for k in 0..200 {
+            x.iter_mut().for_each(|v| *v += 1e-3);
+            h.set_reals(&vrs, &x).unwrap();
+            step(&mut h, k as f64 * 0.002, 0.002);
+            h.get_reals(&vrs, &mut out).unwrap();
+            h.get_state_into(&mut state).unwrap();
+        }
+    });
+    assert_eq!(allocations, 0);
+    h.free_state(state).unwrap();
 }
 
 /// Outputs after a restore are those saved, in this instance and in a fresh one.
@@ -231,6 +266,7 @@ fn haptic_feedback_dependencies_and_state() {
         haptic_named(&q_dot, &hmn, &x_dot)
     };
     dependencies_are_exact::<HapticFeedbackFmu>(&[], inputs);
+    steps_without_allocating::<HapticFeedbackFmu>(inputs);
     state_restores::<HapticFeedbackFmu>(inputs);
 }
 
@@ -353,7 +389,9 @@ fn quadrotor_controller_dependencies_and_state() {
     dependencies_are_exact::<QuadrotorControllerFmu>(&parameters, |rng| {
         quad_named(&near_hover(rng))
     });
-    state_restores::<QuadrotorControllerFmu>(|rng| quad_named(&quad_inputs(rng)));
+    let inputs = |rng: &mut Rng| quad_named(&quad_inputs(rng));
+    steps_without_allocating::<QuadrotorControllerFmu>(inputs);
+    state_restores::<QuadrotorControllerFmu>(inputs);
 }
 
 // ---- TaskSpaceController (Eq. 35) ----
@@ -439,5 +477,94 @@ fn task_space_controller_dependencies_and_state() {
         payload_named(&reference, &state, &q)
     };
     dependencies_are_exact::<TaskSpaceControllerFmu>(&parameters, inputs);
+    steps_without_allocating::<TaskSpaceControllerFmu>(inputs);
     state_restores::<TaskSpaceControllerFmu>(inputs);
+}
+
+// ---- AnchorReferences (Eq. 2, 4, 5) ----
+
+fn formation(rng: &mut Rng) -> (Vec<Vector3<f64>>, f64, Vec<(String, f64)>) {
+    let b_p: Vec<_> = (0..M).map(|_| vec3(rng, 0.5)).collect();
+    let rho = 1.37;
+    let mut named_ = vec![("cable.length".to_string(), rho)];
+    for (i, b) in b_p.iter().enumerate() {
+        named_.extend(named(&format!("cable[{}].b[#]", i + 1), b.as_slice()));
+    }
+    (b_p, rho, named_)
+}
+
+fn trajectory_sample(rng: &mut Rng) -> (TrajectorySample, Vec<CableReference>) {
+    let zero = Vector3::zeros();
+    let x = TrajectorySample {
+        p: vec3(rng, 3.0),
+        p_dot: vec3(rng, 1.0),
+        p_ddot: vec3(rng, 1.0),
+        r: rotation_from_quaternion(quaternion(rng)),
+        rpy: zero,
+        omega: vec3(rng, 1.0),
+        omega_dot: vec3(rng, 1.0),
+        saturation_trn: Saturation::None,
+        saturation_rot: Saturation::None,
+    };
+    let cables = (0..M)
+        .map(|_| CableReference {
+            n: rng.unit_vector(),
+            n_dot: vec3(rng, 1.0),
+            n_ddot: vec3(rng, 1.0),
+            ..CableReference::default()
+        })
+        .collect();
+    (x, cables)
+}
+
+fn anchors_named(x: &TrajectorySample, cables: &[CableReference]) -> Vec<(String, f64)> {
+    let mut out = named("p_ref[#]", x.p.as_slice());
+    for r in 0..3 {
+        for c in 0..3 {
+            out.push((format!("R_ref[{},{}]", r + 1, c + 1), x.r[(r, c)]));
+        }
+    }
+    out.extend(named("x_dot_ref[#]", x.x_dot().as_slice()));
+    out.extend(named("x_ddot_ref[#]", x.x_ddot().as_slice()));
+    for (i, c) in cables.iter().enumerate() {
+        let i = i + 1;
+        out.extend(named(&format!("cable[{i}].n_ref[#]"), c.n.as_slice()));
+        out.extend(named(
+            &format!("cable[{i}].n_dot_ref[#]"),
+            c.n_dot.as_slice(),
+        ));
+        out.extend(named(
+            &format!("cable[{i}].n_ddot_ref[#]"),
+            c.n_ddot.as_slice(),
+        ));
+    }
+    out
+}
+
+#[test]
+fn anchor_references_are_the_library_anchor_references() {
+    let (b_p, rho, parameters) = formation(&mut Rng(11));
+    compare::<AnchorReferencesFmu>(&parameters, |rng| {
+        let (x, cables) = trajectory_sample(rng);
+        let mut expected = Vec::new();
+        for (b, c) in b_p.iter().zip(&cables) {
+            let a = anchor_reference(&x, b, rho, c);
+            for v in [a.chi, a.chi_dot, a.chi_ddot] {
+                expected.extend(v.iter());
+            }
+        }
+        (anchors_named(&x, &cables), expected)
+    });
+}
+
+#[test]
+fn anchor_references_dependencies_and_state() {
+    let parameters = formation(&mut Rng(11)).2;
+    let inputs = |rng: &mut Rng| {
+        let (x, cables) = trajectory_sample(rng);
+        anchors_named(&x, &cables)
+    };
+    dependencies_are_exact::<AnchorReferencesFmu>(&parameters, inputs);
+    steps_without_allocating::<AnchorReferencesFmu>(inputs);
+    state_restores::<AnchorReferencesFmu>(inputs);
 }

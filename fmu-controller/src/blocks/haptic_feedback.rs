@@ -112,7 +112,8 @@ impl StaticBlock for HapticFeedback {
         fmi_export::model_info!(
             "HapticFeedback",
             "Haptic feedback of Masone & Stegagno (JIRS 2021), Eq. 47: the device wrench tau_HD \
-             from its velocity and the mismatch between commanded and measured payload twist",
+             from its velocity and the mismatch between commanded and measured payload twist: \
+             tau_HD = -k_1 q_dot - k_2 ([p_dot_hmn; omega_hmn] - [p_dot; omega]), F_W",
             0.002
         )
     }

@@ -6,9 +6,11 @@
 //! - [`quadrotor_controller`]: `QuadrotorController.fmu`, Eq. 43-44 for one quadrotor
 //!   ([`crate::control::JointSpaceController`]);
 //! - [`task_space_controller`]: `TaskSpaceController.fmu`, Eq. 35
-//!   ([`crate::control::TaskSpaceController`]).
+//!   ([`crate::control::TaskSpaceController`]);
+//! - [`anchor_references`]: `AnchorReferences.fmu`, Eq. 2, 4, 5 for all m cables
+//!   ([`crate::reference::anchors_into`]).
 //!
-//! These three blocks are static (no memory: every output is a function of the parameters and of
+//! These blocks are static (no memory: every output is a function of the parameters and of
 //! the inputs at the same instant), so they share one model, [`StaticFmu`], and state only what
 //! differs: their variables and their evaluation ([`StaticBlock`]).
 
@@ -18,6 +20,7 @@ use fmi_export::{
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
+pub mod anchor_references;
 pub mod haptic_feedback;
 pub mod quadrotor_controller;
 pub mod task_space_controller;

@@ -169,7 +169,9 @@ impl StaticBlock for QuadrotorController {
             "QuadrotorController",
             "Joint-space controller of one quadrotor of Masone & Stegagno (JIRS 2021), Eq. 43-44: \
              thrust and body torques tracking the anchor reference with the reference tension's \
-             feedforward",
+             feedforward: f_i = m_i (a_ddot_ref + k_1 (a_dot_ref - a_dot) + k_2 (a_ref - a) + g e3) \
+             + n_i t_r,i, thrust = [f_i]_3 / (cos phi cos theta), e3 of the body tilted along f_i \
+             for psi_r (Eq. 43); zeta_i = J_i (-k_d omega + k_p E^-1(v) (v_r - v)) (Eq. 44)",
             0.002
         )
     }

@@ -157,7 +157,9 @@ impl StaticBlock for TaskSpaceBlock {
         fmi_export::model_info!(
             "TaskSpaceController",
             "Task-space controller of Masone & Stegagno (JIRS 2021), Eq. 35: the wrench f_r the \
-             cables must apply for the payload to track its reference (closed-loop inverse dynamics)",
+             cables must apply for the payload to track its reference (closed-loop inverse dynamics): \
+             f_r = B_P z_ddot + C_P x_dot - g_P, z_ddot = x_ddot_ref + K_1 (x_dot_ref - x_dot) \
+             + K_2 ([p_ref - p; log(R_ref R^T)]), F_W",
             0.002
         )
     }

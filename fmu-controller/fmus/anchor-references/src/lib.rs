@@ -1,0 +1,3 @@
+//! `AnchorReferences.fmu`: the block of Eq. 2, 4, 5 (the paper's Fig. 5),
+//! [`fmu_controller::blocks::anchor_references`] exported as an FMI 2.0 Co-Simulation FMU.
+fmi_export::export_fmu!(fmu_controller::blocks::anchor_references::AnchorReferencesFmu);
