@@ -1,5 +1,5 @@
 //! The static block FMUs of Fig. 5 (`HapticFeedback`, `QuadrotorController`,
-//! `TaskSpaceController`, `AnchorReferences`) through the export layer's FMI functions, each against the Rust component
+//! `TaskSpaceController`, `AnchorReferences`, `DynamicInputBoundary`) through the export layer's FMI functions, each against the Rust component
 //! `SharedController` calls: the same random parameters and inputs give bit-identical outputs,
 //! after a set and after a doStep; a step allocates nothing; ModelStructure is exact (an output changes with an input iff it
 //! declares it); a saved state restores the outputs.
@@ -12,13 +12,17 @@
 
 mod common;
 
+use acts_interface::geometry::{
+    attachment_point, cable_direction, nominal_azimuth, ELEVATION_NOMINAL,
+};
 use acts_interface::M;
 use acts_test_support::alloc::Counting;
 use common::random::Rng;
 use common::{restore, serialized_state, step};
 use fmi_export::harness::Harness;
-use fmi_export::{Causality, Model};
+use fmi_export::{Access, Causality, Model};
 use fmu_controller::blocks::anchor_references::AnchorReferencesFmu;
+use fmu_controller::blocks::dynamic_input_boundary::{DynamicInputBoundaryFmu, Inputs};
 use fmu_controller::blocks::haptic_feedback::HapticFeedbackFmu;
 use fmu_controller::blocks::quadrotor_controller::QuadrotorControllerFmu;
 use fmu_controller::blocks::task_space_controller::TaskSpaceControllerFmu;
@@ -31,7 +35,7 @@ use fmu_controller::input_shaper::Saturation;
 use fmu_controller::model::rotation::rotation_from_quaternion;
 use fmu_controller::model::{PayloadParams, QuadParams};
 use fmu_controller::reference::{
-    anchor_reference, CableReference, PayloadReference as TrajectorySample,
+    anchor_reference, CableReference, Dib, DibParams, PayloadReference as TrajectorySample, Reading,
 };
 use nalgebra::{Matrix3, Vector3, Vector6};
 
@@ -41,26 +45,35 @@ static A: Counting = Counting;
 
 const TRIALS: usize = 200;
 
-/// Names of the variables of `M` with this causality, in value-reference order.
-fn names<M: Model>(causality: Causality) -> Vec<String> {
-    M::variables()
-        .into_iter()
-        .filter(|v| v.causality == causality)
-        .map(|v| v.name)
-        .collect()
-}
-
-/// Every output of the FMU, in value-reference order.
+/// Every Real output of the FMU, in value-reference order; Booleans as 0 or 1.
 fn outputs<M: Model>(h: &mut Harness<M>) -> Vec<f64> {
-    let vrs = h.value_references(&names::<M>(Causality::Output)).unwrap();
+    let (mut reals, mut booleans) = (Vec::new(), Vec::new());
+    for v in M::variables()
+        .into_iter()
+        .filter(|v| v.causality == Causality::Output)
+    {
+        match v.access {
+            Access::Boolean { .. } => booleans.push(v.name),
+            _ => reals.push(v.name),
+        }
+    }
+    let vrs = h.value_references(&reals).unwrap();
     let mut out = vec![f64::NAN; vrs.len()];
     h.get_reals(&vrs, &mut out).unwrap();
+    for name in booleans {
+        out.push(f64::from(u8::from(h.boolean(&name).unwrap())));
+    }
     out
 }
 
+/// Sets every value; names ending in `reading` are Integers.
 fn set_all<M: Model>(h: &mut Harness<M>, values: &[(String, f64)]) {
     for (name, x) in values {
-        h.set_real(name, *x).unwrap();
+        if name.ends_with("reading") {
+            h.set_integer(name, *x as i32).unwrap();
+        } else {
+            h.set_real(name, *x).unwrap();
+        }
     }
 }
 
@@ -100,6 +113,15 @@ fn dependencies_are_exact<M: Model>(
     parameters: &[(String, f64)],
     inputs: impl Fn(&mut Rng) -> Vec<(String, f64)>,
 ) {
+    check_dependencies::<M>(parameters, inputs, true)
+}
+
+/// Perturbing input j changes output i only if (`exact`: iff) output i declares input j.
+fn check_dependencies<M: Model>(
+    parameters: &[(String, f64)],
+    inputs: impl Fn(&mut Rng) -> Vec<(String, f64)>,
+    exact: bool,
+) {
     let vars = M::variables();
     let mut h = Harness::<M>::instantiate("test", None).unwrap();
     set_all(&mut h, parameters);
@@ -108,9 +130,16 @@ fn dependencies_are_exact<M: Model>(
     let base = inputs(&mut rng);
     set_all(&mut h, &base);
     let before = outputs(&mut h);
-    let outs: Vec<_> = vars
+    // In the order `outputs` reads them: Reals, then Booleans.
+    let is_bool = |v: &&fmi_export::Variable<M>| matches!(v.access, Access::Boolean { .. });
+    let all: Vec<_> = vars
         .iter()
         .filter(|v| v.causality == Causality::Output)
+        .collect();
+    let outs: Vec<_> = all
+        .iter()
+        .filter(|v| !is_bool(v))
+        .chain(all.iter().filter(|v| is_bool(v)))
         .collect();
     for (name, x) in &base {
         h.set_real(name, x + 0.37).unwrap();
@@ -118,12 +147,14 @@ fn dependencies_are_exact<M: Model>(
         h.set_real(name, *x).unwrap();
         for (o, (a, b)) in outs.iter().zip(after.iter().zip(&before)) {
             let declared = o.depends_on.as_ref().unwrap().contains(name);
-            assert_eq!(
-                a != b,
-                declared,
-                "{} on {name}: declared {declared}",
-                o.name
-            );
+            let changed = a.to_bits() != b.to_bits();
+            if exact || changed {
+                assert_eq!(
+                    changed, declared,
+                    "{} on {name}: declared {declared}",
+                    o.name
+                );
+            }
         }
     }
     assert_bits(&outputs(&mut h), &before, "the base point again");
@@ -567,4 +598,145 @@ fn anchor_references_dependencies_and_state() {
     dependencies_are_exact::<AnchorReferencesFmu>(&parameters, inputs);
     steps_without_allocating::<AnchorReferencesFmu>(inputs);
     state_restores::<AnchorReferencesFmu>(inputs);
+}
+
+// ---- DynamicInputBoundary (Eq. 31-34) ----
+
+/// eps, both tension bounds, the hover wrench's mass and gravity, the attachment points; `reading`
+/// 0 (box) or 1 (LP).
+fn dib_parameters(reading: i32) -> (DibParams, Vec<Vector3<f64>>, Vec<(String, f64)>) {
+    let (m_p, g, t_min, t_max) = (1.1, 9.8, 0.3, 9.0);
+    let params = DibParams {
+        eps_trn: 0.9,
+        eps_rot: 0.85,
+        reading: if reading == 0 {
+            Reading::Box
+        } else {
+            Reading::Lp
+        },
+        ..DibParams::nominal(m_p, g, t_min, t_max)
+    };
+    let b_p: Vec<_> = (0..M)
+        .map(|i| Vector3::from(attachment_point(i, M)))
+        .collect();
+    let mut named_ = vec![
+        ("dib.eps_trn".to_string(), params.eps_trn),
+        ("dib.eps_rot".to_string(), params.eps_rot),
+        ("dib.reading".to_string(), f64::from(reading)),
+        ("tension.t_min".to_string(), t_min),
+        ("tension.t_max".to_string(), t_max),
+        ("payload.mass".to_string(), m_p),
+        ("g".to_string(), g),
+    ];
+    for (i, b) in b_p.iter().enumerate() {
+        named_.extend(named(&format!("cable[{}].b[#]", i + 1), b.as_slice()));
+    }
+    (params, b_p, named_)
+}
+
+/// N_des the nominal formation turned by R_ref, N_ref deformed from it by up to `deform`.
+fn dib_inputs(rng: &mut Rng, deform: f64) -> Inputs {
+    let q = [
+        1.0,
+        rng.uniform(-0.2, 0.2),
+        rng.uniform(-0.2, 0.2),
+        rng.uniform(-1.0, 1.0),
+    ];
+    let r_ref = rotation_from_quaternion(q);
+    let n_des: Vec<_> = (0..M)
+        .map(|i| r_ref * Vector3::from(cable_direction(ELEVATION_NOMINAL, nominal_azimuth(i, M))))
+        .collect();
+    let n_ref = n_des
+        .iter()
+        .map(|n| (n + vec3(rng, deform)).normalize())
+        .collect();
+    Inputs {
+        p_dot_hmn: vec3(rng, 0.5),
+        p_dot_obs: vec3(rng, 0.1),
+        omega_hmn: vec3(rng, 0.3),
+        r_ref,
+        n_ref,
+        n_des,
+    }
+}
+
+fn dib_named(x: &Inputs) -> Vec<(String, f64)> {
+    let mut out = named("p_dot_hmn[#]", x.p_dot_hmn.as_slice());
+    out.extend(named("p_dot_obs[#]", x.p_dot_obs.as_slice()));
+    out.extend(named("omega_hmn[#]", x.omega_hmn.as_slice()));
+    for r in 0..3 {
+        for c in 0..3 {
+            out.push((format!("R_ref[{},{}]", r + 1, c + 1), x.r_ref[(r, c)]));
+        }
+    }
+    for i in 0..M {
+        out.extend(named(
+            &format!("cable[{}].n_ref[#]", i + 1),
+            x.n_ref[i].as_slice(),
+        ));
+        out.extend(named(
+            &format!("cable[{}].n_des[#]", i + 1),
+            x.n_des[i].as_slice(),
+        ));
+    }
+    out
+}
+
+/// The library's DIB on the same problems as the FMU: first the FMU's start values (its LPs are
+/// built at the parameter change and first solve those at initialization), then each trial.
+/// Returns how often Eq. 33 and 34 blocked.
+fn dib_against_library(reading: i32) -> (usize, usize) {
+    let (params, b_p, parameters) = dib_parameters(reading);
+    let mut dib = Dib::new(params, M).unwrap();
+    let vertical = vec![Vector3::z(); M];
+    let zero = Vector3::zeros();
+    dib.filter(&zero, &zero, &vertical, &vertical, &b_p);
+    let mut blocked = (0, 0);
+    compare::<DynamicInputBoundaryFmu>(&parameters, |rng| {
+        let x = dib_inputs(rng, 0.4);
+        let b: Vec<_> = b_p.iter().map(|b| x.r_ref * b).collect();
+        let v = x.p_dot_hmn + x.p_dot_obs;
+        let o = dib.filter(&v, &x.omega_hmn, &x.n_ref, &x.n_des, &b);
+        blocked.0 += usize::from(o.blocked_trn);
+        blocked.1 += usize::from(o.blocked_rot);
+        let mut expected: Vec<f64> = o.p_dot.iter().chain(o.omega.iter()).copied().collect();
+        expected.extend([o.ratio_trn, o.ratio_rot]);
+        expected.extend([o.blocked_trn, o.blocked_rot].map(|b| f64::from(u8::from(b))));
+        (dib_named(&x), expected)
+    });
+    blocked
+}
+
+#[test]
+fn dynamic_input_boundary_is_the_library_dib_in_both_readings() {
+    for reading in [0, 1] {
+        let (trn, rot) = dib_against_library(reading);
+        // Both outcomes of Eq. 33 and of Eq. 34 occur among the trials.
+        assert!(
+            trn > 0 && trn < TRIALS,
+            "reading {reading}: {trn} of {TRIALS} blocked (trn)"
+        );
+        assert!(
+            rot > 0 && rot < TRIALS,
+            "reading {reading}: {rot} of {TRIALS} blocked (rot)"
+        );
+    }
+}
+
+#[test]
+fn dynamic_input_boundary_dependencies_and_state() {
+    let inputs = |rng: &mut Rng| dib_named(&dib_inputs(rng, 0.4));
+    // Eq. 33-34 are piecewise: a perturbation may leave a blocked command blocked, so only
+    // "changes only through declared inputs" is checked; in the box reading, which has no memory
+    // (the LP's last bits depend on the problems solved before, see the block's documentation).
+    check_dependencies::<DynamicInputBoundaryFmu>(&dib_parameters(0).2, inputs, false);
+    steps_without_allocating::<DynamicInputBoundaryFmu>(inputs);
+    state_restores::<DynamicInputBoundaryFmu>(inputs);
+}
+
+#[test]
+fn dynamic_input_boundary_refuses_an_unknown_reading() {
+    let mut h = Harness::<DynamicInputBoundaryFmu>::instantiate("test", None).unwrap();
+    h.set_integer("dib.reading", 2).unwrap();
+    assert!(h.enter_initialization_mode().is_err());
 }

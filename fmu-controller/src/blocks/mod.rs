@@ -8,7 +8,9 @@
 //! - [`task_space_controller`]: `TaskSpaceController.fmu`, Eq. 35
 //!   ([`crate::control::TaskSpaceController`]);
 //! - [`anchor_references`]: `AnchorReferences.fmu`, Eq. 2, 4, 5 for all m cables
-//!   ([`crate::reference::anchors_into`]).
+//!   ([`crate::reference::anchors_into`]);
+//! - [`dynamic_input_boundary`]: `DynamicInputBoundary.fmu`, Eq. 31-34, both readings of Eq. 32
+//!   ([`crate::reference::Dib::filter`]).
 //!
 //! These blocks are static (no memory: every output is a function of the parameters and of
 //! the inputs at the same instant), so they share one model, [`StaticFmu`], and state only what
@@ -21,6 +23,7 @@ use serde::de::DeserializeOwned;
 use serde::Serialize;
 
 pub mod anchor_references;
+pub mod dynamic_input_boundary;
 pub mod haptic_feedback;
 pub mod quadrotor_controller;
 pub mod task_space_controller;
@@ -35,6 +38,11 @@ pub trait StaticBlock: Serialize + DeserializeOwned + Send + 'static {
     fn nominal() -> Self;
     /// Refuses parameters the block's equation cannot be evaluated with.
     fn check(&self) -> Result<(), String>;
+    /// Builds what the block derives from its fixed parameters (solvers, work space): at
+    /// instantiation, after a fixed parameter changed and after a restore.
+    fn rebuild(&mut self) -> Result<(), String> {
+        Ok(())
+    }
     /// Recomputes every output from the parameters and inputs. No allocation.
     fn evaluate(&mut self);
 }
@@ -59,8 +67,13 @@ impl<B: StaticBlock> Model for StaticFmu<B> {
 
     fn new(_ctx: &Context) -> Result<Self, String> {
         let mut block = B::nominal();
+        block.rebuild()?;
         block.evaluate();
         Ok(StaticFmu { block })
+    }
+
+    fn rebuild(&mut self, _ctx: &Context, _t: f64) -> Result<(), String> {
+        self.block.rebuild()
     }
 
     fn initialize(&mut self, _ctx: &Context, _start_time: f64) -> Result<(), String> {
@@ -87,8 +100,9 @@ impl<B: StaticBlock> Model for StaticFmu<B> {
     }
 
     fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
-        let block: B = input.get()?;
+        let mut block: B = input.get()?;
         block.check()?;
+        block.rebuild()?;
         self.block = block;
         Ok(())
     }

@@ -39,6 +39,19 @@ pub enum Reading {
     Lp,
 }
 
+impl Reading {
+    /// The reading of a `dib.reading` parameter: 0 box, 1 LP.
+    pub fn from_code(code: i32) -> Result<Self, String> {
+        match code {
+            0 => Ok(Reading::Box),
+            1 => Ok(Reading::Lp),
+            r => Err(format!(
+                "dib.reading = {r}: expected 0 (box, as printed) or 1 (LP)"
+            )),
+        }
+    }
+}
+
 /// Force (rows 0-2 of the wrench) or torque (rows 3-5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {

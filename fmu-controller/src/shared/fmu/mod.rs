@@ -74,16 +74,6 @@ fn solver_from(code: i32) -> Result<Solver, String> {
     }
 }
 
-fn reading_from(code: i32) -> Result<Reading, String> {
-    match code {
-        0 => Ok(Reading::Box),
-        1 => Ok(Reading::Lp),
-        r => Err(format!(
-            "dib.reading = {r}: expected 0 (box, as printed) or 1 (LP)"
-        )),
-    }
-}
-
 /// The system at rest at the default world's start pose with the nominal formation: the inputs'
 /// start values, so that the FMU run alone with constant inputs hovers clear of the obstacles.
 fn nominal_measured(m: usize) -> Measured {
@@ -179,7 +169,7 @@ impl Model for SharedControllerFmu {
     fn rebuild(&mut self, ctx: &Context, t: f64) -> Result<(), String> {
         let mut params = self.params.clone();
         params.solver = solver_from(self.solver_code)?;
-        params.dib.reading = reading_from(self.dib_reading)?;
+        params.dib.reading = Reading::from_code(self.dib_reading)?;
         self.sync_measured();
         let read;
         let obstacles = if self.world == self.built_world {
