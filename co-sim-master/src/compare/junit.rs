@@ -30,9 +30,7 @@ pub fn junit(suite: &str, reports: &[SignalReport]) -> String {
     xml
 }
 
+/// Text for an XML attribute or element (quick-xml's escaping, as the SSP reader's crate).
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    quick_xml::escape::escape(s).into_owned()
 }

@@ -4,7 +4,7 @@
 
 use super::results;
 use super::{ports, PlantCheck, Violation};
-use crate::system::{Component, Connection, Origin, StartValue, System};
+use crate::system::{Component, Connection, Origin, System};
 use acts_interface::geometry::{TENSION_MAX, TENSION_MIN};
 use acts_interface::{signals as sig, World, M};
 use model_description::ModelDescription;
@@ -111,12 +111,6 @@ fn closed_loop(c: &PlantCheck<'_>, controller: &Path) -> System {
                 .map(|p| wire("controller", "plant", p.name)),
         )
         .collect();
-    let world = |element: &str| StartValue {
-        element: element.into(),
-        variable: "world".into(),
-        value: c.world.into(),
-        origin: Origin::default(),
-    };
     System {
         name: "check-plant".into(),
         components: vec![
@@ -124,7 +118,7 @@ fn closed_loop(c: &PlantCheck<'_>, controller: &Path) -> System {
             component("controller", controller),
         ],
         connections,
-        start_values: vec![world("plant"), world("controller")],
+        start_values: vec![c.world_for("plant"), c.world_for("controller")],
         ..System::default()
     }
 }

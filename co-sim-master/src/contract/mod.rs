@@ -49,6 +49,18 @@ pub struct PlantCheck<'a> {
     pub load: LoadOptions,
 }
 
+impl PlantCheck<'_> {
+    /// The start value that gives `element` the world of this check.
+    fn world_for(&self, element: &str) -> crate::system::StartValue {
+        crate::system::StartValue {
+            element: element.into(),
+            variable: "world".into(),
+            value: self.world.into(),
+            origin: crate::system::Origin::default(),
+        }
+    }
+}
+
 /// The verdict: violations (empty: the plant keeps the contract) and what was checked.
 #[derive(Clone, Debug, Default)]
 pub struct Report {

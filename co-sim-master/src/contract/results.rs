@@ -1,5 +1,6 @@
 //! A contract run: a system run to its stop time with chosen columns recorded, read back.
 
+use crate::input::InputTable;
 use crate::master::{Algorithm, End, Recording, Settings};
 use crate::system::System;
 use crate::{session, LoadOptions};
@@ -42,27 +43,13 @@ pub fn run(
     };
     let summary = session::execute(system, &fmus, &wiring, settings, &recording, &mut |_| {})
         .map_err(|e| e.to_string())?;
-    let text = std::fs::read_to_string(&csv).map_err(|e| e.to_string())?;
+    // The recorded rows, read by the reader `--input` tables use.
+    let table = InputTable::read(&csv).map_err(|e| e.to_string())?;
+    let mut columns: HashMap<String, Vec<f64>> =
+        table.names.into_iter().zip(table.columns).collect();
+    columns.insert("time".into(), table.times);
     Ok(Results {
-        columns: parse(&text),
+        columns,
         end: summary.end,
     })
-}
-
-/// Columns of a cosim CSV (non-numbers read as NaN).
-fn parse(text: &str) -> HashMap<String, Vec<f64>> {
-    let mut lines = text.lines();
-    let names: Vec<String> = lines
-        .next()
-        .unwrap_or("")
-        .split(',')
-        .map(|n| n.trim_matches('"').to_owned())
-        .collect();
-    let mut cols: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
-    for line in lines {
-        for (col, cell) in cols.iter_mut().zip(line.split(',')) {
-            col.push(cell.parse().unwrap_or(f64::NAN));
-        }
-    }
-    names.into_iter().zip(cols).collect()
 }

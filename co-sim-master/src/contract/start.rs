@@ -3,7 +3,8 @@
 
 use super::results::{self, Results};
 use super::{ports, PlantCheck, Violation};
-use crate::system::{StartValue, System};
+use crate::system::System;
+use acts_interface::task::angle_difference;
 use acts_interface::{Geometry, World, M};
 
 pub const INITIALIZATION: &str = "Initialization";
@@ -21,12 +22,7 @@ pub fn check(c: &PlantCheck<'_>) -> Vec<Violation> {
     };
     let name = "plant";
     let mut system = System::single(c.plant.to_path_buf(), name);
-    system.start_values.push(StartValue {
-        element: name.into(),
-        variable: "world".into(),
-        value: c.world.into(),
-        origin: Default::default(),
-    });
+    system.start_values.push(c.world_for(name));
     let names: Vec<String> = ports::measured_state()
         .into_iter()
         .map(|p| p.name)
@@ -101,7 +97,9 @@ fn pose(r: &Results, world: &World) -> Vec<Violation> {
         let [w, x, y, z]: [f64; 4] = vector(r, |k| sig::quad_quaternion(i, k));
         let quad_yaw = (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z));
         let up = 1.0 - 2.0 * (x * x + y * y);
-        if angle(quad_yaw - yaw).abs() > 5f64.to_radians() || up < 30f64.to_radians().cos() {
+        if angle_difference(quad_yaw, yaw).abs() > 5f64.to_radians()
+            || up < 30f64.to_radians().cos()
+        {
             bad(format!(
                 "quad[{}].q is {:?}: yaw {:.1} deg (the payload's is {:.1} deg), body z {:.0} deg from vertical; is the order (w, x, y, z)?",
                 i + 1,
@@ -121,15 +119,4 @@ fn distance(a: &[f64; 3], b: &[f64; 3]) -> f64 {
         .map(|(x, y)| (x - y).powi(2))
         .sum::<f64>()
         .sqrt()
-}
-
-/// `a` wrapped into (-pi, pi].
-fn angle(a: f64) -> f64 {
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let w = a.rem_euclid(two_pi);
-    if w > std::f64::consts::PI {
-        w - two_pi
-    } else {
-        w
-    }
 }

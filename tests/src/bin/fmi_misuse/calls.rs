@@ -88,6 +88,11 @@ pub fn call(fmu: &Fmu, i: &mut Instance, function: &str, state: &str) -> Option<
     Some(Status::from_raw(raw))
 }
 
+/// The status a failed call answered with (a call the master refused to make counts as fmi2Error).
+fn answered(e: co_sim_master::fmi2::CallError) -> Status {
+    e.status().unwrap_or(Status::Error)
+}
+
 /// Every function with a NULL instance: fmi2Error (there is no logger to say why), no crash.
 pub fn null_instance(fmu: &Fmu, function: &str) -> Result<String, String> {
     // A live instance makes sure the library is initialised as it would be.
@@ -235,15 +240,14 @@ pub fn extreme(fmu: &Fmu, variable: &str) -> Result<String, String> {
     for value in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300] {
         let mut i = brought_to(fmu, if input { "stepping" } else { "instantiated" })?;
         let before = i.log();
-        let e = |e: co_sim_master::fmi2::CallError| e.status().unwrap_or(Status::Error);
-        let set = i.set_real(&[v.value_reference], &[value]).map_err(e);
+        let set = i.set_real(&[v.value_reference], &[value]).map_err(answered);
         let mut then = || -> Result<Status, Status> {
             if !input {
-                i.setup_experiment(None, 0.0, None).map_err(e)?;
-                i.enter_initialization_mode().map_err(e)?;
-                i.exit_initialization_mode().map_err(e)?;
+                i.setup_experiment(None, 0.0, None).map_err(answered)?;
+                i.enter_initialization_mode().map_err(answered)?;
+                i.exit_initialization_mode().map_err(answered)?;
             }
-            i.do_step(0.0, step(md), true).map_err(e)
+            i.do_step(0.0, step(md), true).map_err(answered)
         };
         let status = match set {
             Err(s) => s,
@@ -276,12 +280,11 @@ pub fn not_utf8(fmu: &Fmu, variable: &str) -> Result<String, String> {
     let raw = unsafe { f(i.component_ptr(), &v.value_reference, 1, &text) };
     let mut status = Status::from_raw(raw);
     if !matches!(status, Status::Error | Status::Fatal) {
-        let e = |e: co_sim_master::fmi2::CallError| e.status().unwrap_or(Status::Error);
         status = i
             .setup_experiment(None, 0.0, None)
             .and_then(|_| i.enter_initialization_mode())
             .and_then(|_| i.exit_initialization_mode())
-            .unwrap_or_else(e);
+            .unwrap_or_else(answered);
     }
     judge(true, status, new_messages(&i, &before))
 }
