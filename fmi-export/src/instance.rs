@@ -11,6 +11,7 @@ use crate::describe;
 use crate::ffi::{Fmi2CallbackFunctions, Fmi2Status};
 use crate::fmu_state::{self, Frame};
 use crate::model::{Context, LogLevel, Model, StepOutcome};
+use crate::set_rules::{Effect, RealRules};
 use crate::state::{Clock, Mode, Modes};
 use crate::variable::{Access, Variable};
 
@@ -95,6 +96,8 @@ pub struct Instance<M: Model> {
     /// By value reference: the slot in `Model::real_outputs` of a slotted Real output, else
     /// [`NO_SLOT`] (fmi2GetReal's fast path, without touching the variable).
     real_slots: Vec<u32>,
+    /// fmi2SetReal's fast path (`set_rules`).
+    real_rules: RealRules,
     pub(crate) guid: String,
     resources: Option<PathBuf>,
     pub(crate) model: M,
@@ -153,11 +156,13 @@ impl<M: Model> Instance<M> {
                 _ => NO_SLOT,
             })
             .collect();
+        let real_rules = RealRules::new(&vars);
         Ok(Instance {
             magic: MAGIC,
             logger,
             vars,
             real_slots,
+            real_rules,
             guid: md.guid,
             resources: args.resources,
             model,
@@ -311,30 +316,7 @@ impl<M: Model> Instance<M> {
 
     /// May the importer write `v` in the current state? (FMI 2.0, Section 4.2.4 and 2.2.7.)
     fn check_settable(&self, function: &str, vr: u32, v: &Variable<M>) -> Result<()> {
-        let what = || format!("{function}: variable '{}' (value reference {vr})", v.name);
-        if !v.is_settable() || v.variability == Variability::Constant {
-            return Err(format!("{} cannot be set: it is {:?}", what(), v.causality));
-        }
-        match self.clock.mode {
-            Mode::Instantiated | Mode::InitializationMode => {
-                let has_start = matches!(v.causality, Causality::Input | Causality::Parameter)
-                    || (v.causality == Causality::Local
-                        && matches!(v.initial, Some(Initial::Exact | Initial::Approx)));
-                if has_start {
-                    Ok(())
-                } else {
-                    Err(format!("{} has no start value and cannot be set", what()))
-                }
-            }
-            _ => match (v.causality, v.variability) {
-                (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
-                (Causality::Parameter, _) => Err(format!(
-                    "{} is a fixed parameter and cannot be set after initialization",
-                    what()
-                )),
-                _ => Err(format!("{} can only be set before initialization", what())),
-            },
-        }
+        check_settable(function, vr, v, self.clock.mode)
     }
 
     pub(crate) fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<()> {
@@ -439,31 +421,43 @@ impl<M: Model> Instance<M> {
     }
 
     pub(crate) fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<()> {
-        let check = |v: &Variable<M>, vr: u32, x: &f64| {
-            if !matches!(v.access, Access::Real { .. }) {
-                return Err(format!("fmi2SetReal: value reference {vr} is not a Real"));
-            }
-            if !x.is_finite() {
-                return Err(format!(
-                    "fmi2SetReal: value {x} for '{}' is not finite",
-                    v.name
-                ));
-            }
-            if v.min.is_some_and(|min| *x < min) || v.max.is_some_and(|max| *x > max) {
-                return Err(format!(
-                    "fmi2SetReal: value {x} for '{}' is outside [{}, {}]",
-                    v.name,
-                    v.min.unwrap_or(f64::NEG_INFINITY),
-                    v.max.unwrap_or(f64::INFINITY)
-                ));
-            }
-            Ok(())
-        };
+        if self.set_real_fast(vrs, values) {
+            return Ok(());
+        }
+        let check = |v: &Variable<M>, vr: u32, x: &f64| check_real_value(v, vr, *x);
         self.set_values("fmi2SetReal", vrs, values, check, |a, m, x| {
             if let Access::Real { set: Some(set), .. } = a {
                 set(m, *x);
             }
         })
+    }
+
+    /// Sets `values` if every one passes its precomputed rule (`set_rules`), all or none as the
+    /// full check does; false when the full check must judge them.
+    fn set_real_fast(&mut self, vrs: &[u32], values: &[f64]) -> bool {
+        let initialized = !matches!(
+            self.clock.mode,
+            Mode::Instantiated | Mode::InitializationMode
+        );
+        let mut effects = (false, false);
+        for (vr, x) in vrs.iter().zip(values) {
+            match self.real_rules.accepts(*vr, *x, initialized) {
+                Some(Effect::None) => {}
+                Some(Effect::Retune) => effects.0 = true,
+                Some(Effect::Rebuild) => effects.1 = true,
+                None => return false,
+            }
+        }
+        for (vr, x) in vrs.iter().zip(values) {
+            let v = usize::try_from(*vr).ok().and_then(|i| self.vars.get(i));
+            if let Some(Access::Real { set: Some(set), .. }) = v.map(|v| &v.access) {
+                set(&mut self.model, *x);
+            }
+        }
+        self.retune_pending |= effects.0;
+        self.rebuild_pending |= effects.1;
+        self.dirty = true;
+        true
     }
 
     pub(crate) fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<()> {
@@ -617,4 +611,59 @@ impl<M: Model> Instance<M> {
         self.retune_pending = frame.retune_pending;
         Ok(())
     }
+}
+
+/// Whether `v` may be set in `mode` (FMI 2.0, Table 2 of section 4.2.4): the full check.
+pub(crate) fn check_settable<M: 'static>(
+    function: &str,
+    vr: u32,
+    v: &Variable<M>,
+    mode: Mode,
+) -> Result<()> {
+    let what = || format!("{function}: variable '{}' (value reference {vr})", v.name);
+    if !v.is_settable() || v.variability == Variability::Constant {
+        return Err(format!("{} cannot be set: it is {:?}", what(), v.causality));
+    }
+    match mode {
+        Mode::Instantiated | Mode::InitializationMode => {
+            let has_start = matches!(v.causality, Causality::Input | Causality::Parameter)
+                || (v.causality == Causality::Local
+                    && matches!(v.initial, Some(Initial::Exact | Initial::Approx)));
+            if has_start {
+                Ok(())
+            } else {
+                Err(format!("{} has no start value and cannot be set", what()))
+            }
+        }
+        _ => match (v.causality, v.variability) {
+            (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
+            (Causality::Parameter, _) => Err(format!(
+                "{} is a fixed parameter and cannot be set after initialization",
+                what()
+            )),
+            _ => Err(format!("{} can only be set before initialization", what())),
+        },
+    }
+}
+
+/// fmi2SetReal's check of one value: a Real, finite, within its bounds.
+pub(crate) fn check_real_value<M>(v: &Variable<M>, vr: u32, x: f64) -> Result<()> {
+    if !matches!(v.access, Access::Real { .. }) {
+        return Err(format!("fmi2SetReal: value reference {vr} is not a Real"));
+    }
+    if !x.is_finite() {
+        return Err(format!(
+            "fmi2SetReal: value {x} for '{}' is not finite",
+            v.name
+        ));
+    }
+    if v.min.is_some_and(|min| x < min) || v.max.is_some_and(|max| x > max) {
+        return Err(format!(
+            "fmi2SetReal: value {x} for '{}' is outside [{}, {}]",
+            v.name,
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY)
+        ));
+    }
+    Ok(())
 }

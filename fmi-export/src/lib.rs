@@ -20,6 +20,7 @@ pub mod fmu_state;
 mod instance;
 pub mod model;
 pub mod resources;
+mod set_rules;
 pub mod state;
 pub mod table;
 pub mod units;
