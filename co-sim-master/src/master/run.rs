@@ -23,7 +23,8 @@ pub struct InputSignal {
 
 /// Recorded columns and the CSV they go to.
 pub struct Recorder {
-    columns: Vec<(usize, Place)>,
+    /// The columns as copies: consecutive Real columns of one component merged.
+    copies: Vec<ColumnCopy>,
     pub headers: Vec<String>,
     writer: Option<CsvWriter>,
     pub rows: u64,
@@ -39,7 +40,7 @@ impl Recorder {
     ) -> Recorder {
         Recorder {
             last: Row::with_capacity(columns.len()),
-            columns,
+            copies: copies(&columns),
             headers,
             writer,
             rows: 0,
@@ -56,15 +57,28 @@ impl Recorder {
 
     /// The recorded outputs, copied straight into the writer's row buffer.
     fn record(&mut self, time: f64, outputs: &[Values]) -> std::io::Result<()> {
-        let columns = &self.columns;
+        let copies = &self.copies;
         let fill = |row: &mut Row| {
             row.clear();
-            for (slot, place) in columns {
-                let values = outputs.get(*slot);
-                if place.base == BaseType::String {
-                    row.push_text(values.and_then(|o| o.text(*place)).unwrap_or_default());
-                } else {
-                    row.push_number(values.map_or(f64::NAN, |o| o.number(*place)));
+            for copy in copies {
+                match *copy {
+                    ColumnCopy::Reals { slot, start, len } => {
+                        let reals = outputs
+                            .get(slot)
+                            .and_then(|o| o.real.values.get(start..start + len));
+                        match reals {
+                            Some(x) => row.push_numbers(x),
+                            None => (0..len).for_each(|_| row.push_number(f64::NAN)),
+                        }
+                    }
+                    ColumnCopy::One(slot, place) => {
+                        let values = outputs.get(slot);
+                        if place.base == BaseType::String {
+                            row.push_text(values.and_then(|o| o.text(place)).unwrap_or_default());
+                        } else {
+                            row.push_number(values.map_or(f64::NAN, |o| o.number(place)));
+                        }
+                    }
                 }
             }
         };
@@ -75,6 +89,47 @@ impl Recorder {
         self.rows += 1;
         Ok(())
     }
+}
+
+/// How the recorder copies columns into a row: the recording of every output is a few long
+/// stretches of each component's Real buffer, copied as slices rather than value by value (a
+/// row of the closed loop's 495 columns cost 17 000 instructions of the stepping thread).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ColumnCopy {
+    /// `len` consecutive Reals of component `slot` from index `start`.
+    Reals {
+        slot: usize,
+        start: usize,
+        len: usize,
+    },
+    /// Any other column.
+    One(usize, Place),
+}
+
+/// `columns` as copies, in column order.
+fn copies(columns: &[(usize, Place)]) -> Vec<ColumnCopy> {
+    let mut out: Vec<ColumnCopy> = Vec::new();
+    for &(slot, place) in columns {
+        if place.base != BaseType::Real {
+            out.push(ColumnCopy::One(slot, place));
+            continue;
+        }
+        match out.last_mut() {
+            Some(ColumnCopy::Reals {
+                slot: s,
+                start,
+                len,
+            }) if *s == slot && *start + *len == place.index => {
+                *len += 1;
+            }
+            _ => out.push(ColumnCopy::Reals {
+                slot,
+                start: place.index,
+                len: 1,
+            }),
+        }
+    }
+    out
 }
 
 /// A step of one component: from `t` for `h`.
@@ -494,5 +549,64 @@ fn set_one(
             function: "fmi2Set*",
             message: format!("value {value} does not fit the variable's type {base:?}"),
         }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn consecutive_reals_of_one_component_are_one_copy() {
+        let real = |index| Place {
+            base: BaseType::Real,
+            index,
+        };
+        let int = Place {
+            base: BaseType::Integer,
+            index: 0,
+        };
+        let columns = [
+            (0, real(0)),
+            (0, real(1)),
+            (0, real(2)),
+            (1, real(3)),
+            (1, real(4)),
+            (1, int),
+            (1, real(5)),
+            (1, real(7)),
+            (0, real(3)),
+        ];
+        assert_eq!(
+            copies(&columns),
+            [
+                ColumnCopy::Reals {
+                    slot: 0,
+                    start: 0,
+                    len: 3
+                },
+                ColumnCopy::Reals {
+                    slot: 1,
+                    start: 3,
+                    len: 2
+                },
+                ColumnCopy::One(1, int),
+                ColumnCopy::Reals {
+                    slot: 1,
+                    start: 5,
+                    len: 1
+                },
+                ColumnCopy::Reals {
+                    slot: 1,
+                    start: 7,
+                    len: 1
+                },
+                ColumnCopy::Reals {
+                    slot: 0,
+                    start: 3,
+                    len: 1
+                },
+            ]
+        );
     }
 }

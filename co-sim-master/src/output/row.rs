@@ -34,6 +34,11 @@ impl Row {
         self.numbers.push(x);
     }
 
+    /// Several numeric columns at once.
+    pub fn push_numbers(&mut self, x: &[f64]) {
+        self.numbers.extend_from_slice(x);
+    }
+
     /// A String column's value (its buffer reused: no allocation unless the text outgrows it).
     pub fn push_text(&mut self, text: &str) {
         self.numbers.push(0.0);
