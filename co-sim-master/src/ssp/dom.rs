@@ -66,17 +66,36 @@ impl Element {
 }
 
 fn line_of(xml: &str, pos: usize) -> usize {
-    let end = pos.min(xml.len());
-    xml.as_bytes()
-        .get(..end)
-        .map_or(0, |b| b.iter().filter(|c| **c == b'\n').count())
-        + 1
+    Lines::default().at(xml, pos)
 }
 
-fn element(xml: &str, file: &str, e: &BytesStart<'_>, pos: usize) -> Result<Element, XmlError> {
+/// Line numbers of increasing byte positions, counting each newline once: counting from the start
+/// for every element made reading an SSD quadratic in its size (a 50 kB SSD cost 74 million
+/// instructions, more than unpacking its FMUs).
+#[derive(Default)]
+struct Lines {
+    pos: usize,
+    newlines: usize,
+}
+
+impl Lines {
+    /// The 1-based line of byte `pos` (at or after the last position asked).
+    fn at(&mut self, xml: &str, pos: usize) -> usize {
+        let end = pos.min(xml.len());
+        if end < self.pos {
+            *self = Lines::default();
+        }
+        let counted = xml.as_bytes().get(self.pos..end).unwrap_or_default();
+        self.newlines += counted.iter().filter(|c| **c == b'\n').count();
+        self.pos = end;
+        self.newlines + 1
+    }
+}
+
+fn element(e: &BytesStart<'_>, file: &str, line: usize) -> Result<Element, XmlError> {
     let mut el = Element {
         name: local(e.name().into_inner()),
-        line: line_of(xml, pos),
+        line,
         ..Element::default()
     };
     for a in e.attributes() {
@@ -102,6 +121,7 @@ fn element(xml: &str, file: &str, e: &BytesStart<'_>, pos: usize) -> Result<Elem
 pub fn parse(xml: &str, file: &str) -> Result<Element, XmlError> {
     let mut reader = Reader::from_str(xml);
     let mut stack: Vec<Element> = Vec::new();
+    let mut lines = Lines::default();
     let err = |pos: usize, message: String| XmlError {
         file: file.to_owned(),
         line: line_of(xml, pos),
@@ -111,9 +131,9 @@ pub fn parse(xml: &str, file: &str) -> Result<Element, XmlError> {
         let pos = usize::try_from(reader.buffer_position()).unwrap_or(usize::MAX);
         match reader.read_event() {
             Err(e) => return Err(err(pos, e.to_string())),
-            Ok(Event::Start(e)) => stack.push(element(xml, file, &e, pos)?),
+            Ok(Event::Start(e)) => stack.push(element(&e, file, lines.at(xml, pos))?),
             Ok(Event::Empty(e)) => {
-                let el = element(xml, file, &e, pos)?;
+                let el = element(&e, file, lines.at(xml, pos))?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None => return Ok(el),

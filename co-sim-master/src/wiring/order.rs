@@ -4,6 +4,7 @@
 use super::{VarRef, Wire};
 use crate::fmu::Fmu;
 use crate::graph::strongly_connected;
+use model_description::Unknown;
 use std::collections::HashMap;
 
 /// Components ordered so that each comes after the components it reads from, where the connection
@@ -46,12 +47,18 @@ pub(super) fn algebraic_loops(fmus: &[Fmu], wires: &[Wire]) -> Vec<Vec<String>> 
             e.push(b);
         }
     }
+    // Each node's ModelStructure entry, found once (a linear search per wire and node made this
+    // cubic: 18 million instructions for the closed loop's 150 wires).
+    let unknowns: Vec<((usize, u32), usize, Option<&Unknown>)> = ids
+        .iter()
+        .map(|(&(slot, index), &node)| ((slot, index), node, output_unknown(fmus, slot, index)))
+        .collect();
     for w in wires {
         let Some(&input) = ids.get(&(w.to.slot, w.to.index)) else {
             continue;
         };
-        for ((slot, index), &output) in &ids {
-            if *slot == w.to.slot && output_depends_on(fmus, *slot, *index, w.to.index) {
+        for &((slot, _), output, unknown) in &unknowns {
+            if slot == w.to.slot && unknown.is_some_and(|u| depends_on(u, w.to.index)) {
                 if let Some(e) = edges.get_mut(input) {
                     e.push(output);
                 }
@@ -69,21 +76,19 @@ pub(super) fn algebraic_loops(fmus: &[Fmu], wires: &[Wire]) -> Vec<Vec<String>> 
         .collect()
 }
 
-/// Whether output `output` of component `slot` depends on input `input` (both 1-based
-/// ModelVariables indices); an output not listed in ModelStructure depends on nothing.
-fn output_depends_on(fmus: &[Fmu], slot: usize, output: u32, input: u32) -> bool {
-    let Some(fmu) = fmus.get(slot) else {
-        return false;
-    };
-    let Some(unknown) = fmu
+/// The ModelStructure entry of output `output` (a 1-based ModelVariables index) of component
+/// `slot`; an output not listed there depends on nothing.
+fn output_unknown(fmus: &[Fmu], slot: usize, output: u32) -> Option<&Unknown> {
+    fmus.get(slot)?
         .description
         .model_structure
         .outputs
         .iter()
         .find(|u| u.index == output)
-    else {
-        return false;
-    };
+}
+
+/// Whether the output of `unknown` depends on input `input` (1-based index).
+fn depends_on(unknown: &Unknown, input: u32) -> bool {
     unknown
         .dependencies
         .as_ref()
