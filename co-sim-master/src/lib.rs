@@ -5,7 +5,8 @@
 //! - Describing a system: [`system`] (components, connections, start values), [`ssp`] (SSP 1.0 reader),
 //!   [`wiring`] (checks with file and line, Gauss-Seidel order, algebraic loops), [`graph`] (SCCs).
 //! - Running: [`master`] (Jacobi / Gauss-Seidel, integer time base, step multiples, initialization,
-//!   rollback), [`input`] (input CSV), [`output`] (result CSV), [`session`] (load -> check -> run).
+//!   rollback, real-time pacing), [`input`] (input CSV), [`output`] (result CSV), [`session`] (load ->
+//!   check -> run), [`interrupt`] (SIGINT/SIGTERM end a run at a step boundary).
 //!
 //! The `cosim` binary (src/bin/cosim.rs) is a thin CLI over [`session`].
 
@@ -16,6 +17,7 @@ pub mod fmi2;
 pub mod fmu;
 pub mod graph;
 pub mod input;
+pub mod interrupt;
 pub mod master;
 pub mod output;
 pub mod session;

@@ -20,8 +20,12 @@ const EXIT_CODES: &str = "Exit codes:
   5  run stopped on fmi2Discard (no FMU-state support for a rollback, or retries exhausted)
   6  an FMU returned fmi2Error or fmi2Fatal (or failed to instantiate)
   7  check-plant: the FMU breaks the plant contract (each violation is printed)
+  130  run, run-single: interrupted by SIGINT (Ctrl-C); 143: by SIGTERM. The run stopped at the next
+     step boundary, FMUs terminated and freed, every row on disk, the summary written (end kind
+     \"interrupted\"). A second Ctrl-C kills at once.
 compare: 0 every signal inside its tube, 1 some signal outside it (or missing), 4 a file unreadable.
-Rows computed before a failure are always in the result file.";
+Rows computed before a failure are always in the result file (a full disk or a file-size limit:
+exit 1 naming the file, the rows that fit kept whole).";
 
 #[derive(Parser)]
 #[command(name = "cosim", version, about = "FMI 2.0 co-simulation master", after_help = EXIT_CODES)]
@@ -146,6 +150,13 @@ struct RunArgs {
     /// Turn the FMUs' debug logging on (fmi2Instantiate loggingOn).
     #[arg(long)]
     fmu_logging: bool,
+    /// Pace the loop to the wall clock (one simulated second a second); overruns go to the
+    /// summary, a warning to stderr when the loop falls more than a step behind.
+    #[arg(long)]
+    real_time: bool,
+    /// Pace the loop at this many simulated seconds per wall second (implies --real-time).
+    #[arg(long, value_name = "X")]
+    real_time_factor: Option<f64>,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -175,6 +186,11 @@ fn main() -> ExitCode {
         if let Err(e) = co_sim_master::fmi2::preload_global(lib) {
             eprintln!("error: {e}");
             return ExitCode::from(1);
+        }
+    }
+    if matches!(cli.command, Command::Run { .. } | Command::RunSingle { .. }) {
+        if let Err(e) = co_sim_master::interrupt::install() {
+            log::warn!("no SIGINT/SIGTERM handler ({e}): Ctrl-C kills the run outright");
         }
     }
     let result = match &cli.command {
@@ -420,6 +436,7 @@ fn settings(
     if let Some(h) = args.step {
         s.step_size = h;
     }
+    s.real_time = args.real_time_factor.or(args.real_time.then_some(1.0));
     // The master's rules (Settings::check, again at Run::build): refused before any FMU runs.
     if let Some(warning) = s.check().map_err(|e| Failure(2, e))? {
         log::warn!("{warning}");
@@ -512,6 +529,14 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
         let json = serde_json::to_string_pretty(summary).map_err(|e| Failure(1, e.to_string()))?;
         std::fs::write(p, json).map_err(|e| Failure(1, format!("{}: {e}", p.display())))?;
     }
+    if let Some(rt) = summary.real_time.as_ref().filter(|rt| rt.overruns > 0) {
+        log::warn!(
+            "real time: {} of {} steps ended after their wall-clock deadline, at most {:.1} ms late",
+            rt.overruns,
+            summary.steps,
+            rt.max_lag_seconds * 1e3
+        );
+    }
     log::info!(
         "{} steps to t = {} in {:.3} s wall ({:.1}x real time), {} rows",
         summary.steps,
@@ -554,6 +579,13 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
         End::OutputError { message, time } => Err(Failure(
             1,
             format!("writing results at t = {time}: {message}"),
+        )),
+        End::Interrupted { signal, time } => Err(Failure(
+            if signal == "SIGTERM" { 143 } else { 130 },
+            format!(
+                "interrupted by {signal}: stopped at t = {time}, {} rows written",
+                summary.rows
+            ),
         )),
     }
 }

@@ -504,6 +504,7 @@ impl Drop for Instance {
         if let Some(f) = self.library.functions.free_instance {
             // SAFETY: the component is live and freed exactly once; callbacks/env outlive this call.
             unsafe { f(self.raw()) };
+            log::debug!("{}: fmi2FreeInstance", self.name);
         }
         if let Some(g) = &self.once_guid {
             release_once(g);

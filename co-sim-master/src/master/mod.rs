@@ -3,6 +3,7 @@
 
 mod build;
 mod helper;
+mod pacing;
 mod run;
 mod settings;
 mod slot;
@@ -10,4 +11,4 @@ mod step;
 
 pub use build::{BuildError, Recording};
 pub use run::{Recorder, Run};
-pub use settings::{Algorithm, End, FmuSummary, Settings, Summary};
+pub use settings::{Algorithm, End, FmuSummary, RealTime, Settings, Summary};

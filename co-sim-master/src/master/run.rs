@@ -2,6 +2,7 @@
 //! integer time base t_k = t0 + k h (the last step ends exactly at the stop time).
 
 use super::helper::Helper;
+use super::pacing::Pacer;
 use super::settings::{Algorithm, End, FmuSummary, Settings, Summary};
 use super::slot::{Place, Slot, Values};
 use crate::fmi2::{CallError, Status};
@@ -106,6 +107,8 @@ pub struct Run {
     pub(super) spans: Vec<Span>,
     /// The second stepping thread of Jacobi `--parallel`.
     pub(super) helper: Option<Helper>,
+    /// The wall clock the loop keeps to (`Settings::real_time`).
+    pacer: Option<Pacer>,
 }
 
 impl Run {
@@ -130,7 +133,11 @@ impl Run {
         } else {
             None
         };
+        let pacer = settings
+            .real_time
+            .map(|f| Pacer::new(settings.start_time, settings.step_size, f));
         Run {
+            pacer,
             slots,
             outputs,
             order,
@@ -340,6 +347,7 @@ impl Run {
                 })
                 .collect(),
             algebraic_loops: Vec::new(),
+            real_time: self.pacer.as_ref().map(Pacer::summary),
         }
     }
 
@@ -349,29 +357,27 @@ impl Run {
         let every = self.settings.output_every.max(1);
         // Result time strictly increases: an end at a time already recorded adds no row.
         let mut last_row = self.settings.start_time;
+        if let Some(p) = &mut self.pacer {
+            p.start();
+        }
         for k in 0..n {
             let t = self.time_of(k, n);
+            if let Some(signal) = crate::interrupt::received() {
+                let end = End::Interrupted {
+                    signal: crate::interrupt::name(signal),
+                    time: t,
+                };
+                return (self.last_row(t, last_row).err().unwrap_or(end), k, t);
+            }
             match self.macro_step(k, n) {
                 Ok(()) => {}
                 Err(Fault::Terminated { slot, time }) => {
                     let _ = self.read_all();
-                    let name = self.slot_name(slot);
-                    let row = if time > last_row {
-                        self.record(time)
-                    } else {
-                        Ok(())
+                    let end = End::TerminatedByModel {
+                        instance: self.slot_name(slot),
+                        time,
                     };
-                    return match row {
-                        Err(end) => (end, k, time),
-                        Ok(()) => (
-                            End::TerminatedByModel {
-                                instance: name,
-                                time,
-                            },
-                            k,
-                            time,
-                        ),
-                    };
+                    return (self.last_row(time, last_row).err().unwrap_or(end), k, time);
                 }
                 Err(Fault::Discard { slot }) => {
                     let reason = if self.rollback {
@@ -398,6 +404,9 @@ impl Run {
                 Err(Fault::Failed { slot, error }) => return (self.failure(slot, error, t), k, t),
             }
             let t_next = self.time_of(k + 1, n);
+            if let Some(p) = &mut self.pacer {
+                p.wait_for(t_next);
+            }
             if (k + 1).is_multiple_of(every) || k + 1 == n {
                 if let Err(end) = self.record(t_next) {
                     return (end, k + 1, t_next);
@@ -407,6 +416,16 @@ impl Run {
             }
         }
         (End::Completed, n, self.time_of(n, n))
+    }
+
+    /// The row of an early end at `time`, unless that time is recorded already (`last_row`): result
+    /// time strictly increases.
+    fn last_row(&mut self, time: f64, last_row: f64) -> Result<(), End> {
+        if time > last_row {
+            self.record(time)
+        } else {
+            Ok(())
+        }
     }
 
     fn slot_name(&self, slot: usize) -> String {
@@ -468,8 +487,9 @@ impl Run {
             if let Some(state) = s.state.take() {
                 let _ = s.instance.free_state(state);
             }
-            if let Err(e) = s.instance.terminate() {
-                log::debug!("{e}");
+            match s.instance.terminate() {
+                Ok(status) => log::debug!("{}: fmi2Terminate returned {status}", s.name),
+                Err(e) => log::debug!("{e}"),
             }
         }
     }

@@ -33,6 +33,9 @@ pub struct Settings {
     pub fmu_logging: bool,
     /// Bound on the passes of the fixed-point iteration over connections in Initialization Mode.
     pub init_iterations: u32,
+    /// Real-time pacing: simulated seconds per wall-clock second the loop keeps to (1.0: real time;
+    /// `None`, the default: as fast as it goes). See `pacing.rs`.
+    pub real_time: Option<f64>,
 }
 
 impl Default for Settings {
@@ -48,6 +51,7 @@ impl Default for Settings {
             tolerance: None,
             fmu_logging: false,
             init_iterations: 20,
+            real_time: None,
         }
     }
 }
@@ -78,6 +82,8 @@ pub enum End {
     },
     /// The result file could not be written.
     OutputError { message: String, time: f64 },
+    /// SIGINT or SIGTERM: the run stopped at the step boundary `time` (s), FMUs terminated.
+    Interrupted { signal: String, time: f64 },
 }
 
 impl End {
@@ -113,6 +119,21 @@ pub struct Summary {
     pub real_time_factor: f64,
     pub fmus: Vec<FmuSummary>,
     pub algebraic_loops: Vec<Vec<String>>,
+    /// How the loop kept to the wall clock (`--real-time` runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub real_time: Option<RealTime>,
+}
+
+/// The real-time pacing of a run: a step overran when it ended after its wall-clock deadline
+/// start + (t - t0) / factor (wall instants from the start of the first step).
+#[derive(Clone, Debug, Serialize)]
+pub struct RealTime {
+    /// Simulated seconds per wall-clock second.
+    pub factor: f64,
+    /// Steps that ended after their deadline.
+    pub overruns: u64,
+    /// The largest lag behind a deadline (s of wall time).
+    pub max_lag_seconds: f64,
 }
 
 /// More steps than this and the run is probably a mistake (a warning, not a refusal).
@@ -142,6 +163,12 @@ impl Settings {
         }
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("the step {} must be a positive number", num(h)));
+        }
+        if let Some(f) = self.real_time.filter(|f| !(f.is_finite() && *f > 0.0)) {
+            return Err(format!(
+                "the real-time factor {} must be a positive number",
+                num(f)
+            ));
         }
         let resolution = t0.abs().max(t1.abs()) * 4.0 * f64::EPSILON;
         if h < resolution {

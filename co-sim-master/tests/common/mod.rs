@@ -9,6 +9,8 @@
     clippy::panic
 )]
 
+pub mod process;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
