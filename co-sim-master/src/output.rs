@@ -7,8 +7,10 @@
 //! runs out; it flushes to the file at most [`FLUSH_EVERY`] of wall time apart, also when no new row
 //! comes, and at [`CsvWriter::flush`] and drop, as every end of a run does: a run that ends in an
 //! FMU's error keeps every row computed before it, a process killed outright loses at most the last
-//! [`FLUSH_EVERY`] of rows.
+//! [`FLUSH_EVERY`] of rows. When the file cannot take a row (a full disk, a file-size limit) the
+//! error names the file, and the row the disk had no room for is cut off (`cut.rs`).
 
+mod cut;
 mod number;
 mod row;
 
@@ -16,7 +18,7 @@ pub use row::Row;
 
 use model_description::BaseType;
 use std::io::{BufWriter, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::mpsc::{sync_channel, Receiver, SyncSender, TryRecvError};
 use std::thread::{JoinHandle, Thread};
 use std::time::{Duration, Instant};
@@ -56,6 +58,8 @@ pub struct CsvWriter {
     /// Rows handed over since the writer was last woken.
     unsignalled: usize,
     columns: usize,
+    /// The file written (`create`): named in errors and cut back to whole rows after one.
+    path: Option<PathBuf>,
 }
 
 impl CsvWriter {
@@ -66,7 +70,9 @@ impl CsvWriter {
         kinds: &[BaseType],
     ) -> std::io::Result<CsvWriter> {
         let file = std::fs::File::create(path)?;
-        CsvWriter::new(Box::new(file), columns, kinds)
+        let mut writer = CsvWriter::new(Box::new(file), columns, kinds)?;
+        writer.path = Some(path.to_owned());
+        Ok(writer)
     }
 
     /// Writes the header (errors surface here) and starts the writer thread.
@@ -117,6 +123,7 @@ impl CsvWriter {
             writer: Some(writer),
             unsignalled: 0,
             columns: columns.len(),
+            path: None,
         })
     }
 
@@ -184,20 +191,28 @@ impl CsvWriter {
             .is_some_and(|tx| tx.send(Msg::Flush).is_ok());
         self.wake();
         match (asked, self.answer()) {
-            (true, Some(result)) => result,
+            (true, Some(Ok(()))) => Ok(()),
+            // A failed flush ends the writer with that error.
             _ => Err(self.writer_error()),
         }
     }
 
-    /// The writer thread stopped: its error (it stops only on one).
+    /// The writer thread stopped: its error (it stops only on one), naming the file, whose cut
+    /// last row is removed.
     fn writer_error(&mut self) -> std::io::Error {
         self.to_writer = None;
         self.thread.unpark();
-        match self.writer.take().map(JoinHandle::join) {
+        let e = match self.writer.take().map(JoinHandle::join) {
             Some(Ok(Err(e))) => e,
             Some(Err(_)) => std::io::Error::other("CSV writer thread panicked"),
             _ => std::io::Error::other("CSV writer stopped"),
-        }
+        };
+        let Some(path) = &self.path else { return e };
+        let kept = match cut::to_last_newline(path) {
+            Ok(bytes) => format!("the {bytes} bytes of whole rows before it kept"),
+            Err(cut) => format!("its last row may be cut ({cut})"),
+        };
+        std::io::Error::new(e.kind(), format!("{}: {e}; {kept}", path.display()))
     }
 }
 

@@ -2,6 +2,7 @@
 //! of disk, and what a reader of its result file sees while and after it runs.
 
 use acts_test_support::dist;
+use std::ffi::OsString;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -38,17 +39,30 @@ impl Files {
 /// arguments; stderr to its file (debug level: it names every fmi2Terminate and fmi2FreeInstance).
 pub fn command(single: bool, target: &Path, files: &Files, extra: &[&str]) -> Command {
     let mut c = super::cosim(false);
-    c.arg("-v")
-        .arg(if single { "run-single" } else { "run" })
-        .arg(target)
-        .args(["--algorithm", "gauss-seidel", "-o"])
-        .arg(&files.csv)
-        .arg("--summary")
-        .arg(&files.summary)
-        .args(extra)
-        .stdout(Stdio::null())
-        .stderr(std::fs::File::create(&files.stderr).unwrap());
+    c.args(arguments(single, target, files, extra));
+    redirect(&mut c, files);
     c
+}
+
+/// The arguments of [`command`] after the program's name.
+pub fn arguments(single: bool, target: &Path, files: &Files, extra: &[&str]) -> Vec<OsString> {
+    let mut a: Vec<OsString> = vec![
+        "-v".into(),
+        if single { "run-single" } else { "run" }.into(),
+        target.into(),
+    ];
+    a.extend(["--algorithm", "gauss-seidel", "-o"].map(OsString::from));
+    a.push(files.csv.clone().into());
+    a.push("--summary".into());
+    a.push(files.summary.clone().into());
+    a.extend(extra.iter().map(OsString::from));
+    a
+}
+
+/// No stdout; stderr to its file.
+pub fn redirect(c: &mut Command, files: &Files) {
+    c.stdout(Stdio::null())
+        .stderr(std::fs::File::create(&files.stderr).unwrap());
 }
 
 /// The packaged closed loop (SharedController.fmu + CablePlant.fmu of `$ACTS_DIST`).
