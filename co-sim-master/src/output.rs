@@ -23,8 +23,11 @@ use std::sync::mpsc::{sync_channel, Receiver, SyncSender, TryRecvError};
 use std::thread::{JoinHandle, Thread};
 use std::time::{Duration, Instant};
 
-/// The longest wall time a written row waits before it reaches the file.
-pub const FLUSH_EVERY: Duration = Duration::from_millis(50);
+/// The longest wall time a written row waits before it reaches the file. Half of the 100 ms a
+/// SIGKILL may cost (issue 15): on a loaded machine the writer wakes late by tens of ms
+/// (tests/kill.rs measured rows reaching the file up to 90 ms after their step at 50 ms, 55 ms at
+/// 25 ms); 40 flushes a second cost nothing beside the rows.
+pub const FLUSH_EVERY: Duration = Duration::from_millis(25);
 
 /// Row buffers in flight between the stepping thread and the writer: the stepping thread waits
 /// for one when the writer lags this far behind (bounded memory).

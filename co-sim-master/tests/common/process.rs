@@ -127,18 +127,19 @@ impl Watch {
         let Some(file) = &mut self.file else { return };
         file.read_to_end(&mut self.tail).unwrap();
         let now = Instant::now();
-        while let Some(i) = self.tail.iter().position(|&b| b == b'\n') {
-            let line: Vec<u8> = self.tail.drain(..=i).collect();
-            let line = String::from_utf8(line).unwrap();
-            let fields = line.trim_end().split(',').count();
+        let mut start = 0;
+        while let Some(i) = self.tail[start..].iter().position(|&b| b == b'\n') {
+            let line = std::str::from_utf8(&self.tail[start..start + i]).unwrap();
             match self.header {
-                None => self.header = Some((now, fields)),
+                None => self.header = Some((now, line.split(',').count())),
                 Some(_) => {
                     let t = line.split(',').next().unwrap().parse().unwrap();
                     self.rows.push((now, t));
                 }
             }
+            start += i + 1;
         }
+        self.tail.drain(..start);
     }
 
     /// Polls every `every` until `until` says stop (or 120 s pass).
