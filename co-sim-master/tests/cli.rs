@@ -24,6 +24,8 @@ fn help_documents_the_exit_codes() {
         "4  system description refused",
         "5  run stopped on fmi2Discard",
         "6  an FMU returned fmi2Error",
+        "130  run, run-single: interrupted by SIGINT",
+        "143  the same for SIGTERM",
     ] {
         assert!(text.contains(code), "{code} missing in --help:\n{text}");
     }

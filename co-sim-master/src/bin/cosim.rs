@@ -20,9 +20,10 @@ const EXIT_CODES: &str = "Exit codes:
   5  run stopped on fmi2Discard (no FMU-state support for a rollback, or retries exhausted)
   6  an FMU returned fmi2Error or fmi2Fatal (or failed to instantiate)
   7  check-plant: the FMU breaks the plant contract (each violation is printed)
-  130  run, run-single: interrupted by SIGINT (Ctrl-C); 143: by SIGTERM. The run stopped at the next
-     step boundary, FMUs terminated and freed, every row on disk, the summary written (end kind
-     \"interrupted\"). A second Ctrl-C kills at once.
+130  run, run-single: interrupted by SIGINT (Ctrl-C): stopped at the next step boundary, FMUs
+     terminated and freed, every row on disk, the summary written (end kind \"interrupted\");
+     a second Ctrl-C kills at once
+143  the same for SIGTERM
 compare: 0 every signal inside its tube, 1 some signal outside it (or missing), 4 a file unreadable.
 Rows computed before a failure are always in the result file (a full disk or a file-size limit:
 exit 1 naming the file, the rows that fit kept whole).";
