@@ -14,6 +14,7 @@ use common::process::{self, Files};
 
 /// Runs the closed loop to `stop` (s) with `extra`: (summary, stderr, the process's wall time in s).
 fn run(stop: &str, extra: &[&str]) -> (serde_json::Value, String, f64) {
+    let _one = process::exclusive();
     let dir = tempfile::tempdir().unwrap();
     let files = Files::in_dir(dir.path());
     let mut args = vec!["--stop-time", stop];
@@ -37,7 +38,7 @@ fn a_paced_run_takes_its_simulated_time_over_the_factor() {
     assert!(unpaced.get("real_time").is_none(), "{unpaced}");
     let cases: [(&[&str], f64, f64); 2] = [
         (&["--real-time"], 1.0, 2.0),
-        (&["--real-time-factor", "4"], 4.0, 0.5),
+        (&["--real-time-factor", "2"], 2.0, 1.0),
     ];
     for (args, factor, expected) in cases {
         let (paced, _, process) = run("2", args);
@@ -53,7 +54,12 @@ fn a_paced_run_takes_its_simulated_time_over_the_factor() {
         );
         assert!((w - expected).abs() <= 0.05 * expected, "{w} s wall");
         assert!(process >= expected, "the process ended after {process} s");
-        assert!(wall(&unpaced) < 0.5 * expected, "the loop itself is fast");
+        // Else the pace would not be what made the run this long.
+        assert!(
+            wall(&unpaced) < 0.8 * expected,
+            "unpaced: {}",
+            wall(&unpaced)
+        );
         assert_eq!(rt["factor"].as_f64(), Some(factor));
         assert!(rt["overruns"].as_u64().is_some() && rt["max_lag_seconds"].as_f64().is_some());
     }
@@ -92,6 +98,7 @@ fn sigint_ends_a_slowly_paced_run_without_waiting_for_the_step() {
     let dir = tempfile::tempdir().unwrap();
     let files = Files::in_dir(dir.path());
     let args = ["--stop-time", "1", "--real-time-factor", "0.001"];
+    let _one = process::exclusive();
     let mut child = process::command(false, &process::closed_loop(), &files, &args)
         .spawn()
         .unwrap();

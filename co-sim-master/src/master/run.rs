@@ -380,26 +380,12 @@ impl Run {
                     return (self.last_row(time, last_row).err().unwrap_or(end), k, time);
                 }
                 Err(Fault::Discard { slot }) => {
-                    let reason = if self.rollback {
-                        format!(
-                            "fmi2Discard persists after {} step halvings",
-                            self.settings.max_retries
-                        )
-                    } else if self.settings.max_retries == 0 {
-                        "fmi2Discard; rollback is off (--max-retries N turns it on)".to_owned()
-                    } else {
-                        "fmi2Discard, and not every FMU can get and set its state to retry"
-                            .to_owned()
+                    let end = End::Discarded {
+                        instance: self.slot_name(slot),
+                        time: t,
+                        reason: self.discard_reason(),
                     };
-                    return (
-                        End::Discarded {
-                            instance: self.slot_name(slot),
-                            time: t,
-                            reason,
-                        },
-                        k,
-                        t,
-                    );
+                    return (end, k, t);
                 }
                 Err(Fault::Failed { slot, error }) => return (self.failure(slot, error, t), k, t),
             }
@@ -416,6 +402,20 @@ impl Run {
             }
         }
         (End::Completed, n, self.time_of(n, n))
+    }
+
+    /// Why a discarded step ended the run.
+    fn discard_reason(&self) -> String {
+        if self.rollback {
+            format!(
+                "fmi2Discard persists after {} step halvings",
+                self.settings.max_retries
+            )
+        } else if self.settings.max_retries == 0 {
+            "fmi2Discard; rollback is off (--max-retries N turns it on)".to_owned()
+        } else {
+            "fmi2Discard, and not every FMU can get and set its state to retry".to_owned()
+        }
     }
 
     /// The row of an early end at `time`, unless that time is recorded already (`last_row`): result

@@ -85,6 +85,14 @@ pub fn assert_terminated_and_freed(stderr: &str, components: &[&str]) {
     }
 }
 
+/// Held by the tests whose figures are wall times (pacing, the file's lag behind the loop): on
+/// two cores, two such runs at once and their pollers would measure each other.
+pub fn exclusive() -> std::sync::MutexGuard<'static, ()> {
+    static ONE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    ONE.lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 /// Sends `signal` to the child.
 pub fn signal(child: &Child, signal: i32) {
     let pid = i32::try_from(child.id()).unwrap();
