@@ -12,14 +12,21 @@ import sys
 sys.path.insert(0, str(pathlib.Path(__file__).parent))
 
 
+def env_path(variable, is_kind, kind, make):
+    """The path in environment variable `variable`; raises unless it is set and `is_kind` holds."""
+    value = os.environ.get(variable)
+    if not value:
+        raise RuntimeError(f"{variable} is not set: run the suite through `cargo xtask test`")
+    path = pathlib.Path(value)
+    if not is_kind(path):
+        raise RuntimeError(f"{variable}={value} is not a {kind}: {make}")
+    return path
+
+
 def dist_fmus():
     """Every FMU in ACTS_DIST, sorted; raises (failing collection) when there is none."""
-    dist = os.environ.get("ACTS_DIST")
-    if not dist:
-        raise RuntimeError("ACTS_DIST is not set: run the suite through `cargo xtask test`")
-    path = pathlib.Path(dist)
-    if not path.is_dir():
-        raise RuntimeError(f"ACTS_DIST={dist} is not a directory: run `cargo xtask dist`")
+    path = env_path("ACTS_DIST", pathlib.Path.is_dir, "directory", "run `cargo xtask dist`")
+    dist = str(path)
     fmus = sorted(path.glob("*.fmu"))
     if not fmus:
         raise RuntimeError(f"ACTS_DIST={dist} holds no .fmu: run `cargo xtask dist`")

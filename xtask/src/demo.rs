@@ -11,7 +11,6 @@ use std::process::Command;
 
 use acts_interface::M;
 
-use acts_interface::World;
 use serde::Serialize;
 
 use crate::closed_loop::{self, CONTROLLER, PLANT};
@@ -22,7 +21,7 @@ use crate::person_loop::{self, DEVICE, OPERATOR, PASSIVITY};
 use crate::process::{phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
-use crate::{dist, Result};
+use crate::{dist, replay, Result};
 use crate::{paper_figures, shared_figures};
 
 /// Simulated time of the single-FMU runs, s.
@@ -148,6 +147,7 @@ fn recorded() -> Vec<String> {
         v.push(format!("{CONTROLLER}.haptic.tau[{k}]"));
     }
     v.push(format!("{CONTROLLER}.cable[1].eta_ref"));
+    replay::add_columns(&mut v, M);
     v
 }
 
@@ -249,12 +249,15 @@ fn closed_loop_run(ws: &Workspace, results: &Path, scripted: &Scripted) -> Resul
         .arg(columns.join(",")))?;
     let figures = loop_summary::run_figures(&run_json)?;
     let table = Table::read(&csv)?;
-    let task = World::resolve(
-        world.unwrap_or(closed_loop::WORLD),
-        Some(&ws.root.join("interface").join("worlds")),
-    )
-    .map_err(|e| e.to_string())?
-    .task;
+    let world = replay::load_world(ws, world.unwrap_or(closed_loop::WORLD))?;
+    replay::write(
+        ws,
+        &table,
+        &world,
+        name,
+        &results.join(format!("{name}.html")),
+    )?;
+    let task = world.task;
     let mut summary = loop_summary::summarize(&table, &script, M, figures)?;
     if let (Operator::Model, Some(goal)) = (operator, task.as_ref().and_then(|t| t.goal.position)) {
         summary.set_commanded_final_position(goal);

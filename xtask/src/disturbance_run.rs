@@ -20,7 +20,7 @@ use crate::loop_summary::{self, Disturbed, Table};
 use crate::process;
 use crate::shared_figures::{self, SharedFigures};
 use crate::workspace::Workspace;
-use crate::Result;
+use crate::{replay, Result};
 
 /// One cable model of the plant, and where its run goes.
 struct CableRun {
@@ -118,6 +118,7 @@ fn recorded() -> Vec<String> {
     for what in ["blocked_trn", "blocked_rot"] {
         v.push(format!("{CONTROLLER}.dib.{what}"));
     }
+    replay::add_columns(&mut v, M);
     v
 }
 
@@ -156,6 +157,9 @@ pub fn run(ws: &Workspace, results: &Path) -> Result<()> {
         )?;
         let figures = loop_summary::run_figures(&run_json)?;
         let table = Table::read(&csv)?;
+        let world = replay::load_world(ws, closed_loop::WORLD)?;
+        let page = results.join(format!("{}.html", cable_run.file));
+        replay::write(ws, &table, &world, cable_run.file, &page)?;
         let figure = results.join(format!("{}.svg", cable_run.file));
         loop_plot::plot_disturbances(&table, M, &spans, t_hover, cable_run.name, &figure)?;
         // From the first step on: at t = 0 the plant has measured no tension yet.

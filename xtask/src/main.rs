@@ -6,6 +6,8 @@
 //! - `test [--fast]`: the one command that runs every test on a fresh machine (Python venv with pinned
 //!   fmpy/libcosimpy/pythonfmu, dist, third-party FMUs, `cargo test --workspace`, pytest).
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
+//! - `replay RESULT.csv [--world W.json] [--out X.html]`: the 3D replay page of a run (`demo` writes
+//!   `results/<run>.html` for each of its runs).
 //! - `bench`: issue 11's loop-speed benchmark (cosim, libcosim, fmpy side by side; m = 6, 8, 12) into
 //!   `results/bench.json` and the README's "Loop speed" block. Not part of `test`.
 //! - `describe <library>`: print the modelDescription.xml a built FMU library serves (to diff an
@@ -13,6 +15,7 @@
 
 mod archive;
 mod bench;
+mod browser_test;
 mod closed_loop;
 mod demo;
 mod describe;
@@ -27,6 +30,8 @@ mod paper_figures;
 mod person_loop;
 mod process;
 mod python;
+mod replay;
+mod replay_bundle;
 mod roundtrip;
 mod shared_figures;
 mod test_all;
@@ -38,7 +43,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | bench | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -51,6 +56,7 @@ fn main() -> ExitCode {
         ["test", "--fast"] => test_all::test_all(true),
         ["demo"] => demo::demo(),
         ["bench"] => bench::bench(),
+        ["replay", rest @ ..] => replay::cli(rest),
         ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
             .map(|xml| print!("{xml}")),
         ["-h" | "--help" | "help"] => {

@@ -4,9 +4,10 @@
 //! are reproducible; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
 //! `target/thirdparty-fmus/`) and their descriptions rewritten by our reader and writer
 //! (`target/thirdparty-fmus/roundtrip/`); `cargo test --workspace` (the system tests of `tests/`
-//! among them, the in-process loop of both FMUs too); pytest on `tests/python`. The test phases get
-//! `ACTS_DIST`, `ACTS_PYTHON` and `ACTS_THIRDPARTY_FMUS`, and each runs even when an earlier one
-//! fails, so one run reports every failure.
+//! among them, the in-process loop of both FMUs too); Debian's chromium (installed when missing) and the
+//! 3D replay page of a short run (`browser_test`); pytest on `tests/python`. The test phases get
+//! `ACTS_DIST`, `ACTS_PYTHON`, `ACTS_THIRDPARTY_FMUS` and `ACTS_REPLAY_PAGE`, and each runs even when an
+//! earlier one fails, so one run reports every failure.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -15,27 +16,33 @@ use std::time::Instant;
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
-use crate::{dist, files, roundtrip, Result};
+use crate::{browser_test, dist, files, roundtrip, Result};
 
 /// The paths the tests find the built artifacts by.
 struct TestEnv {
     dist: PathBuf,
     python: PathBuf,
     thirdparty: PathBuf,
+    /// The replay page of the browser test, if it could be made (tests/python/test_replay.py).
+    replay_page: Option<PathBuf>,
 }
 
 impl TestEnv {
     fn apply<'a>(&self, cmd: &'a mut Command) -> &'a mut Command {
         cmd.env("ACTS_DIST", &self.dist)
             .env("ACTS_PYTHON", &self.python)
-            .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty)
+            .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty);
+        if let Some(page) = &self.replay_page {
+            cmd.env("ACTS_REPLAY_PAGE", page);
+        }
+        cmd
     }
 }
 
 pub fn test_all(fast: bool) -> Result<()> {
     let started = Instant::now();
     let ws = Workspace::load()?;
-    let (venv, env, dist_outcome) = prepare(&ws, fast)?;
+    let (venv, env, dist_outcome, replay_outcome) = prepare(&ws, fast)?;
 
     // Release, like dist: one build of every dependency serves both (the suite's biggest cost in CI),
     // and the physics and solver tests run at the speed users see.
@@ -62,6 +69,7 @@ pub fn test_all(fast: bool) -> Result<()> {
     phase("summary");
     let outcomes = [
         ("dist", dist_outcome),
+        ("replay page", replay_outcome),
         ("cargo test", cargo_outcome),
         ("pytest", pytest_outcome),
     ];
@@ -76,7 +84,7 @@ pub fn test_all(fast: bool) -> Result<()> {
 
 /// Everything the test suites need: the venv, `dist/` and the third-party FMUs. A dist that fails
 /// (one FMU refused, packaging not reproducible) is reported with the suites rather than stopping them.
-fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
+fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Result<()>)> {
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(ws, fast)?;
     phase("dist");
@@ -98,12 +106,17 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
         rewritten.len(),
         shown.display()
     );
+    phase("chromium for the replay's browser test (apt-get install when missing)");
+    browser_test::ensure_chromium()?;
+    phase("3D replay page of a short closed-loop run");
+    let replay_page = browser_test::replay_page(ws);
     let env = TestEnv {
         dist: ws.dist_dir(),
         python: venv.python(),
         thirdparty,
+        replay_page: replay_page.as_ref().ok().cloned(),
     };
-    Ok((venv, env, dist_outcome))
+    Ok((venv, env, dist_outcome, replay_page.map(drop)))
 }
 
 /// Packages the built libraries again and compares with what `dist` wrote.
