@@ -126,7 +126,10 @@ window.addEventListener('resize', () => {
   dirty = true;
 });
 window.addEventListener('keydown', (e) => {
-  if (e.key === ' ') setPlaying(!playing);
+  // On the button or the slider the browser already acts on the key.
+  if (e.key === ' ' && !(e.target instanceof HTMLButtonElement || e.target instanceof HTMLInputElement)) {
+    setPlaying(!playing);
+  }
 });
 document.body.dataset.playing = 'false';
 requestAnimationFrame(tick);

@@ -69,7 +69,7 @@ pub fn test_all(fast: bool) -> Result<()> {
     phase("summary");
     let outcomes = [
         ("dist", dist_outcome),
-        ("replay page", replay_outcome),
+        ("replay test setup (chromium, page)", replay_outcome),
         ("cargo test", cargo_outcome),
         ("pytest", pytest_outcome),
     ];
@@ -106,17 +106,18 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Res
         rewritten.len(),
         shown.display()
     );
+    // Like dist, a failure here is reported with the suites (the browser test then fails too).
     phase("chromium for the replay's browser test (apt-get install when missing)");
-    browser_test::ensure_chromium()?;
+    let chromium = browser_test::ensure_chromium();
     phase("3D replay page of a short closed-loop run");
-    let replay_page = browser_test::replay_page(ws);
+    let page = browser_test::replay_page(ws);
     let env = TestEnv {
         dist: ws.dist_dir(),
         python: venv.python(),
         thirdparty,
-        replay_page: replay_page.as_ref().ok().cloned(),
+        replay_page: page.as_ref().ok().cloned(),
     };
-    Ok((venv, env, dist_outcome, replay_page.map(drop)))
+    Ok((venv, env, dist_outcome, chromium.and(page.map(drop))))
 }
 
 /// Packages the built libraries again and compares with what `dist` wrote.
