@@ -126,6 +126,47 @@ impl Schedule {
         }
     }
 
+    /// The same draws with only the sequences named in `names` (in the schedule's order), laid
+    /// out again from the start: [`QUIET`] of hover, each kept sequence with its own length, the
+    /// quiet interval after each. A kept sequence's forces are those of the full schedule shifted in
+    /// time, so the D3 of `paper(m, seed).only(&["D3"])` is the D3 of `paper(m, seed)`. Errors
+    /// name an unknown sequence, or an empty selection.
+    pub fn only(&self, names: &[&str]) -> Result<Schedule, String> {
+        if let Some(unknown) = names
+            .iter()
+            .find(|n| !self.sequences.iter().any(|s| s.name == **n))
+        {
+            let known: Vec<&str> = self.sequences.iter().map(|s| s.name).collect();
+            return Err(format!(
+                "no sequence {unknown:?} in the schedule (it has {})",
+                known.join(", ")
+            ));
+        }
+        let mut t = QUIET;
+        let (mut sequences, mut waves) = (Vec::new(), Vec::new());
+        for (s, w) in self.sequences.iter().zip(&self.waves) {
+            if names.contains(&s.name) {
+                let length = s.end - s.start;
+                sequences.push(Sequence {
+                    start: t,
+                    end: t + length,
+                    ..s.clone()
+                });
+                waves.push(w.clone());
+                t += length + QUIET;
+            }
+        }
+        if sequences.is_empty() {
+            return Err("no sequence selected".to_string());
+        }
+        Ok(Schedule {
+            m: self.m,
+            sequences,
+            waves,
+            stop_time: t,
+        })
+    }
+
     pub fn sequences(&self) -> &[Sequence] {
         &self.sequences
     }
@@ -254,6 +295,39 @@ mod tests {
         assert_eq!(omegas.len(), waves.len());
         assert_eq!(Schedule::paper(12, SEED), s);
         assert_ne!(Schedule::paper(12, SEED + 1), s);
+    }
+
+    #[test]
+    fn a_selection_keeps_its_sequences_draws_shifted_in_time() {
+        let full = Schedule::paper(8, SEED);
+        let part = full.only(&["D4", "D3"]).unwrap();
+        let spans: Vec<_> = part
+            .sequences()
+            .iter()
+            .map(|q| (q.name, q.start, q.end))
+            .collect();
+        assert_eq!(spans, [("D3", 5.0, 20.0), ("D4", 25.0, 40.0)]);
+        assert_eq!(part.stop_time(), 45.0);
+        for (q, shift) in [(&full.sequences()[2], 30.0), (&full.sequences()[3], 30.0)] {
+            for k in 0..750 {
+                let t = q.start + k as f64 * 0.02;
+                for part_index in [0, 1, 8] {
+                    assert_eq!(
+                        part.force(part_index, t - shift),
+                        full.force(part_index, t),
+                        "{} at {t}",
+                        q.name
+                    );
+                }
+            }
+        }
+        assert_eq!(part.force(0, 22.0), [0.0; 3], "the pause between them");
+        assert_ne!(
+            Schedule::paper(8, SEED + 1).only(&["D3"]).unwrap(),
+            full.only(&["D3"]).unwrap()
+        );
+        assert!(full.only(&["D5"]).unwrap_err().contains("\"D5\""));
+        assert!(full.only(&[]).is_err());
     }
 
     #[test]
