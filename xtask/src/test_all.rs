@@ -22,6 +22,8 @@ struct TestEnv {
     dist: PathBuf,
     python: PathBuf,
     thirdparty: PathBuf,
+    /// The binaries the sweeps run (tests/python/test_sweeps.py).
+    sweep_tools: (PathBuf, PathBuf),
 }
 
 impl TestEnv {
@@ -29,6 +31,8 @@ impl TestEnv {
         cmd.env("ACTS_DIST", &self.dist)
             .env("ACTS_PYTHON", &self.python)
             .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty)
+            .env("ACTS_COSIM", &self.sweep_tools.0)
+            .env("ACTS_DISTURBANCES", &self.sweep_tools.1)
     }
 }
 
@@ -98,10 +102,13 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
         rewritten.len(),
         shown.display()
     );
+    phase("sweep tools (cosim, disturbances)");
+    let sweep_tools = ws.build_sweep_tools()?;
     let env = TestEnv {
         dist: ws.dist_dir(),
         python: venv.python(),
         thirdparty,
+        sweep_tools,
     };
     Ok((venv, env, dist_outcome))
 }

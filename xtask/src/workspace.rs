@@ -100,15 +100,28 @@ impl Workspace {
 
     /// Builds the `cosim` binary (release); returns its path.
     pub fn build_cosim(&self) -> crate::Result<PathBuf> {
+        self.build_bin("co-sim-master", "cosim")
+    }
+
+    /// Builds the binaries a sweep runs (`sweeps/`): `cosim` and the interface's `disturbances`
+    /// (release); returns their paths.
+    pub fn build_sweep_tools(&self) -> crate::Result<(PathBuf, PathBuf)> {
+        Ok((
+            self.build_cosim()?,
+            self.build_bin("acts-interface", "disturbances")?,
+        ))
+    }
+
+    fn build_bin(&self, package: &str, bin: &str) -> crate::Result<PathBuf> {
         crate::process::run(crate::process::cargo().current_dir(&self.root).args([
             "build",
             "--release",
             "-p",
-            "co-sim-master",
+            package,
             "--bin",
-            "cosim",
+            bin,
         ]))?;
-        Ok(self.target_dir.join("release").join("cosim"))
+        Ok(self.target_dir.join("release").join(bin))
     }
 
     /// `dist/` at the workspace root, or the directory given to [`Workspace::with_dist_dir`].
