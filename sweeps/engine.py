@@ -55,11 +55,15 @@ def distributed(tools, spec, runs, scheduler=None, workers=None, keep=None, prog
             "local": cluster is not None,
         }
         started = time.monotonic()
-        futures = [client.submit(one.execute, tools, spec, r, keep, pure=False) for r in runs]
+        futures = {client.submit(one.execute, tools, spec, r, keep, pure=False): r for r in runs}
         records = {}
         for future in as_completed(futures):
-            record = future.result()
-            records[record["index"]] = record
+            run = futures[future]
+            try:
+                record = future.result()
+            except Exception as e:  # a worker lost, a task that could not be sent: this run only
+                record = one.failed(run, f"on the cluster: {type(e).__name__}: {e}", time.monotonic() - started)
+            records[run.index] = record
             if progress:
                 progress(record, len(records), len(runs))
         described["wall_s"] = time.monotonic() - started

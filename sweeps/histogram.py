@@ -13,6 +13,7 @@ PANELS = (
     ("quad_tilt_deg", "largest quadrotor tilt from vertical (deg)", 1.0),
     ("tension_peak_N", "largest cable tension, in-step peak (N)", 1.0),
     ("tension_min_N", "smallest cable tension, step mean (N)", 1.0),
+    ("slack_fraction", "steps with a cable below 0.1 N (%)", 100.0),
 )
 BINS = 20
 W, H = 360, 230  # one panel (px)

@@ -94,16 +94,26 @@ def _execute(tools, spec, run, work, keep):
     return {"figures": values, "csv_sha256": digest, "real_time_factor": rtf, "stop_time": stop_time}
 
 
+def failed(run, message, wall_s):
+    """The record of a run that did not end well."""
+    return {
+        "index": run.index, "seed": run.seed, "values": run.start_values(), "status": "failed",
+        "message": message, "figures": {}, "csv_sha256": "", "real_time_factor": None, "wall_s": wall_s,
+    }
+
+
 def execute(tools, spec, run, keep=None):
     """The run's record: index, seed, values, status ("ok" or "failed"), message, figures
     ({window: {figure: value}}), the SHA-256 of its result CSV, its wall time (s) and real-time factor."""
     started = time.monotonic()
-    record = {"index": run.index, "seed": run.seed, "values": run.start_values()}
     work = pathlib.Path(tempfile.mkdtemp(prefix=f"sweep-run-{run.index:04d}-"))
     try:
-        record.update(status="ok", message="", **_execute(tools, spec, run, work, keep))
+        record = {"index": run.index, "seed": run.seed, "values": run.start_values(), "status": "ok", "message": ""}
+        record.update(_execute(tools, spec, run, work, keep))
     except RunFailed as e:
-        record.update(status="failed", message=str(e), figures={}, csv_sha256="", real_time_factor=None)
+        record = failed(run, str(e), 0.0)
+    except (OSError, ValueError, KeyError) as e:  # the disturbances binary's answer, keeping the CSV
+        record = failed(run, f"{type(e).__name__}: {e}", 0.0)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     record["wall_s"] = time.monotonic() - started
