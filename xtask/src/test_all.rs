@@ -25,13 +25,17 @@ struct TestEnv {
     thirdparty: PathBuf,
     /// The replay page of the browser test, if it could be made (tests/python/test_replay.py).
     replay_page: Option<PathBuf>,
+    /// The binaries the sweeps run (tests/python/test_sweeps.py).
+    sweep_tools: (PathBuf, PathBuf),
 }
 
 impl TestEnv {
     fn apply<'a>(&self, cmd: &'a mut Command) -> &'a mut Command {
         cmd.env("ACTS_DIST", &self.dist)
             .env("ACTS_PYTHON", &self.python)
-            .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty);
+            .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty)
+            .env("ACTS_COSIM", &self.sweep_tools.0)
+            .env("ACTS_DISTURBANCES", &self.sweep_tools.1);
         if let Some(page) = &self.replay_page {
             cmd.env("ACTS_REPLAY_PAGE", page);
         }
@@ -111,11 +115,14 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Res
     let chromium = browser_test::ensure_chromium();
     phase("3D replay page of a short closed-loop run");
     let page = browser_test::replay_page(ws);
+    phase("sweep tools (cosim, disturbances)");
+    let sweep_tools = ws.build_sweep_tools()?;
     let env = TestEnv {
         dist: ws.dist_dir(),
         python: venv.python(),
         thirdparty,
         replay_page: page.as_ref().ok().cloned(),
+        sweep_tools,
     };
     Ok((venv, env, dist_outcome, chromium.and(page.map(drop))))
 }
