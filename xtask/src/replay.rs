@@ -363,6 +363,53 @@ mod tests {
         assert!(fill("{{A}}{{A}}", &[("{{A}}", "x")]).is_err());
     }
 
+    /// A run of `rows` 2 ms steps recording `columns` (every value the row number).
+    fn table(columns: &[String], rows: usize) -> Table {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.csv");
+        let mut text = format!("\"time\",{}\n", columns.join(","));
+        for r in 0..rows {
+            let cells = vec![r.to_string(); columns.len()].join(",");
+            text.push_str(&format!("{},{cells}\n", r as f64 * 0.002));
+        }
+        std::fs::write(&path, text).unwrap();
+        Table::read(&path).unwrap()
+    }
+
+    #[test]
+    fn a_run_becomes_frames_of_every_body_at_50_per_second() {
+        let mut columns = Vec::new();
+        add_columns(&mut columns, 6);
+        let before = columns.len();
+        add_columns(&mut columns, 6); // no column twice
+        assert_eq!(columns.len(), before);
+        let world = World::resolve("default.json", None).unwrap();
+        let d = data(&table(&columns, 101), &world, "run").unwrap();
+        let f = &d.frames;
+        assert_eq!(
+            f.t,
+            [0.0, 0.02, 0.04, 0.06, 0.08, 0.1, 0.12, 0.14, 0.16, 0.18, 0.2]
+        );
+        assert_eq!((f.payload_p.len(), f.payload_q.len()), (3 * 11, 4 * 11));
+        assert_eq!((f.quad_p.len(), f.quad_q.len()), (3 * 6 * 11, 4 * 6 * 11));
+        assert_eq!(f.tension.len(), 6 * 11);
+        // Frame k holds row 10 k: the decimated rows, not the first ones.
+        assert_eq!(f.quad_p.get(3 * 6 * 10), Some(&100.0));
+        assert_eq!(d.geometry.attachments.len(), 6);
+        assert!(f.dib.is_some() && f.haptic.is_some());
+    }
+
+    #[test]
+    fn a_run_without_the_poses_is_refused_by_name() {
+        let columns = vec!["plant.truth.payload.p[1]".to_string()];
+        let world = World::resolve("default.json", None).unwrap();
+        let error = data(&table(&columns, 3), &world, "run")
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(error.contains("plant.truth.quad[1].p[1]"), "{error}");
+    }
+
     #[test]
     fn rounds_to_the_unit() {
         assert_eq!(round(15.123_456, 1e-4), 15.1235);
