@@ -2,6 +2,7 @@
 //! wiring, pick the experiment, build and execute the run.
 
 use crate::fmu::{Fmu, LoadError, LoadOptions};
+use crate::master::exit::Failure;
 use crate::master::{BuildError, Recording, Run, Settings, Summary};
 use crate::system::System;
 use crate::wiring::{self, Problem, Wiring};
@@ -15,6 +16,20 @@ pub enum SessionError {
     System(Vec<Problem>),
     #[error(transparent)]
     Build(#[from] BuildError),
+}
+
+impl SessionError {
+    /// `cosim`'s exit code and message for it: 3 an FMU refused, 6 an FMU failed to instantiate, 1 the
+    /// result file, 4 the system.
+    pub fn failure(&self) -> Failure {
+        let code = match self {
+            SessionError::Load(_) => 3,
+            SessionError::Build(BuildError::Call(_)) => 6,
+            SessionError::Build(BuildError::Output { .. }) => 1,
+            SessionError::System(_) | SessionError::Build(BuildError::Setup(_)) => 4,
+        };
+        Failure::new(code, self.to_string())
+    }
 }
 
 /// Loads every component's FMU.

@@ -3,7 +3,7 @@
 use clap::{Args, Parser, Subcommand};
 use co_sim_master::fmu::{self, LoadOptions};
 use co_sim_master::master::{Algorithm, End, Recording, Settings, Summary};
-use co_sim_master::session::{self, SessionError};
+use co_sim_master::session;
 use co_sim_master::system::{Origin, StartValue, System};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -479,14 +479,9 @@ fn simulate(system: &System, args: &RunArgs, quiet: bool) -> Result<(), Failure>
         &recording,
         &mut tick,
     )
-    .map_err(|e| match e {
-        SessionError::Build(co_sim_master::master::BuildError::Call(c)) => {
-            Failure(6, c.to_string())
-        }
-        SessionError::Build(co_sim_master::master::BuildError::Output { .. }) => {
-            Failure(1, e.to_string())
-        }
-        other => Failure(4, other.to_string()),
+    .map_err(|e| {
+        let f = e.failure();
+        Failure(f.code, f.message)
     })?;
     if let Some(b) = bar {
         b.finish_and_clear();
@@ -520,42 +515,10 @@ fn report(summary: &Summary, path: Option<&Path>) -> Result<(), Failure> {
         summary.real_time_factor,
         summary.rows
     );
-    match &summary.end {
-        End::Completed => Ok(()),
-        End::TerminatedByModel { instance, time } => {
-            log::info!("{instance} ended the simulation at t = {time} (fmi2Terminated)");
-            Ok(())
-        }
-        End::Discarded {
-            instance,
-            time,
-            reason,
-        } => Err(Failure(5, format!("{instance} at t = {time}: {reason}"))),
-        End::Failed {
-            instance,
-            function,
-            status,
-            reason,
-            time,
-            log,
-        } => {
-            let mut m = format!(
-                "{instance}: {function} returned {status} at t = {time}{}",
-                co_sim_master::fmi2::status::because(reason.as_deref())
-            );
-            if !log.is_empty() {
-                m.push_str("\nlast messages of the FMU:");
-                for r in log.iter().rev().take(20).rev() {
-                    m.push_str(&format!("\n  {r}"));
-                }
-            }
-            Err(Failure(6, m))
-        }
-        End::OutputError { message, time } => Err(Failure(
-            1,
-            format!("writing results at t = {time}: {message}"),
-        )),
+    if let End::TerminatedByModel { instance, time } = &summary.end {
+        log::info!("{instance} ended the simulation at t = {time} (fmi2Terminated)");
     }
+    co_sim_master::master::exit::outcome(&summary.end).map_err(|f| Failure(f.code, f.message))
 }
 
 /// A minimal stderr logger for the `log` facade.

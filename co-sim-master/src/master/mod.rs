@@ -2,12 +2,15 @@
 //! multiples, initialization with a fixed-point pass, rollback after fmi2Discard.
 
 mod build;
+pub mod exit;
 mod helper;
 mod run;
 mod settings;
 mod slot;
 mod step;
+mod table;
 
 pub use build::{BuildError, Recording};
 pub use run::{Recorder, Run};
 pub use settings::{Algorithm, End, FmuSummary, Settings, Summary};
+pub use table::Table;

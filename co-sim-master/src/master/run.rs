@@ -4,11 +4,13 @@
 use super::helper::Helper;
 use super::settings::{Algorithm, End, FmuSummary, Settings, Summary};
 use super::slot::{Place, Slot, Values};
+use super::table::Table;
 use crate::fmi2::{CallError, Status};
 use crate::input::InputTable;
 use crate::output::{CsvWriter, Row, Value};
 use crate::wiring::StartSetting;
 use model_description::BaseType;
+use std::ops::ControlFlow;
 use std::time::Instant;
 
 /// A column of the input file driving an input of a component.
@@ -29,6 +31,8 @@ pub struct Recorder {
     pub rows: u64,
     /// The last row, when recording in memory (no CSV).
     pub last: Row,
+    /// Every row, when asked for ([`Run::keep_rows`]).
+    pub table: Option<Table>,
 }
 
 impl Recorder {
@@ -43,7 +47,13 @@ impl Recorder {
             headers,
             writer,
             rows: 0,
+            table: None,
         }
+    }
+
+    /// The recorded columns' types, in column order.
+    pub fn kinds(&self) -> Vec<BaseType> {
+        self.columns.iter().map(|(_, p)| p.base).collect()
     }
 
     /// Writes the buffered rows to the file.
@@ -70,7 +80,12 @@ impl Recorder {
         };
         match &mut self.writer {
             Some(w) => w.row(time, fill)?,
-            None => fill(&mut self.last),
+            None => {
+                fill(&mut self.last);
+                if let Some(table) = &mut self.table {
+                    table.push(time, &self.last);
+                }
+            }
         }
         self.rows += 1;
         Ok(())
@@ -291,9 +306,31 @@ impl Run {
             })
     }
 
+    /// Keeps every recorded row in [`Recorder::table`] (when the run writes no CSV), with room
+    /// reserved for the rows the run will record.
+    pub fn keep_rows(&mut self) {
+        let rows = self.step_count() / self.settings.output_every.max(1) + 2;
+        let columns = self.recorder.columns.len();
+        let rows = usize::try_from(rows).unwrap_or(usize::MAX);
+        self.recorder.table = Some(Table::with_capacity(columns, rows));
+    }
+
     /// Initializes (with `starts`), runs to the stop time and ends the instances; `progress` sees each
     /// recorded time.
     pub fn execute(&mut self, starts: &[StartSetting], progress: &mut dyn FnMut(f64)) -> Summary {
+        self.execute_until(starts, &mut |t| {
+            progress(t);
+            ControlFlow::Continue(())
+        })
+    }
+
+    /// [`Run::execute`] whose `progress` may stop the run after a recorded row by returning
+    /// `Break(reason)`: the run then ends as [`End::Cancelled`], its instances terminated.
+    pub fn execute_until(
+        &mut self,
+        starts: &[StartSetting],
+        progress: &mut dyn FnMut(f64) -> ControlFlow<String>,
+    ) -> Summary {
         let wall = Instant::now();
         let t0 = self.settings.start_time;
         let (mut end, steps, final_time) = match self.initialize(starts) {
@@ -344,7 +381,10 @@ impl Run {
     }
 
     /// The stepping loop: (end, base steps done, final time).
-    fn loop_steps(&mut self, progress: &mut dyn FnMut(f64)) -> (End, u64, f64) {
+    fn loop_steps(
+        &mut self,
+        progress: &mut dyn FnMut(f64) -> ControlFlow<String>,
+    ) -> (End, u64, f64) {
         let n = self.step_count();
         let every = self.settings.output_every.max(1);
         // Result time strictly increases: an end at a time already recorded adds no row.
@@ -403,7 +443,13 @@ impl Run {
                     return (end, k + 1, t_next);
                 }
                 last_row = t_next;
-                progress(t_next);
+                if let ControlFlow::Break(reason) = progress(t_next) {
+                    let end = End::Cancelled {
+                        time: t_next,
+                        reason,
+                    };
+                    return (end, k + 1, t_next);
+                }
             }
         }
         (End::Completed, n, self.time_of(n, n))

@@ -78,6 +78,8 @@ pub enum End {
     },
     /// The result file could not be written.
     OutputError { message: String, time: f64 },
+    /// The caller's progress callback stopped the run ([`super::Run::execute_until`]).
+    Cancelled { time: f64, reason: String },
 }
 
 impl End {
