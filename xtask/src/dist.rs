@@ -1,4 +1,5 @@
-//! `cargo xtask dist`: build every FMU crate in release mode and package `dist/<modelName>.fmu`.
+//! `cargo xtask dist`: build every FMU crate in release mode against glibc 2.17 ([`portable`]) and
+//! package `dist/<modelName>.fmu`.
 //!
 //! One FMU archive holds `modelDescription.xml` (served by the built library itself, see
 //! [`crate::describe`]), `binaries/linux64/<modelIdentifier>.so`, `resources/` (the crate's resources
@@ -11,9 +12,10 @@ use model_description::ModelDescription;
 
 use crate::archive::Entries;
 use crate::person_loop;
-use crate::process::{cargo, run};
+use crate::process::run;
+use crate::python::Venv;
 use crate::workspace::{FmuCrate, Workspace};
-use crate::{closed_loop, describe, docs_html, files, packaged_at, Result};
+use crate::{closed_loop, describe, docs_html, files, packaged_at, portable, Result};
 
 /// One packaged FMU: where it goes, its description and the archive's bytes.
 pub struct Archive {
@@ -52,14 +54,16 @@ pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
     Ok(archives.into_iter().map(|a| a.path).collect())
 }
 
-/// `cargo build --release -p <every FMU crate>`, in one cargo call.
+/// `cargo zigbuild --release --target x86_64-unknown-linux-gnu.2.17 -p <every FMU crate>`, in one
+/// cargo call: libraries that need glibc 2.17 at most ([`portable`]), with the venv's zig.
 pub fn build(ws: &Workspace) -> Result<()> {
     if ws.fmus.is_empty() {
         let why = "no FMU crates: no workspace package has a [package.metadata.fmu] table";
         return Err(why.into());
     }
-    let mut build = cargo();
-    build.current_dir(&ws.root).args(["build", "--release"]);
+    let venv = Venv::ensure(ws, true)?;
+    let mut build = portable::zigbuild(&venv);
+    build.current_dir(&ws.root);
     for fmu in &ws.fmus {
         build.args(["-p", &fmu.package]);
     }

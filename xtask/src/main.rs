@@ -5,6 +5,8 @@
 //!   built library serves itself.
 //! - `test [--fast]`: the one command that runs every test on a fresh machine (Python venv with pinned
 //!   fmpy/libcosimpy/pythonfmu, dist, third-party FMUs, `cargo test --workspace`, pytest).
+//! - `wheel [--install]`: the Python package of the master (`co-sim-python/`) as a manylinux2014 wheel
+//!   in `target/wheels/`; `--install` installs it into `target/py-venv`.
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
 //! - `bench`: issue 11's loop-speed benchmark (cosim, libcosim, fmpy side by side; m = 6, 8, 12) into
 //!   `results/bench.json` and the README's "Loop speed" block. Not part of `test`.
@@ -25,11 +27,13 @@ mod loop_summary;
 mod packaged_at;
 mod paper_figures;
 mod person_loop;
+mod portable;
 mod process;
 mod python;
 mod roundtrip;
 mod shared_figures;
 mod test_all;
+mod wheel;
 mod workspace;
 
 use std::process::ExitCode;
@@ -38,7 +42,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | bench | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | bench | wheel [--install] | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -50,6 +54,8 @@ fn main() -> ExitCode {
         ["test"] => test_all::test_all(false),
         ["test", "--fast"] => test_all::test_all(true),
         ["demo"] => demo::demo(),
+        ["wheel"] => wheel::wheel(false),
+        ["wheel", "--install"] => wheel::wheel(true),
         ["bench"] => bench::bench(),
         ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
             .map(|xml| print!("{xml}")),

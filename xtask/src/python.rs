@@ -19,7 +19,7 @@ pub struct Venv {
 impl Venv {
     /// The venv's interpreter (the venv's own path, not the symlink target, so the venv stays active).
     pub fn python(&self) -> PathBuf {
-        self.dir.join("bin").join("python")
+        self.bin().join("python")
     }
 
     /// A command running `python` of the venv.
@@ -29,7 +29,12 @@ impl Venv {
 
     /// A command running an installed console script of the venv (e.g. `pythonfmu`).
     pub fn script(&self, name: &str) -> Command {
-        Command::new(self.dir.join("bin").join(name))
+        Command::new(self.bin().join(name))
+    }
+
+    /// The venv's `bin` directory (its interpreter and console scripts).
+    pub fn bin(&self) -> PathBuf {
+        self.dir.join("bin")
     }
 
     /// Creates the venv if it is missing or broken and installs the pinned requirements. With `fast`,

@@ -1,7 +1,7 @@
 //! `cargo xtask test`: every test of the project, on a fresh machine, in one command.
 //!
 //! Phases: the Python venv; `dist`, then the same libraries packaged again to check that the archives
-//! are reproducible; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
+//! are reproducible; the wheel of the Python package, installed alone with numpy into a fresh venv; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
 //! `target/thirdparty-fmus/`) and their descriptions rewritten by our reader and writer
 //! (`target/thirdparty-fmus/roundtrip/`); `cargo test --workspace` (the system tests of `tests/`
 //! among them, the in-process loop of both FMUs too); pytest on `tests/python`. The test phases get
@@ -15,17 +15,25 @@ use std::time::Instant;
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
-use crate::{dist, files, roundtrip, Result};
+use crate::{dist, files, roundtrip, wheel, Result};
 
 /// The paths the tests find the built artifacts by.
 struct TestEnv {
     dist: PathBuf,
     python: PathBuf,
     thirdparty: PathBuf,
+    /// The wheel, the interpreter of a fresh venv holding only it and numpy, and `cosim`, for
+    /// `tests/python/test_wheel.py` (unset when they could not be built: those tests then fail).
+    wheel: Option<(PathBuf, PathBuf, PathBuf)>,
 }
 
 impl TestEnv {
     fn apply<'a>(&self, cmd: &'a mut Command) -> &'a mut Command {
+        if let Some((wheel, python, cosim)) = &self.wheel {
+            cmd.env("ACTS_WHEEL", wheel)
+                .env("ACTS_WHEEL_PYTHON", python)
+                .env("ACTS_COSIM", cosim);
+        }
         cmd.env("ACTS_DIST", &self.dist)
             .env("ACTS_PYTHON", &self.python)
             .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty)
@@ -35,7 +43,7 @@ impl TestEnv {
 pub fn test_all(fast: bool) -> Result<()> {
     let started = Instant::now();
     let ws = Workspace::load()?;
-    let (venv, env, dist_outcome) = prepare(&ws, fast)?;
+    let (venv, env, dist_outcome, wheel_outcome) = prepare(&ws, fast)?;
 
     // Release, like dist: one build of every dependency serves both (the suite's biggest cost in CI),
     // and the physics and solver tests run at the speed users see.
@@ -62,6 +70,7 @@ pub fn test_all(fast: bool) -> Result<()> {
     phase("summary");
     let outcomes = [
         ("dist", dist_outcome),
+        ("wheel", wheel_outcome),
         ("cargo test", cargo_outcome),
         ("pytest", pytest_outcome),
     ];
@@ -74,9 +83,10 @@ pub fn test_all(fast: bool) -> Result<()> {
     }
 }
 
-/// Everything the test suites need: the venv, `dist/` and the third-party FMUs. A dist that fails
-/// (one FMU refused, packaging not reproducible) is reported with the suites rather than stopping them.
-fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
+/// Everything the test suites need: the venv, `dist/`, the wheel in a fresh venv and the third-party
+/// FMUs. A dist or wheel that fails (one FMU refused, packaging not reproducible, a link error) is
+/// reported with the suites rather than stopping them.
+fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Result<()>)> {
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(ws, fast)?;
     phase("dist");
@@ -87,6 +97,18 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
     if let Err(e) = &dist_outcome {
         println!("dist FAILED (the suites run on what was packaged): {e}");
     }
+    phase("wheel (co-sim-python), installed alone with numpy into target/wheel-venv");
+    let wheel = wheel::build(ws, &venv).and_then(|whl| {
+        let python = wheel::fresh_venv(ws, &whl)?;
+        Ok((whl, python, ws.build_cosim()?))
+    });
+    let (wheel, wheel_outcome) = match wheel {
+        Ok(w) => (Some(w), Ok(())),
+        Err(e) => {
+            println!("wheel FAILED (its tests will fail): {e}");
+            (None, Err(e))
+        }
+    };
     phase("third-party FMUs (pythonfmu)");
     let thirdparty = ws.target_dir.join("thirdparty-fmus");
     build_thirdparty(&ws.root, &venv, &thirdparty)?;
@@ -102,8 +124,9 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>)> {
         dist: ws.dist_dir(),
         python: venv.python(),
         thirdparty,
+        wheel,
     };
-    Ok((venv, env, dist_outcome))
+    Ok((venv, env, dist_outcome, wheel_outcome))
 }
 
 /// Packages the built libraries again and compares with what `dist` wrote.

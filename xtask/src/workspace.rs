@@ -122,9 +122,11 @@ impl Workspace {
         Workspace { dist: dir, ..self }
     }
 
-    /// The release library of an FMU crate, as `cargo build --release` leaves it.
+    /// The release library of an FMU crate, as `cargo xtask dist`'s zigbuild leaves it (the target's
+    /// own directory: crate::portable).
     pub fn release_library(&self, fmu: &FmuCrate) -> PathBuf {
         self.target_dir
+            .join(crate::portable::TARGET)
             .join("release")
             .join(format!("lib{}.so", fmu.lib_name))
     }
@@ -185,7 +187,7 @@ mod tests {
         assert_eq!(ws.fmus[1].resources, Some(PathBuf::from("/ws/z/res")));
         assert_eq!(
             ws.release_library(&ws.fmus[1]),
-            PathBuf::from("/ws/target/release/libzeta_fmu.so")
+            PathBuf::from("/ws/target/x86_64-unknown-linux-gnu/release/libzeta_fmu.so")
         );
     }
 
