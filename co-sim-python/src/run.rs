@@ -24,7 +24,8 @@ enum Stop {
     Callback(PyErr),
 }
 
-/// The progress callback, called with the time (s) of every `every`-th recorded row.
+/// Every `every`-th recorded row: Python's pending signals (Ctrl-C raises KeyboardInterrupt there,
+/// which stops the run as a callback's exception does), then the progress callback with the time (s).
 struct Progress<'a> {
     callback: Option<&'a Py<PyAny>>,
     every: u64,
@@ -34,14 +35,18 @@ struct Progress<'a> {
 
 impl Progress<'_> {
     fn tick(&mut self, time: f64) -> ControlFlow<String> {
-        let Some(callback) = self.callback else {
-            return ControlFlow::Continue(());
-        };
         self.rows += 1;
         if !self.rows.is_multiple_of(self.every.max(1)) {
             return ControlFlow::Continue(());
         }
-        match Python::attach(|py| callback.call1(py, (time,)).map(drop)) {
+        let called = Python::attach(|py| {
+            py.check_signals()?;
+            match self.callback {
+                Some(callback) => callback.call1(py, (time,)).map(drop),
+                None => Ok(()),
+            }
+        });
+        match called {
             Ok(()) => ControlFlow::Continue(()),
             Err(e) => {
                 let why = format!("the progress callback raised {e}");

@@ -2,7 +2,7 @@
 holds only the wheel and numpy (ACTS_WHEEL_PYTHON, made by `cargo xtask test`; wheel_runs.py is what
 it runs): the closed loop equals the `cosim` CLI's CSV bit for bit, single FMUs equal fmpy's
 simulate_fmu, errors carry cosim's exit codes, the progress callback sees the run and can stop it,
-and the GIL is released while the FMUs step."""
+the GIL is released while the FMUs step, and Ctrl-C stops a run."""
 
 import csv
 import json
@@ -149,3 +149,10 @@ def test_the_gil_is_released_while_stepping():
     # A Python thread counts millions a second when it can run; with the GIL held by the run it
     # would not count at all until the run ends.
     assert g["during"] > 10_000 * max(g["wall"], 0.01), g
+
+
+def test_ctrl_c_stops_a_run():
+    ssd = pathlib.Path(env("ACTS_DIST")) / "ClosedLoop" / "ClosedLoop.ssd"
+    i = json.loads(in_wheel_venv("interrupt", ssd))
+    assert i["outcome"] == "KeyboardInterrupt", i
+    assert i["wall"] < 5.0, i  # the whole run takes about 10 s here

@@ -6,10 +6,13 @@ venv that holds only the wheel and numpy (ACTS_WHEEL_PYTHON): this file imports 
     python wheel_runs.py errors FMU SSD          (prints one JSON line per case)
     python wheel_runs.py progress FMU            (prints JSON)
     python wheel_runs.py gil SSD                 (prints JSON)
+    python wheel_runs.py interrupt SSD           (prints JSON)
 """
 
 import csv
 import json
+import os
+import signal
 import sys
 import threading
 import time
@@ -104,6 +107,18 @@ def gil(ssd):
     done.set()
     t.join()
     print(json.dumps({"during": during, "wall": wall}))
+
+
+def interrupt(ssd):
+    """Ctrl-C (a real SIGINT to this process) 0.3 s into a run of 200 s simulated (about 10 s)."""
+    threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    started = time.perf_counter()
+    try:
+        acts_cosim.simulate_system(ssd, stop_time=200.0, output=["plant.truth.payload.p[1]"])
+        outcome = "completed"
+    except KeyboardInterrupt:
+        outcome = "KeyboardInterrupt"
+    print(json.dumps({"outcome": outcome, "wall": time.perf_counter() - started}))
 
 
 if __name__ == "__main__":

@@ -307,11 +307,13 @@ impl Run {
     }
 
     /// Keeps every recorded row in [`Recorder::table`] (when the run writes no CSV), with room
-    /// reserved for the rows the run will record.
+    /// reserved for the rows the run will record, up to [`Table::RESERVED`] values (a long run grows
+    /// the table as it goes rather than asking for all of its memory before the first step).
     pub fn keep_rows(&mut self) {
         let rows = self.step_count() / self.settings.output_every.max(1) + 2;
         let columns = self.recorder.columns.len();
-        let rows = usize::try_from(rows).unwrap_or(usize::MAX);
+        let cap = Table::RESERVED / columns.max(1);
+        let rows = usize::try_from(rows).unwrap_or(usize::MAX).min(cap);
         self.recorder.table = Some(Table::with_capacity(columns, rows));
     }
 

@@ -18,6 +18,9 @@ pub struct Table {
 }
 
 impl Table {
+    /// The most values reserved up front (64 MiB of f64).
+    pub const RESERVED: usize = 1 << 23;
+
     /// A table of `columns` columns with room for `rows` rows (reserved up front: no allocation
     /// while stepping unless a run records more rows than announced, or has String columns).
     pub fn with_capacity(columns: usize, rows: usize) -> Table {

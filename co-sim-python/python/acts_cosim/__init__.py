@@ -25,7 +25,8 @@ bool. The results are the numbers `cosim` writes to its CSV for the same run, bi
 - parallel: step independent FMUs on two threads (Jacobi only).
 - progress: called as progress(time) every `progress_every` recorded rows, the GIL held for the call
   only (the FMUs step with the GIL released); an exception it raises stops the run (the FMUs are
-  terminated) and propagates out of simulate_*.
+  terminated) and propagates out of simulate_*. Ctrl-C (KeyboardInterrupt) stops a run the same
+  way, checked every `progress_every` rows with or without a callback.
 
 Errors raise CosimError(message) with `exit_code` (what `cosim` exits with: 1 I/O, 2 usage,
 3 FMU refused, 4 system refused, 5 fmi2Discard, 6 an FMU's fmi2Error/fmi2Fatal), `kind` (the class
