@@ -5,6 +5,8 @@
 //!   built library serves itself.
 //! - `test [--fast]`: the one command that runs every test on a fresh machine (Python venv with pinned
 //!   fmpy/libcosimpy/pythonfmu, dist, third-party FMUs, `cargo test --workspace`, pytest).
+//! - `wheel [--install]`: the Python package of the master (`co-sim-python/`) as a manylinux2014 wheel
+//!   in `target/wheels/`; `--install` installs it into `target/py-venv`.
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
 //! - `replay RESULT.csv [--world W.json] [--out X.html]`: the 3D replay page of a run (`demo` writes
 //!   `results/<run>.html` for each of its runs).
@@ -31,6 +33,7 @@ mod montecarlo;
 mod packaged_at;
 mod paper_figures;
 mod person_loop;
+mod portable;
 mod process;
 mod python;
 mod replay;
@@ -38,6 +41,7 @@ mod replay_bundle;
 mod roundtrip;
 mod shared_figures;
 mod test_all;
+mod wheel;
 mod workspace;
 
 use std::process::ExitCode;
@@ -46,7 +50,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | wheel [--install] | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -58,6 +62,8 @@ fn main() -> ExitCode {
         ["test"] => test_all::test_all(false),
         ["test", "--fast"] => test_all::test_all(true),
         ["demo"] => demo::demo(),
+        ["wheel"] => wheel::wheel(false),
+        ["wheel", "--install"] => wheel::wheel(true),
         ["bench"] => bench::bench(),
         ["replay", rest @ ..] => replay::cli(rest),
         ["montecarlo"] => montecarlo::montecarlo(),

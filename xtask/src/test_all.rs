@@ -1,7 +1,7 @@
 //! `cargo xtask test`: every test of the project, on a fresh machine, in one command.
 //!
 //! Phases: the Python venv; `dist`, then the same libraries packaged again to check that the archives
-//! are reproducible; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
+//! are reproducible; the wheel of the Python package, installed alone with numpy into a fresh venv; the third-party FMUs (pythonfmu builds of `tests/python/thirdparty/*.py` into
 //! `target/thirdparty-fmus/`) and their descriptions rewritten by our reader and writer
 //! (`target/thirdparty-fmus/roundtrip/`); `cargo test --workspace` (the system tests of `tests/`
 //! among them, the in-process loop of both FMUs too); Debian's chromium (installed when missing) and the
@@ -16,7 +16,10 @@ use std::time::Instant;
 use crate::process::{cargo, phase, run};
 use crate::python::Venv;
 use crate::workspace::Workspace;
-use crate::{browser_test, dist, files, roundtrip, Result};
+use crate::{browser_test, dist, files, roundtrip, wheel, Result};
+
+/// Each phase's name and outcome, in the order they ran.
+type Outcomes = Vec<(&'static str, Result<()>)>;
 
 /// The paths the tests find the built artifacts by.
 struct TestEnv {
@@ -27,10 +30,18 @@ struct TestEnv {
     replay_page: Option<PathBuf>,
     /// The binaries the sweeps run (tests/python/test_sweeps.py).
     sweep_tools: (PathBuf, PathBuf),
+    /// The wheel, the interpreter of a fresh venv holding only it and numpy, and `cosim`, for
+    /// `tests/python/test_wheel.py` (unset when they could not be built: those tests then fail).
+    wheel: Option<(PathBuf, PathBuf, PathBuf)>,
 }
 
 impl TestEnv {
     fn apply<'a>(&self, cmd: &'a mut Command) -> &'a mut Command {
+        if let Some((wheel, python, cosim)) = &self.wheel {
+            cmd.env("ACTS_WHEEL", wheel)
+                .env("ACTS_WHEEL_PYTHON", python)
+                .env("ACTS_COSIM", cosim);
+        }
         cmd.env("ACTS_DIST", &self.dist)
             .env("ACTS_PYTHON", &self.python)
             .env("ACTS_THIRDPARTY_FMUS", &self.thirdparty)
@@ -46,7 +57,7 @@ impl TestEnv {
 pub fn test_all(fast: bool) -> Result<()> {
     let started = Instant::now();
     let ws = Workspace::load()?;
-    let (venv, env, dist_outcome, replay_outcome) = prepare(&ws, fast)?;
+    let (venv, env, setup_outcomes) = prepare(&ws, fast)?;
 
     // Release, like dist: one build of every dependency serves both (the suite's biggest cost in CI),
     // and the physics and solver tests run at the speed users see.
@@ -71,12 +82,9 @@ pub fn test_all(fast: bool) -> Result<()> {
     let pytest_outcome = run(env.apply(&mut pytest));
 
     phase("summary");
-    let outcomes = [
-        ("dist", dist_outcome),
-        ("replay test setup (chromium, page)", replay_outcome),
-        ("cargo test", cargo_outcome),
-        ("pytest", pytest_outcome),
-    ];
+    let mut outcomes = setup_outcomes;
+    outcomes.push(("cargo test", cargo_outcome));
+    outcomes.push(("pytest", pytest_outcome));
     let failed = report(outcomes);
     println!("total time {:.0} s", started.elapsed().as_secs_f64());
     if failed.is_empty() {
@@ -86,9 +94,11 @@ pub fn test_all(fast: bool) -> Result<()> {
     }
 }
 
-/// Everything the test suites need: the venv, `dist/` and the third-party FMUs. A dist that fails
-/// (one FMU refused, packaging not reproducible) is reported with the suites rather than stopping them.
-fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Result<()>)> {
+/// Everything the test suites need: the venv, `dist/`, the wheel in a fresh venv, the third-party
+/// FMUs, chromium and the replay page, the sweep tools. A dist, wheel or replay setup that fails (one
+/// FMU refused, packaging not reproducible, a link error) is reported with the suites rather than
+/// stopping them.
+fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Outcomes)> {
     phase("python venv (target/py-venv)");
     let venv = Venv::ensure(ws, fast)?;
     phase("dist");
@@ -99,6 +109,18 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Res
     if let Err(e) = &dist_outcome {
         println!("dist FAILED (the suites run on what was packaged): {e}");
     }
+    phase("wheel (co-sim-python), installed alone with numpy into target/wheel-venv");
+    let wheel = wheel::build(ws, &venv).and_then(|whl| {
+        let python = wheel::fresh_venv(ws, &whl)?;
+        Ok((whl, python, ws.build_cosim()?))
+    });
+    let (wheel, wheel_outcome) = match wheel {
+        Ok(w) => (Some(w), Ok(())),
+        Err(e) => {
+            println!("wheel FAILED (its tests will fail): {e}");
+            (None, Err(e))
+        }
+    };
     phase("third-party FMUs (pythonfmu)");
     let thirdparty = ws.target_dir.join("thirdparty-fmus");
     build_thirdparty(&ws.root, &venv, &thirdparty)?;
@@ -123,8 +145,17 @@ fn prepare(ws: &Workspace, fast: bool) -> Result<(Venv, TestEnv, Result<()>, Res
         thirdparty,
         replay_page: page.as_ref().ok().cloned(),
         sweep_tools,
+        wheel,
     };
-    Ok((venv, env, dist_outcome, chromium.and(page.map(drop))))
+    let outcomes = vec![
+        ("dist", dist_outcome),
+        ("wheel", wheel_outcome),
+        (
+            "replay test setup (chromium, page)",
+            chromium.and(page.map(drop)),
+        ),
+    ];
+    Ok((venv, env, outcomes))
 }
 
 /// Packages the built libraries again and compares with what `dist` wrote.
@@ -141,7 +172,7 @@ fn check_reproducible(ws: &Workspace) -> Result<()> {
 }
 
 /// Prints one line per suite; returns the names of those that failed.
-fn report<const N: usize>(outcomes: [(&'static str, Result<()>); N]) -> Vec<&'static str> {
+fn report(outcomes: Outcomes) -> Vec<&'static str> {
     let mut failed = Vec::new();
     for (name, outcome) in outcomes {
         match outcome {

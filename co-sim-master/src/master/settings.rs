@@ -84,6 +84,8 @@ pub enum End {
     OutputError { message: String, time: f64 },
     /// SIGINT or SIGTERM: the run stopped at the step boundary `time` (s), FMUs terminated.
     Interrupted { signal: String, time: f64 },
+    /// The caller's progress callback stopped the run ([`super::Run::execute_until`]).
+    Cancelled { time: f64, reason: String },
 }
 
 impl End {
