@@ -10,11 +10,21 @@
 //! - [`anchor_references`]: `AnchorReferences.fmu`, Eq. 2, 4, 5 for all m cables
 //!   ([`crate::reference::anchors_into`]);
 //! - [`dynamic_input_boundary`]: `DynamicInputBoundary.fmu`, Eq. 31-34, both readings of Eq. 32
-//!   ([`crate::reference::Dib::filter`]).
+//!   ([`crate::reference::Dib::filter`]);
+//! - [`human_inputs`]: `HumanInputs.fmu`, Sec. 4.1.1 ([`crate::inputs::HumanCommand::to_inputs`]);
+//! - [`measured_configuration`]: `MeasuredConfiguration.fmu`, Eq. 1 and 21 (the measured cable
+//!   directions and wrench matrix `SharedController::evaluate` computes first);
+//! - [`payload_trajectory`]: `PayloadTrajectory.fmu`, Sec. 4.2.3 and App. A
+//!   ([`crate::reference::PayloadTrajectory`]);
+//! - [`internal_motion`]: `InternalMotion.fmu`, Eq. 29-30 with the elevation shaper of Eq. 49
+//!   ([`crate::reference::InternalMotionGenerator`]);
+//! - [`obstacle_avoidance`]: `ObstacleAvoidance.fmu`, Eq. 27-28
+//!   ([`crate::inputs::ObstacleAvoidance`]).
 //!
-//! These blocks are static (no memory: every output is a function of the parameters and of
-//! the inputs at the same instant), so they share one model, [`StaticFmu`], and state only what
-//! differs: their variables and their evaluation ([`StaticBlock`]).
+//! The static blocks (no memory: every output is a function of the parameters and of the inputs
+//! at the same instant) share one model, [`StaticFmu`], and state only what differs: their
+//! variables and their evaluation ([`StaticBlock`]). The blocks with memory share
+//! [`sampled::SampledFmu`]: the controller's sample grid, one sample per step at h = T.
 
 use fmi_export::{
     Context, Model, ModelInfo, StateReader, StateWriter, StepOutcome, Table, Variable,
@@ -25,7 +35,13 @@ use serde::Serialize;
 pub mod anchor_references;
 pub mod dynamic_input_boundary;
 pub mod haptic_feedback;
+pub mod human_inputs;
+pub mod internal_motion;
+pub mod measured_configuration;
+pub mod obstacle_avoidance;
+pub mod payload_trajectory;
 pub mod quadrotor_controller;
+pub mod sampled;
 pub mod task_space_controller;
 
 /// A block without memory: parameters, inputs and outputs in one serde value (its FMU state).

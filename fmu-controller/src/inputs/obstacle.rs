@@ -268,6 +268,19 @@ impl ObstacleAvoidance {
         Ok(())
     }
 
+    /// Takes over the memory of `other` (a block built with as many cables) in the buffers this
+    /// one has: the derivative filters and the last outputs. For a block that computes a sample
+    /// on a copy before committing it (`ObstacleAvoidance.fmu`); no allocation.
+    pub fn copy_memory_from(&mut self, other: &ObstacleAvoidance) {
+        self.p_dot = other.p_dot;
+        self.p_ddot = other.p_ddot;
+        self.p_filter = other.p_filter;
+        self.omega.clone_from(&other.omega);
+        self.omega_dot.clone_from(&other.omega_dot);
+        self.omega_filters.clone_from(&other.omega_filters);
+        self.min_clearance = other.min_clearance;
+    }
+
     /// p_dot_obs (m/s), F_W (Eq. 27).
     pub fn p_dot_obs(&self) -> &Vector3<f64> {
         &self.p_dot

@@ -293,6 +293,14 @@ impl InternalMotionGenerator {
         Ok(())
     }
 
+    /// Takes over N_ref and the last sample of `other` (a generator with as many cables) in the
+    /// buffers this one has: for a block that computes a sample on a copy before committing it
+    /// (`InternalMotion.fmu`); no allocation.
+    pub fn copy_memory_from(&mut self, other: &InternalMotionGenerator) {
+        self.n_ref.clone_from(&other.n_ref);
+        self.out.clone_from(&other.out);
+    }
+
     /// The cables of the last computed sample.
     pub fn cables(&self) -> &[CableReference] {
         &self.out

@@ -7,6 +7,7 @@
 //!   damaged copies of them that only the model can refuse.
 #![allow(dead_code)]
 
+pub mod blocks;
 pub mod measured;
 pub mod random;
 

@@ -1,0 +1,3 @@
+//! `ObstacleAvoidance.fmu`: the block of Eq. 27-28 (the paper's Fig. 5),
+//! [`fmu_controller::blocks::anchor_references`] exported as an FMI 2.0 Co-Simulation FMU.
+fmi_export::export_fmu!(fmu_controller::blocks::obstacle_avoidance::ObstacleAvoidanceFmu);

@@ -1,0 +1,3 @@
+//! `PayloadTrajectory.fmu`: the block of Sec. 4.2.3, App. A (the paper's Fig. 5),
+//! [`fmu_controller::blocks::anchor_references`] exported as an FMI 2.0 Co-Simulation FMU.
+fmi_export::export_fmu!(fmu_controller::blocks::payload_trajectory::PayloadTrajectoryFmu);
