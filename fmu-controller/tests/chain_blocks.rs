@@ -219,22 +219,26 @@ fn dib_named(v: &Vector3<f64>, w: &Vector3<f64>) -> Vec<(String, f64)> {
 
 #[test]
 fn payload_trajectory_is_the_library_payload_trajectory() {
-    let (p_0, psi_0) = (Vector3::new(15.0, -2.0, 4.0), 0.7);
+    let p_0 = Vector3::new(15.0, -2.0, 4.0);
+    let q_0 = quaternion(&mut Rng(3));
     let params = SharedParams::nominal(M).generator().payload;
-    let r_0 = rotation_from_rpy(&Vector3::new(0.0, 0.0, psi_0));
-    let mut library = PayloadTrajectory::new(params, p_0, r_0).unwrap();
+    let mut library = PayloadTrajectory::new(params, p_0, rotation_from_quaternion(q_0)).unwrap();
     let mut h = Harness::<PayloadTrajectoryFmu>::instantiate("test", None).unwrap();
-    let mut start = named("p_0[#]", p_0.as_slice());
-    start.push(("psi_0".into(), psi_0));
+    let mut start = named("payload.p[#]", p_0.as_slice());
+    start.extend(named("payload.q[#]", &q_0));
     set_all(&mut h, &start);
     side_by_side(&mut h, |rng, k| {
         let (v, w) = dib_command(rng, k);
         let expected = payload_outputs(&library.sample(&v, &w));
         (dib_named(&v, &w), expected)
     });
+    // After initialization the start inputs are not read: no output declares them, and none moves.
     let inputs = |rng: &mut Rng| {
         let (v, w) = dib_command(rng, 150);
-        dib_named(&v, &w)
+        let mut x = dib_named(&v, &w);
+        x.extend(named("payload.p[#]", vec3(rng, 3.0).as_slice()));
+        x.extend(named("payload.q[#]", &quaternion(rng)));
+        x
     };
     dependencies_are_exact::<PayloadTrajectoryFmu>(&[], inputs);
     steps_without_allocating::<PayloadTrajectoryFmu>(inputs);
@@ -288,10 +292,10 @@ fn attitude_named(x: &AttitudeSample) -> Vec<(String, f64)> {
 
 #[test]
 fn internal_motion_is_the_library_internal_motion_with_its_shaper() {
-    let psi_0 = -0.4;
+    let q_0 = quaternion(&mut Rng(4));
     let params = SharedParams::nominal(M);
     let g = params.generator();
-    let r_0 = rotation_from_rpy(&Vector3::new(0.0, 0.0, psi_0));
+    let r_0 = rotation_from_quaternion(q_0);
     let n_0: Vec<Vector3<f64>> = params
         .azimuths
         .iter()
@@ -300,7 +304,7 @@ fn internal_motion_is_the_library_internal_motion_with_its_shaper() {
     let mut shaper = RangeLimiter::new(g.elevation, RangeState::at_rest(params.eta_0)).unwrap();
     let mut library = InternalMotionGenerator::new(g.internal, &params.azimuths, &n_0).unwrap();
     let mut h = Harness::<InternalMotionFmu>::instantiate("test", None).unwrap();
-    set_all(&mut h, &[("psi_0".into(), psi_0)]);
+    set_all(&mut h, &named("payload.q[#]", &q_0));
     side_by_side(&mut h, |rng, k| {
         let x = attitude_sample(rng, k);
         let eta = shaper.sample(x.eta_dot);

@@ -13,7 +13,7 @@ use crate::archive::Entries;
 use crate::person_loop;
 use crate::process::{cargo, run};
 use crate::workspace::{FmuCrate, Workspace};
-use crate::{closed_loop, describe, docs_html, files, packaged_at, Result};
+use crate::{closed_loop, composed_loop, describe, docs_html, files, packaged_at, Result};
 
 /// One packaged FMU: where it goes, its description and the archive's bytes.
 pub struct Archive {
@@ -45,6 +45,9 @@ pub fn dist(ws: &Workspace) -> Result<Vec<PathBuf>> {
     println!("{}", closed_loop::write_disturbances(&dist_dir)?.display());
     // The same loop with the modelled person on the haptic device instead of a script.
     println!("{}", person_loop::write(&dist_dir)?.display());
+    // The same closed loop with the controller composed from its block FMUs (issue 13).
+    let scripts = ws.root.join("operator-scripts");
+    println!("{}", composed_loop::write(&dist_dir, &scripts)?.display());
     if !failures.is_empty() {
         let n = failures.len();
         return Err(format!("{n} FMU(s) not packaged:\n{}", failures.join("\n")).into());

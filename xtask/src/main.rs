@@ -14,6 +14,7 @@
 mod archive;
 mod bench;
 mod closed_loop;
+mod composed_loop;
 mod demo;
 mod describe;
 mod dist;

@@ -22,13 +22,14 @@
 //! Parameters (fixed, the names `SharedController.fmu` gives them): `T` (s); `internal.k_eta`,
 //! `internal.k_alpha` (1/s); the elevation shaper `eta_0`, `eta_min`, `eta_max` (rad),
 //! `eta_dot_max` (rad/s), `eta_ddot_max` (rad/s2), `k_eta_shaper` (1/s), `tau_eta` (s);
-//! `cable[i].alpha` ^P alpha_i (rad); `psi_0` (rad) the start yaw of the payload reference, which
-//! sets N_ref(0) = Rz(psi_0) ^P n(eta_0, alpha_i).
+//! `cable[i].alpha` ^P alpha_i (rad).
 //!
 //! Inputs: `eta_dot_hmn` (rad/s, F_P, `HumanInputs.fmu`); the payload reference of the sample
 //! (`PayloadTrajectory.fmu`): `R_ref[r,c]`, `x_dot_ref[4..6]` omega_ref (rad/s), `x_ddot_ref[4..6]`
 //! omega_dot_ref (rad/s2), F_W; `cable[i].omega_obs[1..3]` (rad/s), `cable[i].omega_dot_obs[1..3]`
-//! (rad/s2), F_W (`ObstacleAvoidance.fmu`).
+//! (rad/s2), F_W (`ObstacleAvoidance.fmu`); the start `payload.q[1..4]` (w, x, y, z; F_P -> F_W), the
+//! measured payload attitude, read in Initialization Mode only: N_ref(0) = R_0 ^P n(eta_0, alpha_i),
+//! as in `SharedController`.
 //!
 //! Outputs: `cable[i].n_ref[1..3]` (unit vector), `cable[i].n_dot_ref[1..3]` (1/s),
 //! `cable[i].n_ddot_ref[1..3]` (1/s2), `cable[i].n_des[1..3]` (unit vector), F_W; `eta_des` ^P
@@ -46,9 +47,11 @@ use serde::{Deserialize, Serialize};
 use super::axis;
 use super::sampled::{SampledBlock, SampledFmu};
 use crate::input_shaper::{RangeLimiter, RangeSample, RangeState};
+use crate::model::rotation::rotation_from_quaternion;
 use crate::reference::internal_motion::PayloadAttitude;
 use crate::reference::{CableReference, Formation, InitialState, InternalMotionGenerator};
 use crate::shared::SharedParams;
+use acts_interface::signals as sig;
 
 /// The inputs: ^P eta_dot_hmn (rad/s), the payload attitude of the sample, omega_obs,i (rad/s) and
 /// omega_dot_obs,i (rad/s2), F_W.
@@ -67,7 +70,8 @@ pub struct InternalMotionBlock {
     /// The controller's parameters; this block reads Eq. 30's gains, the elevation shaper's, the
     /// azimuths, eta_0 and T.
     params: SharedParams,
-    psi_0: f64,
+    /// The start attitude, the raw (w, x, y, z) quaternion.
+    q_0: [f64; 4],
     inputs: Inputs,
     /// The elevation shaper and N_ref after the last committed sample, and after the previewed one.
     elevation: RangeLimiter,
@@ -85,7 +89,7 @@ type Fmu = InternalMotionFmu;
 /// The elevation shaper and N_ref at rest, as the reference chain builds them.
 fn at_rest(
     params: &SharedParams,
-    psi_0: f64,
+    q_0: [f64; 4],
 ) -> Result<(RangeLimiter, InternalMotionGenerator), String> {
     params.validate()?;
     let formation = Formation {
@@ -93,7 +97,8 @@ fn at_rest(
         rho: params.system.rho.clone(),
         alpha_p: params.azimuths.clone(),
     };
-    let start = InitialState::at_rest(&formation, Vector3::zeros(), psi_0, params.eta_0);
+    let r_0 = rotation_from_quaternion(q_0);
+    let start = InitialState::at_pose(&formation, Vector3::zeros(), r_0, params.eta_0);
     let g = params.generator();
     let elevation = RangeLimiter::new(g.elevation, RangeState::at_rest(params.eta_0))?;
     let internal = InternalMotionGenerator::new(g.internal, &params.azimuths, &start.n)?;
@@ -128,7 +133,6 @@ fn parameters(t: &mut Table<Fmu>) {
     t.fixed("k_eta_shaper",     "1/s",    "Eq. 49 gain",                                             place!(s.block.params.shaper_eta.k_eta)).min(0.0);
     t.fixed("tau_eta",          "s",      "low-pass time constant, elevation",                       place!(s.block.params.shaper_eta.tau)).min(0.0);
     for i in 0..M { t.fixed(indexed("cable[#].alpha", &[i]), "rad", "desired azimuth ^P alpha_i (Eq. 26), constant", place!(s.block.params.azimuths[i])).shown_in("deg"); }
-    t.fixed("psi_0", "rad", "start yaw of the payload reference (roll and pitch zero), Z-Y-X: N_ref(0) = Rz(psi_0) ^P n(eta_0, alpha_i)", place!(s.block.psi_0)).shown_in("deg");
 }
 
 #[rustfmt::skip]
@@ -141,6 +145,7 @@ fn inputs(t: &mut Table<Fmu>) {
         for k in 0..3 { t.input(indexed("cable[#].omega_obs[#]", &[i, k]), "rad/s", format!("obstacle angular velocity omega_obs,i (Eq. 28), {}, F_W", axis(k)), place!(s.block.inputs.omega_obs[i][k])); }
         for k in 0..3 { t.input(indexed("cable[#].omega_dot_obs[#]", &[i, k]), "rad/s2", format!("its derivative omega_dot_obs,i, {}, F_W", axis(k)), place!(s.block.inputs.omega_dot_obs[i][k])); }
     }
+    for (k, c) in ["w", "x", "y", "z"].iter().enumerate() { t.input(sig::payload_quaternion(k), "1", format!("measured payload attitude quaternion {c}, F_P -> F_W, the start of N_ref (read in Initialization Mode only)"), place!(s.block.q_0[k])); }
 }
 
 /// Component k of a vector of cable i's sample; NaN where absent.
@@ -194,10 +199,11 @@ impl SampledBlock for InternalMotionBlock {
     /// The controller's nominal parameters, the reference level at yaw 0, no obstacle terms.
     fn nominal(_ctx: &Context) -> Result<Self, String> {
         let params = SharedParams::nominal(M);
-        let (elevation, memory) = at_rest(&params, 0.0)?;
+        let q_0 = [1.0, 0.0, 0.0, 0.0];
+        let (elevation, memory) = at_rest(&params, q_0)?;
         let zeros = vec![Vector3::zeros(); M];
         let mut block = InternalMotionBlock {
-            psi_0: 0.0,
+            q_0,
             inputs: Inputs {
                 eta_dot_hmn: 0.0,
                 r_ref: Matrix3::identity(),
@@ -226,8 +232,8 @@ impl SampledBlock for InternalMotionBlock {
         self.params.t_s
     }
 
-    fn rebuild(&mut self, _ctx: &Context) -> Result<(), String> {
-        let (elevation, memory) = at_rest(&self.params, self.psi_0)?;
+    fn restart(&mut self) -> Result<(), String> {
+        let (elevation, memory) = at_rest(&self.params, self.q_0)?;
         (self.elevation, self.elevation_next) = (elevation, elevation);
         self.next = memory.clone();
         self.memory = memory;
@@ -255,7 +261,7 @@ impl SampledBlock for InternalMotionBlock {
 
     fn save(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
         out.put(&self.params)?;
-        out.put(&self.psi_0)?;
+        out.put(&self.q_0)?;
         out.put(&self.inputs)?;
         out.put(&self.elevation)?;
         out.put(&self.memory.state())
@@ -263,15 +269,15 @@ impl SampledBlock for InternalMotionBlock {
 
     fn load(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
         let params: SharedParams = input.get()?;
-        let psi_0: f64 = input.get()?;
+        let q_0: [f64; 4] = input.get()?;
         let inputs: Inputs = input.get()?;
         let elevation: RangeLimiter = input.get()?;
         let saved: (Vec<Vector3<f64>>, Vec<CableReference>) = input.get()?;
         crate::state::check_len("omega_obs", inputs.omega_obs.len(), M)?;
         crate::state::check_len("omega_dot_obs", inputs.omega_dot_obs.len(), M)?;
-        let (_, mut memory) = at_rest(&params, psi_0)?;
+        let (_, mut memory) = at_rest(&params, q_0)?;
         memory.set_state(saved)?;
-        (self.params, self.psi_0, self.inputs) = (params, psi_0, inputs);
+        (self.params, self.q_0, self.inputs) = (params, q_0, inputs);
         (self.elevation, self.elevation_next) = (elevation, elevation);
         self.next = memory.clone();
         self.memory = memory;

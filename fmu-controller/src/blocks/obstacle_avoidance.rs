@@ -208,6 +208,11 @@ impl SampledBlock for ObstacleAvoidanceBlock {
     fn rebuild(&mut self, ctx: &Context) -> Result<(), String> {
         let world = self.world.clone();
         self.read_world(&world, ctx.resources)?;
+        self.restart()
+    }
+
+    /// Fresh filters (the obstacles of the world read last).
+    fn restart(&mut self) -> Result<(), String> {
         self.memory = Self::build(&self.params, &self.obstacles)?;
         self.next = self.memory.clone();
         Ok(())

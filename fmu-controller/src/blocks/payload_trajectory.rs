@@ -19,11 +19,12 @@
 //! Parameters (fixed, the names `SharedController.fmu` gives them): `T` (s); `shaper.k_r` (1/s),
 //! `shaper.V` (m/s), `shaper.A` (m/s2), `shaper.tau` (s) of the translation; `shaper.k_r_rot`
 //! (1/s), `shaper.V_rot` (rad/s), `shaper.A_rot` (rad/s2), `shaper.tau_rot` (s) of the rotation;
-//! `shaper.phi_max`, `shaper.theta_max` (rad); the start pose, at rest, `p_0[1..3]` (m, F_W) and
-//! the yaw `psi_0` (rad, roll and pitch zero; `SharedController` takes the same from the measured
-//! payload at initialization).
+//! `shaper.phi_max`, `shaper.theta_max` (rad).
 //!
-//! Inputs: `p_dot_DIB[1..3]` (m/s), `omega_DIB[1..3]` (rad/s), F_W: the DIB's output names.
+//! Inputs: `p_dot_DIB[1..3]` (m/s), `omega_DIB[1..3]` (rad/s), F_W: the DIB's output names; the start
+//! `payload.p[1..3]` (m, F_W) and `payload.q[1..4]` (w, x, y, z; F_P -> F_W), the measured payload
+//! pose, read in Initialization Mode only: the reference starts at rest there, as in
+//! `SharedController`.
 //!
 //! Outputs (the names `TaskSpaceController.fmu` and `AnchorReferences.fmu` read): `p_ref[1..3]`
 //! (m), `R_ref[r,c]` W R_P,ref (unit-less, row r, column c), `x_dot_ref[1..6]` [p_dot_ref;
@@ -38,17 +39,18 @@ use nalgebra::Vector3;
 
 use super::sampled::{SampledBlock, SampledFmu};
 use super::{axis, split_unit};
-use crate::model::rotation::rotation_from_rpy;
+use crate::model::rotation::rotation_from_quaternion;
 use crate::reference::{PayloadReference, PayloadTrajectory};
 use crate::shared::SharedParams;
+use acts_interface::signals as sig;
 
 /// Eq. 48 twice with its parameters, inputs, memory and outputs (see the module documentation).
 pub struct PayloadTrajectoryBlock {
     /// The controller's parameters; this block reads the shapers' and T.
     params: SharedParams,
-    /// p_0 (m, F_W) and psi_0 (rad): the start pose, at rest.
+    /// The start pose, at rest: p_0 (m, F_W) and the raw (w, x, y, z) quaternion.
     p_0: Vector3<f64>,
-    psi_0: f64,
+    q_0: [f64; 4],
     /// p_dot_DIB (m/s), omega_DIB (rad/s), F_W.
     p_dot_dib: Vector3<f64>,
     omega_dib: Vector3<f64>,
@@ -68,10 +70,10 @@ impl PayloadTrajectoryBlock {
     fn at_rest(
         params: &SharedParams,
         p_0: Vector3<f64>,
-        psi_0: f64,
+        q_0: [f64; 4],
     ) -> Result<PayloadTrajectory, String> {
         params.validate()?;
-        let r_0 = rotation_from_rpy(&Vector3::new(0.0, 0.0, psi_0));
+        let r_0 = rotation_from_quaternion(q_0);
         PayloadTrajectory::new(params.generator().payload, p_0, r_0)
     }
 }
@@ -90,14 +92,14 @@ fn parameters(t: &mut Table<Fmu>) {
     t.fixed("shaper.tau_rot", "s",      "low-pass time constant, rotation",    place!(s.block.params.shaper_rot.tau)).min(0.0);
     t.fixed("shaper.phi_max",   "rad",  "App. A roll limit of the reference: |roll_ref| <= phi_max",    place!(s.block.params.shaper_tilt.phi_max)).shown_in("deg").min(0.0).max(core::f64::consts::PI);
     t.fixed("shaper.theta_max", "rad",  "App. A pitch limit of the reference: |pitch_ref| <= theta_max", place!(s.block.params.shaper_tilt.theta_max)).shown_in("deg").min(0.0).max(crate::input_shaper::tilt_limit::THETA_MAX_LIMIT);
-    for k in 0..3 { t.fixed(indexed("p_0[#]", &[k]), "m", format!("start position of the reference, at rest, {}, F_W", axis(k)), place!(s.block.p_0[k])); }
-    t.fixed("psi_0", "rad", "start yaw of the reference (roll and pitch zero), Z-Y-X", place!(s.block.psi_0)).shown_in("deg");
 }
 
 #[rustfmt::skip]
 fn inputs(t: &mut Table<Fmu>) {
     for k in 0..3 { t.input(indexed("p_dot_DIB[#]", &[k]), "m/s", format!("DIB output p_dot_DIB (Eq. 33), the translation command, {}, F_W", axis(k)), place!(s.block.p_dot_dib[k])); }
     for k in 0..3 { t.input(indexed("omega_DIB[#]", &[k]), "rad/s", format!("DIB output omega_DIB (Eq. 34), the rotation command, {}, F_W", axis(k)), place!(s.block.omega_dib[k])); }
+    for k in 0..3 { t.input(sig::payload_position(k), "m", format!("measured payload position, the reference's start (read in Initialization Mode only), {}, F_W", axis(k)), place!(s.block.p_0[k])); }
+    for (k, c) in ["w", "x", "y", "z"].iter().enumerate() { t.input(sig::payload_quaternion(k), "1", format!("measured payload attitude quaternion {c}, F_P -> F_W, the reference's start (read in Initialization Mode only)"), place!(s.block.q_0[k])); }
 }
 
 /// Component k of [p; q] (6-vectors of two 3-vectors).
@@ -141,13 +143,14 @@ impl SampledBlock for PayloadTrajectoryBlock {
     /// The controller's nominal shapers, the reference at rest at the origin.
     fn nominal(_ctx: &Context) -> Result<Self, String> {
         let params = SharedParams::nominal(M);
-        let memory = Self::at_rest(&params, Vector3::zeros(), 0.0)?;
+        let q_0 = [1.0, 0.0, 0.0, 0.0];
+        let memory = Self::at_rest(&params, Vector3::zeros(), q_0)?;
         let mut next = memory;
         let out = next.sample(&Vector3::zeros(), &Vector3::zeros());
         Ok(PayloadTrajectoryBlock {
             params,
             p_0: Vector3::zeros(),
-            psi_0: 0.0,
+            q_0,
             p_dot_dib: Vector3::zeros(),
             omega_dib: Vector3::zeros(),
             memory,
@@ -160,8 +163,8 @@ impl SampledBlock for PayloadTrajectoryBlock {
         self.params.t_s
     }
 
-    fn rebuild(&mut self, _ctx: &Context) -> Result<(), String> {
-        self.memory = Self::at_rest(&self.params, self.p_0, self.psi_0)?;
+    fn restart(&mut self) -> Result<(), String> {
+        self.memory = Self::at_rest(&self.params, self.p_0, self.q_0)?;
         Ok(())
     }
 
@@ -176,19 +179,19 @@ impl SampledBlock for PayloadTrajectoryBlock {
 
     fn save(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
         out.put(&self.params)?;
-        out.put(&(&self.p_0, self.psi_0))?;
+        out.put(&(&self.p_0, &self.q_0))?;
         out.put(&(&self.p_dot_dib, &self.omega_dib))?;
         out.put(&self.memory)
     }
 
     fn load(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
         let params: SharedParams = input.get()?;
-        let (p_0, psi_0): (Vector3<f64>, f64) = input.get()?;
+        let (p_0, q_0): (Vector3<f64>, [f64; 4]) = input.get()?;
         let (p_dot_dib, omega_dib) = input.get()?;
         let memory: PayloadTrajectory = input.get()?;
         // The saved parameters must build the shapers (the memory itself is the shapers' state).
-        Self::at_rest(&params, p_0, psi_0)?;
-        (self.params, self.p_0, self.psi_0) = (params, p_0, psi_0);
+        Self::at_rest(&params, p_0, q_0)?;
+        (self.params, self.p_0, self.q_0) = (params, p_0, q_0);
         (self.p_dot_dib, self.omega_dib, self.memory) = (p_dot_dib, omega_dib, memory);
         Ok(())
     }

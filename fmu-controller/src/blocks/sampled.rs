@@ -10,6 +10,13 @@
 //! h = T (the closed loop's step) a block computes exactly one sample per step, so a chain of
 //! blocks wired output to input computes sample k at the communication point t_k in the master's
 //! Gauss-Seidel order and commits it in the step from t_k, as the monolith's chain does.
+//!
+//! Start: until fmi2ExitInitializationMode a block is at rest at its start, rebuilt from the
+//! parameters and its start inputs (the measured payload pose, for the blocks `SharedController`
+//! starts there) whenever its outputs are computed ([`SampledBlock::restart`]), so that a master's
+//! initialization fixed point carries the plant's start into the references; from then on the start
+//! inputs are not read. ModelStructure's InitialUnknowns declare no dependencies (every input, in
+//! FMI 2.0), its Outputs what a step reads.
 
 use fmi_export::{
     Context, Model, ModelInfo, StateReader, StateWriter, StepOutcome, Table, Variable,
@@ -28,8 +35,14 @@ pub trait SampledBlock: Send + Sized + 'static {
     fn nominal(ctx: &Context) -> Result<Self, String>;
     /// The sample time T (s).
     fn sample_time(&self) -> f64;
-    /// Builds the component at rest from the parameters as set, refusing those it cannot run with.
-    fn rebuild(&mut self, ctx: &Context) -> Result<(), String>;
+    /// Reads what the fixed parameters name (files), then [`SampledBlock::restart`].
+    fn rebuild(&mut self, ctx: &Context) -> Result<(), String> {
+        let _ = ctx;
+        self.restart()
+    }
+    /// Builds the component at rest at its start from the parameters and start inputs as set,
+    /// refusing those it cannot run with.
+    fn restart(&mut self) -> Result<(), String>;
     /// The outputs of the next sample from the memory and the inputs; the memory is unchanged.
     /// No allocation.
     fn preview(&mut self);
@@ -48,6 +61,8 @@ pub struct SampledFmu<B> {
     t_0: f64,
     /// Samples committed so far.
     done: u64,
+    /// fmi2ExitInitializationMode is done: the start is final.
+    initialized: bool,
 }
 
 impl<B: SampledBlock> SampledFmu<B> {
@@ -76,6 +91,7 @@ impl<B: SampledBlock> Model for SampledFmu<B> {
             block,
             t_0: 0.0,
             done: 0,
+            initialized: false,
         })
     }
 
@@ -86,15 +102,18 @@ impl<B: SampledBlock> Model for SampledFmu<B> {
         Ok(())
     }
 
-    /// Previews in Initialization Mode change no memory: the block starts at rest here.
+    /// The block starts at rest here, at its start as the inputs now give it.
     fn initialize(&mut self, _ctx: &Context, start_time: f64) -> Result<(), String> {
-        self.t_0 = start_time;
-        self.done = 0;
+        self.block.restart()?;
+        (self.t_0, self.done, self.initialized) = (start_time, 0, true);
         self.block.preview();
         Ok(())
     }
 
     fn update_outputs(&mut self, _t: f64) -> Result<(), String> {
+        if !self.initialized {
+            self.block.restart()?;
+        }
         self.block.preview();
         Ok(())
     }
@@ -120,14 +139,14 @@ impl<B: SampledBlock> Model for SampledFmu<B> {
     const CAN_SAVE_STATE: bool = true;
 
     fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
-        out.put(&(self.t_0, self.done))?;
+        out.put(&(self.t_0, self.done, self.initialized))?;
         self.block.save(out)
     }
 
     fn load_state(&mut self, ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
-        let (t_0, done): (f64, u64) = input.get()?;
+        let (t_0, done, initialized): (f64, u64, bool) = input.get()?;
         self.block.load(ctx, input)?;
-        (self.t_0, self.done) = (t_0, done);
+        (self.t_0, self.done, self.initialized) = (t_0, done, initialized);
         self.block.preview();
         Ok(())
     }

@@ -98,7 +98,17 @@ impl InitialState {
     /// At rest at `p` with yaw `psi` (rad), every cable at the elevation `eta` (F_P) and its
     /// formation azimuth: N_ref(0) = N_des(0).
     pub fn at_rest(formation: &Formation, p: Vector3<f64>, psi: f64, eta: f64) -> Self {
-        let r = rotation_from_rpy(&Vector3::new(0.0, 0.0, psi));
+        Self::at_pose(
+            formation,
+            p,
+            rotation_from_rpy(&Vector3::new(0.0, 0.0, psi)),
+            eta,
+        )
+    }
+
+    /// At rest at `p` with attitude `r` (W R_P), every cable at the elevation `eta` (F_P) and its
+    /// formation azimuth: N_ref(0) = N_des(0) = R ^P n(eta, alpha_i).
+    pub fn at_pose(formation: &Formation, p: Vector3<f64>, r: Matrix3<f64>, eta: f64) -> Self {
         InitialState {
             p,
             r,

@@ -111,13 +111,7 @@ impl ReferenceGenerator {
             alpha_p: params.azimuths.clone(),
         };
         let yaw = rpy_from_rotation(&r_0).z;
-        let mut start = InitialState::at_rest(&formation, p_0, yaw, params.eta_0);
-        start.r = r_0;
-        start.n = formation
-            .alpha_p
-            .iter()
-            .map(|a| r_0 * crate::reference::spherical::direction(params.eta_0, *a))
-            .collect();
+        let start = InitialState::at_pose(&formation, p_0, r_0, params.eta_0);
         let chain = ReferenceChain::new(&params.generator(), formation, obstacles, &start)?;
         let rest = UavReference {
             a: p_0,
