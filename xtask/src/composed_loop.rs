@@ -406,3 +406,62 @@ pub fn ssd(blocks: &Blocks) -> Result<String> {
     x.push_str("</ssd:SystemStructureDescription>\n");
     Ok(x)
 }
+
+#[cfg(test)]
+#[allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::indexing_slicing,
+    clippy::panic
+)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_input_is_fed_once_and_every_quadrotor_is_wired() {
+        let l = links();
+        let mut ends: Vec<(&str, &str)> =
+            l.0.iter()
+                .map(|k| (k.to.0.as_str(), k.to.1.as_str()))
+                .collect();
+        let n = ends.len();
+        ends.sort_unstable();
+        ends.dedup();
+        assert_eq!(ends.len(), n, "an input fed by two connections");
+        for i in 0..M {
+            let (outs, ins) = l.ports(&quad(i));
+            // a_ref, a_dot_ref, a_ddot_ref, yaw_ref, the state (13), n (3), t_r.
+            assert_eq!((outs.len(), ins.len()), (4, 9 + 1 + 13 + 3 + 1), "quad {i}");
+        }
+        let (_, plant_in) = l.ports(PLANT);
+        assert_eq!(
+            plant_in.len(),
+            4 * M,
+            "every actuator command reaches the plant"
+        );
+    }
+
+    #[test]
+    fn generation_is_deterministic_and_takes_the_block_sources() {
+        let ours = ssd(&Blocks::default()).unwrap();
+        assert_eq!(ours, ssd(&Blocks::default()).unwrap());
+        let other = Blocks {
+            tension: "/elsewhere/MyTension.fmu".into(),
+        };
+        let swapped = ssd(&other).unwrap();
+        assert!(swapped.contains("name=\"tension\" type=\"application/x-fmu-sharedlibrary\" source=\"/elsewhere/MyTension.fmu\""));
+        assert_eq!(
+            ours.replace("../TensionDistribution.fmu", "/elsewhere/MyTension.fmu"),
+            swapped
+        );
+    }
+
+    #[test]
+    fn the_script_is_addressed_to_the_human_inputs() {
+        let script = "\"time\",\"controller.hmn.v[1]\"\n0,0\n3,0.3\n";
+        assert_eq!(
+            script_for_blocks(script),
+            "\"time\",\"human.hmn.v[1]\"\n0,0\n3,0.3\n"
+        );
+    }
+}
