@@ -13,6 +13,26 @@ pub struct Table {
     index: HashMap<String, usize>,
 }
 
+/// The names of a header: bare, or quoted (a quoted name may hold commas, `"W[1,2]"`, and doubled
+/// quotes).
+fn header_names(header: &str) -> Vec<String> {
+    let (mut names, mut name, mut quoted) = (Vec::new(), String::new(), false);
+    let mut chars = header.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                name.push('"');
+                chars.next();
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => names.push(std::mem::take(&mut name)),
+            c => name.push(c),
+        }
+    }
+    names.push(name);
+    names
+}
+
 impl Table {
     /// Reads a table of numbers: a cell that is not a number fails the test, naming it.
     pub fn read(path: &Path) -> Table {
@@ -34,10 +54,7 @@ impl Table {
         let (_, header) = lines
             .next()
             .unwrap_or_else(|| panic!("{}: empty", path.display()));
-        let names: Vec<String> = header
-            .split(',')
-            .map(|n| n.trim_matches('"').to_owned())
-            .collect();
+        let names = header_names(header);
         let mut columns = vec![Vec::new(); names.len()];
         for (n, line) in lines {
             let at = format!("{}:{}", path.display(), n + 1);
@@ -96,5 +113,18 @@ impl Table {
         (0..self.len())
             .map(|i| self.columns.iter().map(|c| c[i]).collect())
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::header_names;
+
+    #[test]
+    fn quoted_names_keep_their_commas() {
+        assert_eq!(
+            header_names(r#""time",x,"W[1,2]","a ""b""""#),
+            ["time", "x", "W[1,2]", "a \"b\""]
+        );
     }
 }
