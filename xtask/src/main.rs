@@ -21,6 +21,7 @@ mod archive;
 mod bench;
 mod browser_test;
 mod closed_loop;
+mod composed_loop;
 mod demo;
 mod describe;
 mod dist;
