@@ -66,9 +66,18 @@ pub struct StateReader<'a> {
 }
 
 impl StateReader<'_> {
-    /// Reads the next value written by [`StateWriter::put`].
+    /// Reads the next value written by [`StateWriter::put`]. A length in the bytes larger than
+    /// what is left is refused before anything is allocated (the fuzzer's find: bincode sized a
+    /// string's buffer from its length prefix, and a state claiming 4 EiB aborted the importer).
     pub fn get<T: DeserializeOwned>(&mut self) -> Result<T, String> {
-        bincode::deserialize_from(&mut self.rest).map_err(|e| format!("restoring the state: {e}"))
+        use bincode::Options;
+        // The format of `bincode::serialize_into` (fixed-width integers), bounded by the input.
+        bincode::DefaultOptions::new()
+            .with_fixint_encoding()
+            .allow_trailing_bytes()
+            .with_limit(self.rest.len() as u64)
+            .deserialize_from(&mut self.rest)
+            .map_err(|e| format!("restoring the state: {e}"))
     }
 
     /// `Err` unless every byte was read (a longer state belongs to another layout). A model calls
@@ -255,4 +264,34 @@ pub(crate) fn identity<M: crate::Model>() -> String {
         M::STATE_FORMAT,
         std::mem::size_of::<M>()
     )
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// Before the limit, this aborted the process (an allocation of 2^62 bytes).
+    #[test]
+    fn a_length_beyond_the_bytes_is_refused_before_allocating() {
+        let mut bytes = (1u64 << 62).to_le_bytes().to_vec();
+        bytes.extend_from_slice(b"short");
+        let mut r = StateReader { rest: &bytes };
+        let e = r.get::<String>().unwrap_err();
+        assert!(e.contains("restoring the state"), "{e}");
+        let mut r = StateReader { rest: &bytes };
+        assert!(r.get::<Vec<f64>>().is_err());
+    }
+
+    #[test]
+    fn values_read_back_as_written() {
+        let mut out = Vec::new();
+        let mut w = StateWriter { out: &mut out };
+        w.put(&(String::from("world"), vec![1.5f64, -0.0], [7u8; 3]))
+            .unwrap();
+        let mut r = StateReader { rest: &out };
+        let v: (String, Vec<f64>, [u8; 3]) = r.get().unwrap();
+        assert_eq!(v, (String::from("world"), vec![1.5, -0.0], [7; 3]));
+        r.finish().unwrap();
+    }
 }

@@ -118,6 +118,7 @@ pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         inst.log_call("fmi2FreeInstance");
         inst.mark_freed();
+        super::saved_states::free_states_of(c);
         // SAFETY: `c` came from Box::into_raw in instantiate and is freed once (magic now FREED).
         drop(unsafe { Box::from_raw(c.cast::<Instance<M>>()) });
     }));

@@ -6,7 +6,7 @@
 //! force is the grip's spring-damper between hand and stylus: it feeds through from the stylus
 //! position and velocity; the buttons, the mode and the wish are decided in the step and do not.
 //!
-//! FMU state: parameters, the task read from the world, inputs and the person's memory.
+//! FMU state: parameters, the world (its task is read again from it), inputs and the person's memory.
 
 use acts_interface::signals::{payload_position, payload_quaternion};
 use acts_interface::task::Task;
@@ -189,29 +189,32 @@ impl Model for OperatorFmu {
     }
 
     const CAN_SAVE_STATE: bool = true;
+    /// 2: the task is no longer saved (it is the world's, read again on restore). Format 1 saved
+    /// it with bincode, which cannot read back the waypoints' `skip_serializing_if` fields: every
+    /// state of a world with a task was refused by fmi2SetFMUstate.
+    const STATE_FORMAT: u32 = 2;
 
     fn save_state(&self, out: &mut StateWriter<'_>) -> Result<(), String> {
         out.put(&(
             &self.params,
             &self.world,
-            &self.task,
             &self.senses,
             &self.payload_q,
             &self.state,
         ))
     }
 
-    fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
-        type Saved = (
-            OperatorParams,
-            String,
-            Option<Task>,
-            Senses,
-            [f64; 4],
-            OperatorState,
-        );
-        let (params, world, task, senses, payload_q, state): Saved = input.get()?;
+    /// The task comes from the saved world: kept when it is this instance's world, read again
+    /// otherwise (no file is read on the rollback of a run).
+    fn load_state(&mut self, ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
+        type Saved = (OperatorParams, String, Senses, [f64; 4], OperatorState);
+        let (params, world, senses, payload_q, state): Saved = input.get()?;
         params.validate()?;
+        let task = if world == self.world {
+            self.task.take()
+        } else {
+            Self::read_task(&world, ctx)?
+        };
         *self = OperatorFmu {
             params,
             world,
