@@ -52,6 +52,11 @@ impl Unpacked {
 
 /// Unpacks `archive` into a new private temporary directory.
 pub fn unpack(archive: &Path, limits: &Limits) -> Result<Unpacked, ArchiveError> {
+    unpack_in(archive, limits, &std::env::temp_dir())
+}
+
+/// Unpacks `archive` into a new private directory inside `parent` (which must exist).
+pub fn unpack_in(archive: &Path, limits: &Limits, parent: &Path) -> Result<Unpacked, ArchiveError> {
     let io = |e: std::io::Error| ArchiveError::Io {
         archive: archive.to_path_buf(),
         message: e.to_string(),
@@ -73,7 +78,7 @@ pub fn unpack(archive: &Path, limits: &Limits) -> Result<Unpacked, ArchiveError>
     }
     let dir = tempfile::Builder::new()
         .prefix("cosim-")
-        .tempdir()
+        .tempdir_in(parent)
         .map_err(io)?;
     let mut total: u64 = 0;
     for i in 0..zip.len() {

@@ -3,8 +3,10 @@
 //! or a hang. Each case runs in its own process (`src/bin/fmi_misuse.rs`), so a crash counts as a
 //! crash: every FMI 2.0 CS function in every state of the standard's state machine, NULL instance,
 //! NULL arrays, unknown value references, NaN / +-Inf / 1e300 into every Real input and parameter,
-//! bytes that are not UTF-8 into every String parameter, free without terminate, and 1000
-//! instantiate / initialize / free cycles with flat resident memory.
+//! bytes that are not UTF-8 into every String parameter, free without terminate, two instances on
+//! two threads stepping at once (equal to a run alone, bit for bit), fmi2SetFMUstate with a state of
+//! another FMU, a freed state and a state of a freed instance, and 1000 instantiate / initialize /
+//! free cycles with flat resident memory.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::print_stdout)]
 
 use acts_test_support::dist;

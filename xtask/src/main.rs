@@ -8,6 +8,9 @@
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
 //! - `bench`: issue 11's loop-speed benchmark (cosim, libcosim, fmpy side by side; m = 6, 8, 12) into
 //!   `results/bench.json` and the README's "Loop speed" block. Not part of `test`.
+//! - `memcheck`: the closed loop and every FMU's 1000 instantiate/free cycles, two threads and
+//!   misplaced states under valgrind's memcheck (0 errors, 0 bytes definitely lost) into
+//!   `results/memcheck.txt`. Not part of `test`.
 //! - `describe <library>`: print the modelDescription.xml a built FMU library serves (to diff an
 //!   FMU's interface before and after a change without packaging everything).
 
@@ -22,6 +25,7 @@ mod docs_html;
 mod files;
 mod loop_plot;
 mod loop_summary;
+mod memcheck;
 mod packaged_at;
 mod paper_figures;
 mod person_loop;
@@ -38,7 +42,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | bench | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | bench | memcheck | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -51,6 +55,7 @@ fn main() -> ExitCode {
         ["test", "--fast"] => test_all::test_all(true),
         ["demo"] => demo::demo(),
         ["bench"] => bench::bench(),
+        ["memcheck"] => memcheck::memcheck(),
         ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
             .map(|xml| print!("{xml}")),
         ["-h" | "--help" | "help"] => {

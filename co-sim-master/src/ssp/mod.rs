@@ -21,6 +21,7 @@ mod experiment;
 pub mod flatten;
 mod parameters;
 mod ssv;
+pub use ssv::parse as parse_ssv;
 mod transform;
 
 use crate::archive::{self, Limits, Unpacked};
@@ -67,8 +68,13 @@ pub fn read_system(path: &Path) -> Result<(System, Option<Unpacked>), SspError> 
 pub fn read_ssd(path: &Path) -> Result<System, SspError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| SspError::Io(path.display().to_string(), e.to_string()))?;
+    parse_ssd(&text, path)
+}
+
+/// Reads the text of a `.ssd` file found at `path` (files it names are relative to its directory).
+pub fn parse_ssd(text: &str, path: &Path) -> Result<System, SspError> {
     let file = path.display().to_string();
-    let root = dom::parse(&text, &file)?;
+    let root = dom::parse(text, &file)?;
     let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
     Reader {
         file: path.to_path_buf(),

@@ -28,7 +28,12 @@ pub type Parameters = Result<Vec<Parameter>, Vec<(Origin, String)>>;
 pub fn read_file(path: &Path) -> Result<Parameters, SsvError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| SsvError::Io(path.display().to_string(), e.to_string()))?;
-    let root = dom::parse(&text, &path.display().to_string())?;
+    parse(&text, path)
+}
+
+/// Reads the text of a `.ssv` file found at `path`; the outer error is for malformed XML.
+pub fn parse(text: &str, path: &Path) -> Result<Parameters, SsvError> {
+    let root = dom::parse(text, &path.display().to_string())?;
     if root.name != "ParameterSet" {
         let o = Origin {
             file: path.to_path_buf(),

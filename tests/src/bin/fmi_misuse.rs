@@ -6,7 +6,10 @@
 //! Cases: `state:<STATE>:<FUNCTION>` (STATE instantiated, init, stepping, terminated),
 //! `null-instance:<FUNCTION>`, `null-array:<Get|Set><Type>:<vr|values>`, `bad-vr:<Get|Set><Type>`,
 //! `extreme:<variable>` (NaN, +Inf, -Inf, 1e300 into a Real input or parameter, then a step),
-//! `not-utf8:<variable>` (a String parameter), `free-without-terminate`, `cycles:<n>` (memory flat).
+//! `not-utf8:<variable>` (a String parameter), `free-without-terminate`, `threads:<steps>` (two
+//! instances on two threads at once, equal to a run alone), `set-state:<foreign|freed|stale>`
+//! (a state of another FMU beside this one, one freed, one of a freed instance), `cycles:<n>`
+//! (memory flat).
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
 use co_sim_master::fmi2::{Instance, Status};
@@ -17,16 +20,18 @@ use std::process::ExitCode;
 
 #[path = "fmi_misuse/calls.rs"]
 mod calls;
+#[path = "fmi_misuse/pairs.rs"]
+mod pairs;
 #[path = "fmi_misuse/states.rs"]
 mod states;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
-    let (Some(fmu), Some(case)) = (args.get(1), args.get(2)) else {
+    let (Some(path), Some(case)) = (args.get(1), args.get(2)) else {
         eprintln!("usage: fmi_misuse FMU.fmu CASE");
         return ExitCode::from(2);
     };
-    let fmu = match Fmu::load(Path::new(fmu), &LoadOptions::default()) {
+    let fmu = match Fmu::load(Path::new(path), &LoadOptions::default()) {
         Ok(f) => f,
         Err(e) => {
             eprintln!("{e}");
@@ -39,7 +44,7 @@ fn main() -> ExitCode {
         }
         return ExitCode::SUCCESS;
     }
-    match run(&fmu, case) {
+    match run(&fmu, Path::new(path), case) {
         Ok(note) => {
             println!("ok {case}: {note}");
             ExitCode::SUCCESS
@@ -51,7 +56,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(fmu: &Fmu, case: &str) -> Result<String, String> {
+fn run(fmu: &Fmu, path: &Path, case: &str) -> Result<String, String> {
     let parts: Vec<&str> = case.split(':').collect();
     match parts.as_slice() {
         ["state", state, function] => states::in_state(fmu, state, function),
@@ -61,6 +66,8 @@ fn run(fmu: &Fmu, case: &str) -> Result<String, String> {
         ["extreme", variable] => calls::extreme(fmu, variable),
         ["not-utf8", variable] => calls::not_utf8(fmu, variable),
         ["free-without-terminate"] => states::free_without_terminate(fmu),
+        ["threads", n] => pairs::threads(fmu, n.parse().map_err(|_| format!("{n}: not a count"))?),
+        ["set-state", which] => pairs::set_state(fmu, path, which),
         ["cycles", n] => states::cycles(fmu, n.parse().map_err(|_| format!("{n}: not a count"))?),
         _ => Err(format!("unknown case {case:?}")),
     }
@@ -118,6 +125,10 @@ fn cases(md: &ModelDescription) -> Vec<String> {
         }
     }
     v.push("free-without-terminate".into());
+    v.push(format!("threads:{}", pairs::THREAD_STEPS));
+    for which in ["foreign", "freed", "stale"] {
+        v.push(format!("set-state:{which}"));
+    }
     v.push("cycles:1000".into());
     v
 }

@@ -1,0 +1,84 @@
+//! Every committed fuzz input, replayed on stable through the function its fuzz target calls:
+//! `fuzz/corpus/<target>/*` (the minimised corpora) and `fuzz/regressions/<target>/*` (the inputs
+//! that once failed). A panic or a broken property names the file.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::print_stdout)]
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
+
+fn fuzz_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz")
+}
+
+/// The files of `dir`, sorted; none if it does not exist.
+fn inputs(dir: &Path) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map(|d| d.filter_map(Result::ok).map(|e| e.path()).collect())
+        .unwrap_or_default();
+    files.retain(|p| p.is_file());
+    files.sort();
+    files
+}
+
+fn replay(target: &str) {
+    let corpus = inputs(&fuzz_dir().join("corpus").join(target));
+    assert!(
+        !corpus.is_empty(),
+        "fuzz/corpus/{target} is empty: the smoke would test nothing"
+    );
+    let regressions = inputs(&fuzz_dir().join("regressions").join(target));
+    let mut failures = Vec::new();
+    for file in corpus.iter().chain(&regressions) {
+        let data = std::fs::read(file).unwrap();
+        match catch_unwind(AssertUnwindSafe(|| acts_fuzz_entries::run(target, &data))) {
+            Ok(Ok(())) => {}
+            Ok(Err(why)) => failures.push(format!("{}: {why}", file.display())),
+            Err(_) => failures.push(format!("{}: panicked", file.display())),
+        }
+    }
+    println!(
+        "{target}: {} corpus and {} regression inputs replayed",
+        corpus.len(),
+        regressions.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn model_description_corpus() {
+    replay("model_description");
+}
+
+#[test]
+fn ssp_corpus() {
+    replay("ssp");
+}
+
+#[test]
+fn input_csv_corpus() {
+    replay("input_csv");
+}
+
+#[test]
+fn archive_corpus() {
+    replay("archive");
+}
+
+#[test]
+fn fmu_state_corpus() {
+    replay("fmu_state");
+}
+
+#[test]
+fn every_target_has_a_test() {
+    assert_eq!(
+        acts_fuzz_entries::TARGETS,
+        [
+            "model_description",
+            "ssp",
+            "input_csv",
+            "archive",
+            "fmu_state"
+        ]
+    );
+}
