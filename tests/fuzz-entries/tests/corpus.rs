@@ -1,10 +1,33 @@
 //! Every committed fuzz input, replayed on stable through the function its fuzz target calls:
 //! `fuzz/corpus/<target>/*` (the minimised corpora) and `fuzz/regressions/<target>/*` (the inputs
-//! that once failed). A panic or a broken property names the file.
+//! that once failed). A panic or a broken property names the file; a panic counts even where the
+//! export layer catches it at the C boundary (the fuzzer's panic hook aborts on it too).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::print_stdout)]
 
+use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+thread_local! {
+    /// Panics on this thread seen by the hook, caught or not (tests run on threads of their own).
+    static PANICS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn panics() -> usize {
+    PANICS.with(Cell::get)
+}
+
+fn count_panics() {
+    static HOOK: Once = Once::new();
+    HOOK.call_once(|| {
+        let default = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            PANICS.with(|n| n.set(n.get() + 1));
+            default(info);
+        }));
+    });
+}
 
 fn fuzz_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz")
@@ -27,10 +50,16 @@ fn replay(target: &str) {
         "fuzz/corpus/{target} is empty: the smoke would test nothing"
     );
     let regressions = inputs(&fuzz_dir().join("regressions").join(target));
+    count_panics();
     let mut failures = Vec::new();
     for file in corpus.iter().chain(&regressions) {
         let data = std::fs::read(file).unwrap();
-        match catch_unwind(AssertUnwindSafe(|| acts_fuzz_entries::run(target, &data))) {
+        let before = panics();
+        let outcome = catch_unwind(AssertUnwindSafe(|| acts_fuzz_entries::run(target, &data)));
+        match outcome {
+            Ok(Ok(())) if panics() != before => {
+                failures.push(format!("{}: panicked (caught)", file.display()))
+            }
             Ok(Ok(())) => {}
             Ok(Err(why)) => failures.push(format!("{}: {why}", file.display())),
             Err(_) => failures.push(format!("{}: panicked", file.display())),
@@ -80,5 +109,22 @@ fn every_target_has_a_test() {
             "archive",
             "fmu_state"
         ]
+    );
+}
+
+/// The known, unfixed find (fuzz/known/): it must still panic, or it belongs in regressions/.
+#[test]
+fn the_known_find_is_still_a_panic() {
+    count_panics();
+    let file = fuzz_dir().join("known/fmu_state/cableplant-bvh-index-out-of-bounds");
+    let data = std::fs::read(&file).unwrap();
+    let before = panics();
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        acts_fuzz_entries::run("fmu_state", &data)
+    }));
+    assert!(
+        panics() > before,
+        "{} no longer panics: move it to fuzz/regressions/fmu_state/",
+        file.display()
     );
 }
