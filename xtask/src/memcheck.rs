@@ -105,6 +105,10 @@ fn under_valgrind(cmd: Command, what: &str, log: &Path) -> Result<Verdict> {
         "--show-leak-kinds=definite",
         "--errors-for-leak-kinds=definite",
         "--num-callers=30",
+        // Memcheck keeps freed blocks from reuse (20 MB by default) to catch late uses; that much
+        // resident memory fails the cycles case's 8 MiB bound (HapticFeedback, InputShaper,
+        // PassivityLayer, QuadrotorController: 8-25 MiB of growth under the default, 0 errors).
+        "--freelist-vol=2000000",
     ])
     .arg(format!("--log-file={}", log.display()))
     .arg(cmd.get_program())
