@@ -15,7 +15,9 @@ use crate::person_loop;
 use crate::process::run;
 use crate::python::Venv;
 use crate::workspace::{FmuCrate, Workspace};
-use crate::{closed_loop, composed_loop, describe, docs_html, files, packaged_at, portable, Result};
+use crate::{
+    closed_loop, composed_loop, describe, docs_html, files, packaged_at, portable, Result,
+};
 
 /// One packaged FMU: where it goes, its description and the archive's bytes.
 pub struct Archive {

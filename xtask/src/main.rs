@@ -14,6 +14,9 @@
 //!   `results/bench.json` and the README's "Loop speed" block. Not part of `test`.
 //! - `montecarlo`: the paper's Monte Carlo of D3/D4 over 200 seeds, a sweep on Dask (`sweeps/`), into
 //!   `results/montecarlo-d3d4/`. Not part of `demo` or `test`.
+//! - `memcheck`: the closed loop and every FMU's 1000 instantiate/free cycles, two threads and
+//!   misplaced states under valgrind's memcheck (0 errors, 0 bytes definitely lost) into
+//!   `results/memcheck.txt`. Not part of `test`.
 //! - `describe <library>`: print the modelDescription.xml a built FMU library serves (to diff an
 //!   FMU's interface before and after a change without packaging everything).
 
@@ -30,6 +33,7 @@ mod docs_html;
 mod files;
 mod loop_plot;
 mod loop_summary;
+mod memcheck;
 mod montecarlo;
 mod packaged_at;
 mod paper_figures;
@@ -51,7 +55,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | wheel [--install] | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | memcheck | wheel [--install] | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -68,6 +72,7 @@ fn main() -> ExitCode {
         ["bench"] => bench::bench(),
         ["replay", rest @ ..] => replay::cli(rest),
         ["montecarlo"] => montecarlo::montecarlo(),
+        ["memcheck"] => memcheck::memcheck(),
         ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
             .map(|xml| print!("{xml}")),
         ["-h" | "--help" | "help"] => {
