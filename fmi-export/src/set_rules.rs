@@ -7,8 +7,10 @@
 //! refuses it too and words the error: the fast path never accepts what the full check refuses
 //! (tested value by value in every state, `tests::fast_path_agrees_with_the_full_check`).
 
-use model_description::{Causality, Initial, Variability};
+use model_description::{Causality, Variability};
 
+use crate::instance::check_settable;
+use crate::state::Mode;
 use crate::variable::{Access, Variable};
 
 /// What setting a variable leaves pending for the model.
@@ -39,7 +41,7 @@ pub(crate) struct RealRules(Vec<Option<RealRule>>);
 impl RealRules {
     /// The rules of `vars`, indexed by value reference, as `Instance::check_settable` and
     /// fmi2SetReal's value check judge them.
-    pub(crate) fn new<M>(vars: &[Variable<M>]) -> Self {
+    pub(crate) fn new<M: 'static>(vars: &[Variable<M>]) -> Self {
         RealRules(vars.iter().map(rule).collect())
     }
 
@@ -58,22 +60,23 @@ impl RealRules {
     }
 }
 
-fn rule<M>(v: &Variable<M>) -> Option<RealRule> {
+/// The rule of `v`, its states taken from the full check itself (`check_settable`) so that the
+/// two cannot disagree on when a variable may be set.
+fn rule<M: 'static>(v: &Variable<M>) -> Option<RealRule> {
     let Access::Real { set: Some(_), .. } = &v.access else {
         return None;
     };
-    if v.variability == Variability::Constant {
+    let settable_in = |mode| check_settable("fmi2SetReal", 0, v, mode).is_ok();
+    let (before_init, after_init) = (
+        settable_in(Mode::Instantiated),
+        settable_in(Mode::StepComplete),
+    );
+    if !(before_init || after_init) {
         return None;
     }
-    let before_init = matches!(v.causality, Causality::Input | Causality::Parameter)
-        || (v.causality == Causality::Local
-            && matches!(v.initial, Some(Initial::Exact | Initial::Approx)));
-    let tunable = v.variability == Variability::Tunable;
-    let after_init =
-        v.causality == Causality::Input || (v.causality == Causality::Parameter && tunable);
-    let effect = match (v.causality, tunable) {
-        (Causality::Parameter, true) => Effect::Retune,
-        (Causality::Parameter, false) => Effect::Rebuild,
+    let effect = match (v.causality, v.variability) {
+        (Causality::Parameter, Variability::Tunable) => Effect::Retune,
+        (Causality::Parameter, _) => Effect::Rebuild,
         _ => Effect::None,
     };
     Some(RealRule {
@@ -89,8 +92,8 @@ fn rule<M>(v: &Variable<M>) -> Option<RealRule> {
 #[allow(clippy::unwrap_used, clippy::indexing_slicing)]
 mod tests {
     use super::*;
-    use crate::instance::{check_real_value, check_settable};
-    use crate::state::Mode;
+    use crate::instance::check_real_value;
+    use model_description::Initial;
 
     /// Every causality, variability and initial, with and without a setter and bounds, and an
     /// Integer.
