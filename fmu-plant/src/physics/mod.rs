@@ -191,15 +191,19 @@ impl Plant {
     }
 
     /// Thrust tau_i R_Qi e3 and torque R_Qi zeta_i (both saturated) plus the disturbances (Eq. 23-24).
+    ///
+    /// Through `get_forces_mut` (the vendored rapier's patch, third-party/README.md), not `get_mut`:
+    /// a body reached by `get_mut` counts as changed in every way, and rapier then rebuilds the
+    /// joint assembly of all m cables every step.
     fn apply_forces(&mut self, inputs: &Inputs) {
         let q = &self.cfg.quad;
         let bodies = &mut self.state.sets.bodies;
-        if let Some(b) = bodies.get_mut(self.state.handles.payload) {
+        if let Some(mut b) = bodies.get_forces_mut(self.state.handles.payload) {
             b.reset_forces(false);
             b.add_force(vec3(inputs.f_payload), false);
         }
         for (i, h) in self.state.handles.quads.iter().enumerate() {
-            let Some(b) = bodies.get_mut(*h) else {
+            let Some(mut b) = bodies.get_forces_mut(*h) else {
                 continue;
             };
             let tau = inputs.thrust.get(i).copied().unwrap_or(0.0);
@@ -211,7 +215,7 @@ impl Plant {
                 zeta[2].clamp(-q.torque_max[2], q.torque_max[2]),
             );
             let f_ext = vec3(inputs.f_quad.get(i).copied().unwrap_or([0.0; 3]));
-            let r = *b.rotation();
+            let r = *b.body().rotation();
             b.reset_forces(false);
             b.reset_torques(false);
             b.add_force(r * (Vector::Z * tau) + f_ext, false);
