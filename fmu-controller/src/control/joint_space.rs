@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::model::rotation::{e_inverse, rpy_from_rotation, wrap_angle};
+use crate::model::rotation::{e_inverse_from, rpy_from_rotation, wrap_angle};
 use crate::model::QuadParams;
 
 /// Gains of Eq. 43-44.
@@ -83,6 +83,39 @@ pub struct UavCommand {
     pub rpy_ref: Vector3<f64>,
 }
 
+/// The measured roll-pitch-yaw v = (phi, theta, psi) of one quadrotor (rad) with the sines and
+/// cosines of phi and theta that Eq. 43 (thrust) and Eq. 44 (E^{-1}(v)) read.
+struct MeasuredAttitude {
+    v: Vector3<f64>,
+    sin_phi: f64,
+    cos_phi: f64,
+    sin_theta: f64,
+    cos_theta: f64,
+}
+
+impl MeasuredAttitude {
+    fn of(state: &UavState) -> Self {
+        let v = rpy_from_rotation(&state.r);
+        let (sin_phi, cos_phi) = v.x.sin_cos();
+        let (sin_theta, cos_theta) = v.y.sin_cos();
+        MeasuredAttitude {
+            v,
+            sin_phi,
+            cos_phi,
+            sin_theta,
+            cos_theta,
+        }
+    }
+
+    /// E^{-1}(v) of Eq. 44 from the sines held here.
+    fn e_inverse(&self) -> Matrix3<f64> {
+        e_inverse_from(
+            (self.sin_phi, self.cos_phi),
+            (self.sin_theta, self.cos_theta),
+        )
+    }
+}
+
 /// Eq. 43-44 for one quadrotor.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointSpaceController {
@@ -115,9 +148,23 @@ impl JointSpaceController {
         state: &UavState,
         yaw_ref: f64,
     ) -> (f64, Vector3<f64>) {
-        let v = rpy_from_rotation(&state.r);
+        self.position_loop_at(f, &MeasuredAttitude::of(state), yaw_ref)
+    }
+
+    /// Eq. 44: zeta_i = J_i (-k_d omega_b + k_p E^{-1}(v) (v_r - v)) (N m, body frame).
+    pub fn attitude_loop(&self, rpy_ref: &Vector3<f64>, state: &UavState) -> Vector3<f64> {
+        self.attitude_loop_at(rpy_ref, state, &MeasuredAttitude::of(state))
+    }
+
+    /// [`JointSpaceController::position_loop`] with the measured attitude's angles given.
+    fn position_loop_at(
+        &self,
+        f: &Vector3<f64>,
+        att: &MeasuredAttitude,
+        yaw_ref: f64,
+    ) -> (f64, Vector3<f64>) {
         // Near-vertical thrust direction assumed by [26]; the floor keeps tau bounded if tilted.
-        let tilt = (v.x.cos() * v.y.cos()).max(0.5);
+        let tilt = (att.cos_phi * att.cos_theta).max(0.5);
         let thrust = (f.z / tilt).max(0.0);
         let norm = f.norm();
         if norm < 1e-9 {
@@ -131,12 +178,16 @@ impl JointSpaceController {
         (thrust, Vector3::new(phi_r, theta_r, yaw_ref))
     }
 
-    /// Eq. 44: zeta_i = J_i (-k_d omega_b + k_p E^{-1}(v) (v_r - v)) (N m, body frame).
-    pub fn attitude_loop(&self, rpy_ref: &Vector3<f64>, state: &UavState) -> Vector3<f64> {
-        let v = rpy_from_rotation(&state.r);
-        let mut e = rpy_ref - v;
+    /// [`JointSpaceController::attitude_loop`] with the measured attitude's angles given.
+    fn attitude_loop_at(
+        &self,
+        rpy_ref: &Vector3<f64>,
+        state: &UavState,
+        att: &MeasuredAttitude,
+    ) -> Vector3<f64> {
+        let mut e = rpy_ref - att.v;
         e.z = wrap_angle(e.z);
-        let alpha = -state.omega_b * self.gains.kd + e_inverse(&v) * e * self.gains.kp;
+        let alpha = -state.omega_b * self.gains.kd + att.e_inverse() * e * self.gains.kp;
         self.quad.inertia.component_mul(&alpha)
     }
 
@@ -149,10 +200,12 @@ impl JointSpaceController {
         t_r: f64,
     ) -> UavCommand {
         let f = self.rotor_force(reference, state, n, t_r);
-        let (thrust, rpy_ref) = self.position_loop(&f, state, reference.yaw);
+        // Both loops read the measured roll-pitch-yaw: its angles and their sines once.
+        let att = MeasuredAttitude::of(state);
+        let (thrust, rpy_ref) = self.position_loop_at(&f, &att, reference.yaw);
         UavCommand {
             thrust,
-            torque: self.attitude_loop(&rpy_ref, state),
+            torque: self.attitude_loop_at(&rpy_ref, state, &att),
             rpy_ref,
         }
     }

@@ -53,6 +53,11 @@ pub fn world_omega_from_rpy_rates(v: &Vector3<f64>, v_dot: &Vector3<f64>) -> Vec
 pub fn e_inverse(v: &Vector3<f64>) -> Matrix3<f64> {
     let (sf, cf) = v.x.sin_cos();
     let (st, ct) = v.y.sin_cos();
+    e_inverse_from((sf, cf), (st, ct))
+}
+
+/// E^{-1}(v) from (sin phi, cos phi) and (sin theta, cos theta), for a caller that has them.
+pub fn e_inverse_from((sf, cf): (f64, f64), (st, ct): (f64, f64)) -> Matrix3<f64> {
     Matrix3::new(1.0, 0.0, -st, 0.0, cf, sf * ct, 0.0, -sf, cf * ct)
 }
 

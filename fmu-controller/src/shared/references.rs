@@ -91,6 +91,8 @@ pub struct ReferenceGenerator {
     alpha_p: Vec<f64>,
     /// Output at the current time.
     pub payload: PayloadReference,
+    /// Roll-pitch-yaw of `payload.r` (rad): derived, kept with it (not part of the state).
+    rpy: Vector3<f64>,
     pub cables: Vec<CableReference>,
     pub diagnostics: Diagnostics,
 }
@@ -136,6 +138,7 @@ impl ReferenceGenerator {
             last: None,
             alpha_p: params.azimuths.clone(),
             payload: PayloadReference::hold(p_0, r_0),
+            rpy: rpy_from_rotation(&r_0),
             cables: vec![cable; params.m()],
             diagnostics: Diagnostics {
                 ratio_trn: 1.0,
@@ -170,6 +173,7 @@ impl ReferenceGenerator {
         self.done = s.done;
         self.last = s.last;
         self.payload = s.payload;
+        self.rpy = rpy_from_rotation(&self.payload.r);
         self.cables = s.cables;
         self.diagnostics = s.diagnostics;
         Ok(())
@@ -181,7 +185,12 @@ impl ReferenceGenerator {
 
     /// omega_hmn (F_W) from the operator's roll-pitch-yaw rates, at the reference attitude (4.1.1).
     pub fn omega_hmn(&self, rpy_rate: &Vector3<f64>) -> Vector3<f64> {
-        world_omega_from_rpy_rates(&rpy_from_rotation(&self.payload.r), rpy_rate)
+        world_omega_from_rpy_rates(&self.rpy, rpy_rate)
+    }
+
+    /// Roll-pitch-yaw (Z-Y-X, rad) of the payload reference attitude at the current time.
+    pub fn rpy(&self) -> &Vector3<f64> {
+        &self.rpy
     }
 
     fn advance(&mut self, cmd: &HumanCommand) {
@@ -221,7 +230,8 @@ impl ReferenceGenerator {
             x_dot: nalgebra::Vector6::new(p_dot.x, p_dot.y, p_dot.z, omega.x, omega.y, omega.z),
             x_ddot: x.x_ddot(),
         };
-        let yaw = rpy_from_rotation(&r).z;
+        self.rpy = rpy_from_rotation(&r);
+        let yaw = self.rpy.z;
         let cables = self.chain.cables().iter().zip(self.chain.anchors());
         let omega_obs = self.chain.obstacles().omega_obs();
         for (i, (out, (c, a))) in self.cables.iter_mut().zip(cables).enumerate() {

@@ -70,10 +70,18 @@ impl Problem {
         {
             return Err(InputError::Dimension);
         }
-        let all_finite = wrench_matrix.iter().all(|v| v.is_finite())
-            && [w_r, t_min, t_max]
-                .iter()
-                .all(|s| s.iter().all(|v| v.is_finite()));
+        // Copied first (same shape, checked above), then checked in the contiguous copy: a
+        // matrix iterator over any storage costs several times the copy. W of a rejected problem
+        // stays in `w`, which no solver reads before the next accepted load.
+        let columns = self.w.as_mut_slice().chunks_exact_mut(n.max(1));
+        for (dst, src) in columns.zip(wrench_matrix.column_iter()) {
+            for (d, x) in dst.iter_mut().zip(src.iter()) {
+                *d = *x;
+            }
+        }
+        let all_finite = [self.w.as_slice(), w_r, t_min, t_max]
+            .iter()
+            .all(|s| s.iter().all(|v| v.is_finite()));
         if !all_finite || !alpha.is_finite() {
             return Err(InputError::NotFinite);
         }
@@ -82,10 +90,6 @@ impl Problem {
         }
         if !(0.0..=1.0).contains(&alpha) {
             return Err(InputError::Alpha);
-        }
-        // Column-major on both sides, same shape: an element-wise copy.
-        for (dst, src) in self.w.iter_mut().zip(wrench_matrix.iter()) {
-            *dst = *src;
         }
         self.w_r.copy_from_slice(w_r);
         self.t_min.copy_from_slice(t_min);
@@ -98,11 +102,14 @@ impl Problem {
 
     /// max_k |(W t - w_r)_k|: the residual of Eq. 40.
     pub fn equality_residual(&self, t: &[f64]) -> f64 {
-        self.w
-            .row_iter()
-            .zip(&self.w_r)
-            .map(|(row, w_k)| {
-                let wt: f64 = row.iter().zip(t).map(|(a, b)| a * b).sum();
+        // Row k of the column-major W: every n-th entry from k.
+        let (w, n) = (self.w.as_slice(), self.n());
+        self.w_r
+            .iter()
+            .enumerate()
+            .map(|(k, w_k)| {
+                let row = w.iter().skip(k).step_by(n.max(1));
+                let wt: f64 = row.zip(t).map(|(a, b)| a * b).sum();
                 (wt - w_k).abs()
             })
             .fold(0.0, f64::max)

@@ -10,11 +10,10 @@ use nalgebra::Vector3;
 
 use super::signals::{payload_inputs, tension_inputs, wrench_unit};
 use super::{read, SharedControllerFmu as Fmu};
-use crate::model::rotation::rpy_from_rotation;
 
 /// Component k of the payload reference's roll-pitch-yaw (Z-Y-X, rad).
 fn reference_rpy(s: &Fmu, k: usize) -> f64 {
-    let rpy = rpy_from_rotation(&s.controller.references.payload.r);
+    let rpy = s.controller.references.rpy();
     rpy.get(k).copied().unwrap_or(f64::NAN)
 }
 
