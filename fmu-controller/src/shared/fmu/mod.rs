@@ -32,6 +32,7 @@ use crate::reference::Reading;
 use crate::tension::Solver;
 
 mod diagnostics;
+mod outputs;
 mod parameters;
 mod signals;
 mod state;
@@ -56,6 +57,8 @@ pub struct SharedControllerFmu {
     built_world: String,
     /// fmi2ExitInitializationMode is done: from here on the controller runs from its start.
     initialized: bool,
+    /// The Real outputs by slot (`outputs::slot`), as of the last output computation.
+    reals: Vec<f64>,
 }
 
 /// The obstacles named by the `world` parameter ([`World::resolve`]: the rule both FMUs share).
@@ -148,7 +151,7 @@ impl Model for SharedControllerFmu {
         let mut controller = SharedController::new(params.clone(), &obstacles, 0.0, &measured)?;
         let operator = Operator::default();
         controller.evaluate(&measured, &operator);
-        Ok(SharedControllerFmu {
+        let mut fmu = SharedControllerFmu {
             params,
             solver_code: 0,
             measured,
@@ -160,7 +163,10 @@ impl Model for SharedControllerFmu {
             controller,
             built_world: DEFAULT_WORLD.to_string(),
             initialized: false,
-        })
+            reals: vec![f64::NAN; outputs::slot::REALS],
+        };
+        fmu.publish();
+        Ok(fmu)
     }
 
     /// Builds the controller from the parameters as set, at the measured pose; reads the world
@@ -182,6 +188,7 @@ impl Model for SharedControllerFmu {
         self.params = params;
         self.controller = controller;
         self.built_world.clone_from(&self.world);
+        self.publish();
         Ok(())
     }
 
@@ -204,13 +211,19 @@ impl Model for SharedControllerFmu {
             self.controller.restart(t, &self.measured)?;
         }
         self.controller.evaluate(&self.measured, &self.operator);
+        self.publish();
         Ok(())
+    }
+
+    fn real_outputs(&self) -> &[f64] {
+        &self.reals
     }
 
     fn do_step(&mut self, _ctx: &Context, t: f64, h: f64) -> Result<StepOutcome, String> {
         self.controller.step(t, h, &self.operator)?;
         self.sync_measured();
         self.controller.evaluate(&self.measured, &self.operator);
+        self.publish();
         Ok(StepOutcome::Completed)
     }
 
@@ -224,6 +237,8 @@ impl Model for SharedControllerFmu {
     }
 
     fn load_state(&mut self, ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
-        self.load(ctx, input)
+        self.load(ctx, input)?;
+        self.publish();
+        Ok(())
     }
 }

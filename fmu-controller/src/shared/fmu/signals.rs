@@ -7,7 +7,8 @@ use acts_interface::{signals as sig, M};
 use fmi_export::place;
 use fmi_export::table::Table;
 
-use super::{read, SharedControllerFmu as Fmu};
+use super::outputs::slot;
+use super::SharedControllerFmu as Fmu;
 
 /// The interface's description of every input of this FMU.
 fn catalogue() -> Vec<sig::Signal> {
@@ -116,9 +117,9 @@ fn haptic_inputs() -> Vec<String> {
 pub(super) fn commands(t: &mut Table<Fmu>) {
     for i in 0..M {
         let (thrust_deps, torque_deps) = (thrust_inputs(i), torque_inputs(i));
-        t.output(sig::quad_thrust(i), "N", "thrust tau_i along body +z (Eq. 43)", &thrust_deps, read(place!(s.controller.out.commands[i].thrust)));
-        for k in 0..3 { t.output(sig::quad_torque(i, k), "N.m", "body torque zeta_i (Eq. 44), NWU body frame", &torque_deps, read(place!(s.controller.out.commands[i].torque[k]))); }
+        t.output_slot(sig::quad_thrust(i), "N", "thrust tau_i along body +z (Eq. 43)", &thrust_deps, slot::quad(i));
+        for k in 0..3 { t.output_slot(sig::quad_torque(i, k), "N.m", "body torque zeta_i (Eq. 44), NWU body frame", &torque_deps, slot::quad(i) + 1 + k); }
     }
     let haptic_deps = haptic_inputs();
-    for k in 0..6 { t.output(sig::haptic_force(k), wrench_unit(k), "haptic wrench tau_HD (Eq. 47)", &haptic_deps, read(place!(s.controller.out.haptic[k]))); }
+    for k in 0..6 { t.output_slot(sig::haptic_force(k), wrench_unit(k), "haptic wrench tau_HD (Eq. 47)", &haptic_deps, slot::HAPTIC + k); }
 }
