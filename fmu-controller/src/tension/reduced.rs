@@ -64,26 +64,14 @@ impl NullSpace {
         }
     }
 
-    /// Dimension of the search space, m - n.
-    pub fn dim(&self) -> usize {
-        self.q_t.nrows()
-    }
-
     /// Builds t_p, Q and the data of Eq. 51-56 for `problem`. Returns false if W is rank deficient.
     pub fn compute(&mut self, problem: &Problem) -> bool {
-        self.a.tr_copy_from(&problem.w);
-        self.h.fill_with_identity();
-        let n = self.a.ncols();
-        for k in 0..n {
-            self.householder_step(k);
-        }
+        self.factor(problem.w.as_slice());
         if !self.full_rank() {
             return false;
         }
         self.solve_r_transposed(&problem.w_r);
-        let n_cols = self.h.columns(0, n);
-        self.t_p.gemv(1.0, &n_cols, &self.y, 0.0);
-        self.q_t.tr_copy_from(&self.h.columns(n, self.dim()));
+        self.particular_and_basis();
         self.reduce_bounds(problem);
         true
     }
@@ -99,42 +87,40 @@ impl NullSpace {
         }
     }
 
-    /// One Householder reflection P = I - 2 v v^T zeroing a[k+1.., k]; applied to a and accumulated in h.
-    fn householder_step(&mut self, k: usize) {
-        let m = self.a.nrows();
-        let len = m - k;
-        let mut x = self.a.view_mut((k, k), (len, 1));
-        let norm = x.norm();
-        if norm == 0.0 {
+    /// The Householder QR of W^T = H [R; 0] (`w`: W, column-major) into `a` (R) and `h` (H). The
+    /// formations of this crate are specialised (m and n constants: LLVM unrolls the short
+    /// loops), every other shape runs the same code with m and n read at run time.
+    fn factor(&mut self, w: &[f64]) {
+        let (m, n) = self.a.shape();
+        let a = self.a.as_mut_slice();
+        let h = self.h.as_mut_slice();
+        let work = (self.v.as_mut_slice(), self.hv.as_mut_slice());
+        match (m, n) {
+            (8, 6) => householder_qr(w, a, h, work, 8, 6),
+            (12, 6) => householder_qr(w, a, h, work, 12, 6),
+            (16, 6) => householder_qr(w, a, h, work, 16, 6),
+            _ => householder_qr(w, a, h, work, m, n),
+        }
+    }
+
+    /// t_p = H[:, ..n] y and Q^T = H[:, n..]^T from the accumulated reflections.
+    fn particular_and_basis(&mut self) {
+        let m = self.h.nrows();
+        let n = self.y.len();
+        let Some((range, kernel)) = self.h.as_slice().split_at_checked(n * m) else {
             return;
+        };
+        gemv(range, m, self.y.as_slice(), self.t_p.as_mut_slice());
+        let r = self.q_t.nrows();
+        for (i, q_i) in self
+            .q_t
+            .as_mut_slice()
+            .chunks_exact_mut(r.max(1))
+            .enumerate()
+        {
+            let row_of_h = kernel.iter().skip(i).step_by(m.max(1));
+            q_i.iter_mut().zip(row_of_h).for_each(|(q, h)| *q = *h);
         }
-        let x0 = x.get(0).copied().unwrap_or(0.0);
-        // alpha = -sign(x0) ||x|| avoids cancellation in v = x - alpha e_1.
-        let alpha = if x0 >= 0.0 { -norm } else { norm };
-        let mut v = self.v.rows_mut(0, len);
-        v.copy_from(&x);
-        if let Some(v0) = v.get_mut(0) {
-            *v0 -= alpha;
-        }
-        let v_norm = v.norm();
-        if v_norm == 0.0 {
-            return;
-        }
-        v /= v_norm;
-        x.fill(0.0);
-        if let Some(x0) = x.get_mut(0) {
-            *x0 = alpha;
-        }
-        let n = self.a.ncols();
-        let mut rest = self.a.view_mut((k, k + 1), (len, n - k - 1));
-        for mut col in rest.column_iter_mut() {
-            let c = v.dot(&col);
-            col.axpy(-2.0 * c, &v, 1.0);
-        }
-        // H <- H P: H[:, k..] -= 2 (H[:, k..] v) v^T.
-        let mut h_k = self.h.columns_mut(k, len);
-        self.hv.gemv(1.0, &h_k, &v, 0.0);
-        h_k.ger(-2.0, &self.hv, &v, 1.0);
     }
 
     /// Whether every |R_kk| is above RANK_TOL times the largest.
@@ -149,12 +135,13 @@ impl NullSpace {
 
     /// Forward substitution R^T y = w_r (R upper triangular, so R^T is lower).
     fn solve_r_transposed(&mut self, w_r: &[f64]) {
-        let n = self.a.ncols();
-        for (k, w_k) in w_r.iter().enumerate().take(n) {
-            let r_col = self.a.view((0, k), (k, 1));
-            let partial = r_col.dot(&self.y.rows(0, k));
-            let r_kk = self.a.get((k, k)).copied().unwrap_or(1.0);
-            if let Some(y_k) = self.y.get_mut(k) {
+        let m = self.a.nrows();
+        let (a, y) = (self.a.as_slice(), self.y.as_mut_slice());
+        for (k, (w_k, r_k)) in w_r.iter().zip(a.chunks_exact(m)).enumerate() {
+            let (done, rest) = y.split_at_mut(k);
+            let partial = dot(r_k.get(..k).unwrap_or_default(), done);
+            let r_kk = r_k.get(k).copied().unwrap_or(1.0);
+            if let Some(y_k) = rest.first_mut() {
                 *y_k = (w_k - partial) / r_kk;
             }
         }
@@ -179,6 +166,143 @@ impl NullSpace {
             *hi = t_hi - tp;
             *na = t_t - tp;
         }
-        self.lambda_0.gemv(1.0, &self.q_t, &self.n_alpha, 0.0);
+        let r = self.q_t.nrows();
+        let (q_t, n_alpha) = (self.q_t.as_slice(), self.n_alpha.as_slice());
+        gemv(q_t, r, n_alpha, self.lambda_0.as_mut_slice());
+    }
+}
+
+/// a . b as nalgebra's `dot` sums it (8 interleaved partial sums over each full block of 8, added
+/// pairwise, then the tail in order), so that results stay bit for bit.
+#[inline(always)]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0_f64; 8];
+    let (blocks_a, blocks_b) = (a.chunks_exact(8), b.chunks_exact(8));
+    let (tail_a, tail_b) = (blocks_a.remainder(), blocks_b.remainder());
+    for (xa, xb) in blocks_a.zip(blocks_b) {
+        for ((s, p), q) in acc.iter_mut().zip(xa).zip(xb) {
+            *s += p * q;
+        }
+    }
+    let [a0, a1, a2, a3, a4, a5, a6, a7] = acc;
+    let mut res = 0.0;
+    res += a0 + a4;
+    res += a1 + a5;
+    res += a2 + a6;
+    res += a3 + a7;
+    for (p, q) in tail_a.iter().zip(tail_b) {
+        res += p * q;
+    }
+    res
+}
+
+/// ||x||, as nalgebra's `norm`: the square root of `0.0 + x . x`.
+#[inline(always)]
+fn norm(x: &[f64]) -> f64 {
+    (0.0 + dot(x, x)).sqrt()
+}
+
+/// y = (s x) + y, nalgebra's `axpy(s, x, 1)` (IEEE addition commutes: the same bits).
+#[inline(always)]
+fn axpy(s: f64, x: &[f64], y: &mut [f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += s * xi;
+    }
+}
+
+/// y = A x for the column-major A with `rows` rows and x.len() columns, column by column as
+/// nalgebra's `gemv(1, A, x, 0)`: y = A[:, 0] x_0, then y = A[:, j] x_j + y.
+#[inline(always)]
+fn gemv(a: &[f64], rows: usize, x: &[f64], y: &mut [f64]) {
+    let mut cols = a.chunks_exact(rows.max(1)).zip(x);
+    if let Some((col, x0)) = cols.next() {
+        for (yi, aij) in y.iter_mut().zip(col) {
+            *yi = aij * x0;
+        }
+    }
+    for (col, xj) in cols {
+        axpy(*xj, col, y);
+    }
+}
+
+/// [`NullSpace::factor`]: W (n x m) into the column-major m x n `a` = W^T, the m x m `h` = I,
+/// then the n reflections.
+#[inline(always)]
+fn householder_qr(
+    w: &[f64],
+    a: &mut [f64],
+    h: &mut [f64],
+    (v, hv): (&mut [f64], &mut [f64]),
+    m: usize,
+    n: usize,
+) {
+    for (j, col) in a.chunks_exact_mut(m).enumerate() {
+        let row_of_w = w.iter().skip(j).step_by(n.max(1));
+        col.iter_mut().zip(row_of_w).for_each(|(x, w)| *x = *w);
+    }
+    h.fill(0.0);
+    h.iter_mut().step_by(m + 1).for_each(|d| *d = 1.0);
+    for k in 0..n {
+        householder_step(a, h, (v, hv), m, k);
+    }
+}
+
+/// One Householder reflection P = I - 2 v v^T zeroing a[k+1.., k]; applied to a and accumulated
+/// in h.
+///
+/// On the column-major slices of the workspace: through nalgebra's views and BLAS-like calls
+/// this was most of the controller's tension step, in index arithmetic. The arithmetic is
+/// nalgebra's, operation for operation ([`dot`], axpy `y = (a x) + y`, gemv column by column),
+/// so Q and t_p are bit for bit what `norm`, `dot`, `axpy`, `gemv` and `ger` gave.
+#[inline(always)]
+fn householder_step(
+    a: &mut [f64],
+    h: &mut [f64],
+    (v, hv): (&mut [f64], &mut [f64]),
+    m: usize,
+    k: usize,
+) {
+    let Some((head, rest)) = a.split_at_mut_checked((k + 1) * m) else {
+        return;
+    };
+    let Some(x) = head.get_mut(k * m + k..) else {
+        return;
+    };
+    let x_norm = norm(x);
+    if x_norm == 0.0 {
+        return;
+    }
+    let x0 = x.first().copied().unwrap_or(0.0);
+    // alpha = -sign(x0) ||x|| avoids cancellation in v = x - alpha e_1.
+    let alpha = if x0 >= 0.0 { -x_norm } else { x_norm };
+    let Some(v) = v.get_mut(..m - k) else {
+        return;
+    };
+    v.copy_from_slice(x);
+    if let Some(v0) = v.first_mut() {
+        *v0 -= alpha;
+    }
+    let v_norm = norm(v);
+    if v_norm == 0.0 {
+        return;
+    }
+    v.iter_mut().for_each(|e| *e /= v_norm);
+    x.fill(0.0);
+    if let Some(x0) = x.first_mut() {
+        *x0 = alpha;
+    }
+    for col in rest.chunks_exact_mut(m) {
+        let col = col.get_mut(k..).unwrap_or_default();
+        let c = dot(v, col);
+        axpy(-2.0 * c, v, col);
+    }
+    // H <- H P: H[:, k..] -= 2 (H[:, k..] v) v^T.
+    let h_k = h.get_mut(k * m..).unwrap_or_default();
+    let Some(hv) = hv.get_mut(..m) else {
+        return;
+    };
+    gemv(h_k, m, v, hv);
+    for (col, vj) in h_k.chunks_exact_mut(m).zip(v.iter()) {
+        axpy(-2.0 * vj, hv, col);
     }
 }
