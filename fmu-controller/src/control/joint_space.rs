@@ -148,7 +148,7 @@ impl JointSpaceController {
         state: &UavState,
         yaw_ref: f64,
     ) -> (f64, Vector3<f64>) {
-        self.position_loop_at(f, &MeasuredAttitude::of(state), yaw_ref)
+        self.position_loop_at(f, &MeasuredAttitude::of(state), yaw_ref, yaw_ref.sin_cos())
     }
 
     /// Eq. 44: zeta_i = J_i (-k_d omega_b + k_p E^{-1}(v) (v_r - v)) (N m, body frame).
@@ -162,6 +162,7 @@ impl JointSpaceController {
         f: &Vector3<f64>,
         att: &MeasuredAttitude,
         yaw_ref: f64,
+        (s, c): (f64, f64),
     ) -> (f64, Vector3<f64>) {
         // Near-vertical thrust direction assumed by [26]; the floor keeps tau bounded if tilted.
         let tilt = (att.cos_phi * att.cos_theta).max(0.5);
@@ -170,7 +171,6 @@ impl JointSpaceController {
         if norm < 1e-9 {
             return (thrust, Vector3::new(0.0, 0.0, yaw_ref));
         }
-        let (s, c) = yaw_ref.sin_cos();
         let u = Vector3::new(c * f.x + s * f.y, -s * f.x + c * f.y, f.z) / norm;
         let max = self.gains.max_tilt;
         let phi_r = (-u.y).clamp(-1.0, 1.0).asin().clamp(-max, max);
@@ -199,10 +199,23 @@ impl JointSpaceController {
         n: &Vector3<f64>,
         t_r: f64,
     ) -> UavCommand {
+        self.command_at_yaw(reference, state, n, t_r, reference.yaw.sin_cos())
+    }
+
+    /// [`JointSpaceController::command`] with (sin, cos) of the yaw reference psi_r given: the
+    /// formation's quadrotors share it, so the shared controller computes it once a step.
+    pub fn command_at_yaw(
+        &self,
+        reference: &UavReference,
+        state: &UavState,
+        n: &Vector3<f64>,
+        t_r: f64,
+        yaw_sc: (f64, f64),
+    ) -> UavCommand {
         let f = self.rotor_force(reference, state, n, t_r);
         // Both loops read the measured roll-pitch-yaw: its angles and their sines once.
         let att = MeasuredAttitude::of(state);
-        let (thrust, rpy_ref) = self.position_loop_at(&f, &att, reference.yaw);
+        let (thrust, rpy_ref) = self.position_loop_at(&f, &att, reference.yaw, yaw_sc);
         UavCommand {
             thrust,
             torque: self.attitude_loop_at(&rpy_ref, state, &att),

@@ -27,7 +27,7 @@ use super::internal_motion::{
     CableReference, InternalMotionGenerator, InternalMotionParams, PayloadAttitude,
 };
 use super::payload_trajectory::{PayloadReference, PayloadTrajectory, PayloadTrajectoryParams};
-use super::spherical::direction;
+use super::spherical::{direction, direction_sc, SinCos};
 use crate::input_shaper::{RangeLimiter, RangeParams, RangeSample, RangeState};
 use crate::inputs::obstacle::ObstacleStateRef;
 use crate::inputs::{HumanCommand, HumanInputs, ObstacleAvoidance, ObstacleParams, ObstacleState};
@@ -182,6 +182,8 @@ pub struct ReferenceChain {
     b_world: Vec<Vector3<f64>>,
     n_des: Vec<Vector3<f64>>,
     anchors: Vec<AnchorReference>,
+    /// sin and cos of ^P alpha_des,i: constants of the formation.
+    alpha_sc: Vec<SinCos>,
 }
 
 impl ReferenceChain {
@@ -211,6 +213,7 @@ impl ReferenceChain {
             b_world: vec![Vector3::zeros(); m],
             n_des: vec![Vector3::zeros(); m],
             anchors: vec![AnchorReference::default(); m],
+            alpha_sc: formation.alpha_p.iter().map(|a| a.sin_cos()).collect(),
             formation,
         })
     }
@@ -225,15 +228,16 @@ impl ReferenceChain {
             ObstacleSource::Measured { p, r, n } => self.obstacles.update(p, r, n),
         }
         let eta = self.elevation.sample(human.eta_dot);
+        let eta_sc = eta.eta_des.sin_cos();
         for (((bw, b), nd), a) in self
             .b_world
             .iter_mut()
             .zip(&self.formation.b_p)
             .zip(self.n_des.iter_mut())
-            .zip(&self.formation.alpha_p)
+            .zip(&self.alpha_sc)
         {
             *bw = r * b;
-            *nd = r * direction(eta.eta_des, *a);
+            *nd = r * direction_sc(eta_sc, *a);
         }
         let v = human.p_dot + self.obstacles.p_dot_obs();
         let dib = self.dib.filter(

@@ -40,7 +40,9 @@ use serde::{Deserialize, Serialize};
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::spherical::{angle_accelerations, angle_rates, angles, d_direction_d_eta, direction};
+use super::spherical::{
+    angle_accelerations, angle_rates, angles, d_direction_d_eta_sc, direction_sc, SinCos,
+};
 use crate::input_shaper::RangeSample;
 use crate::model::kinematics::{n_ddot, n_dot};
 use crate::model::rotation::wrap_angle;
@@ -116,11 +118,12 @@ struct Desired {
     alpha: (f64, f64, f64),
 }
 
-/// n_des and its derivatives in F_W for ^P eta (with rates) and ^P alpha (constant).
-fn desired(att: &PayloadAttitude, eta: &RangeSample, alpha_p: f64) -> Desired {
-    let (e, e_dot, e_ddot) = (eta.eta_des, eta.eta_dot_des, eta.eta_ddot_des);
-    let pn = direction(e, alpha_p);
-    let dn = d_direction_d_eta(e, alpha_p);
+/// n_des and its derivatives in F_W for ^P eta (with rates; `eta_sc` the sine and cosine of
+/// eta_des) and ^P alpha (constant; `alpha_sc` its sine and cosine).
+fn desired(att: &PayloadAttitude, eta: &RangeSample, eta_sc: SinCos, alpha_sc: SinCos) -> Desired {
+    let (e_dot, e_ddot) = (eta.eta_dot_des, eta.eta_ddot_des);
+    let pn = direction_sc(eta_sc, alpha_sc);
+    let dn = d_direction_d_eta_sc(eta_sc, alpha_sc);
     // d^2 n / d eta^2 = -(cos e cos a, cos e sin a, sin e) = -n.
     let pn_dot = dn * e_dot;
     let pn_ddot = dn * e_ddot - pn * (e_dot * e_dot);
@@ -190,8 +193,8 @@ fn rotate(n: &Vector3<f64>, phi: &Vector3<f64>) -> Vector3<f64> {
 #[derive(Clone, Debug)]
 pub struct InternalMotionGenerator {
     params: InternalMotionParams,
-    /// ^P alpha_des,i (rad).
-    alpha_p: Vec<f64>,
+    /// sin and cos of ^P alpha_des,i (rad).
+    alpha_sc: Vec<SinCos>,
     /// n_ref,i(k) (unit), F_W.
     n_ref: Vec<Vector3<f64>>,
     out: Vec<CableReference>,
@@ -221,7 +224,7 @@ impl InternalMotionGenerator {
             .collect::<Result<Vec<_>, _>>()?;
         Ok(InternalMotionGenerator {
             params,
-            alpha_p: alpha_p.to_vec(),
+            alpha_sc: alpha_p.iter().map(|a| a.sin_cos()).collect(),
             out: vec![CableReference::default(); n_ref.len()],
             n_ref,
         })
@@ -244,11 +247,12 @@ impl InternalMotionGenerator {
     ) -> &[CableReference] {
         let p = self.params;
         let zero = Vector3::zeros();
+        let eta_sc = eta.eta_des.sin_cos();
         for (i, (n, out)) in self.n_ref.iter_mut().zip(self.out.iter_mut()).enumerate() {
-            let alpha_p = self.alpha_p.get(i).copied().unwrap_or(0.0);
+            let alpha_sc = self.alpha_sc.get(i).copied().unwrap_or((0.0, 1.0));
             let w_obs = omega_obs.get(i).unwrap_or(&zero);
             let w_dot_obs = omega_dot_obs.get(i).unwrap_or(&zero);
-            let des = desired(att, eta, alpha_p);
+            let des = desired(att, eta, eta_sc, alpha_sc);
             let (w_hmn, w_dot_hmn, eta_ref, alpha_ref) = tracking(&p, n, &des, w_obs);
             // Eq. 29, then Eq. 6-7.
             let omega = w_obs + w_hmn;

@@ -17,17 +17,27 @@ use nalgebra::Vector3;
 /// Smallest horizontal norm r = cos(eta) for which the angle rates are computed.
 pub const MIN_HORIZONTAL: f64 = 1e-6;
 
+/// (sin, cos) of an angle: the constant azimuths' are computed once, the common elevation's once
+/// per sample, instead of once per cable and use.
+pub type SinCos = (f64, f64);
+
 /// Eq. 26: the unit direction of elevation `eta` and azimuth `alpha` (rad).
 pub fn direction(eta: f64, alpha: f64) -> Vector3<f64> {
-    let (se, ce) = eta.sin_cos();
-    let (sa, ca) = alpha.sin_cos();
+    direction_sc(eta.sin_cos(), alpha.sin_cos())
+}
+
+/// Eq. 26 from the sines and cosines of eta and alpha.
+pub fn direction_sc((se, ce): SinCos, (sa, ca): SinCos) -> Vector3<f64> {
     Vector3::new(ce * ca, ce * sa, se)
 }
 
 /// d n / d eta of Eq. 26.
 pub fn d_direction_d_eta(eta: f64, alpha: f64) -> Vector3<f64> {
-    let (se, ce) = eta.sin_cos();
-    let (sa, ca) = alpha.sin_cos();
+    d_direction_d_eta_sc(eta.sin_cos(), alpha.sin_cos())
+}
+
+/// d n / d eta of Eq. 26 from the sines and cosines of eta and alpha.
+pub fn d_direction_d_eta_sc((se, ce): SinCos, (sa, ca): SinCos) -> Vector3<f64> {
     Vector3::new(-se * ca, -se * sa, ce)
 }
 

@@ -303,8 +303,13 @@ impl SharedController {
             .zip(&measured.quads)
             .zip(&self.out.n)
             .zip(&self.out.tensions);
+        // Every quadrotor's yaw reference is the payload's: its sine and cosine once.
+        let mut yaw = (f64::NAN, (0.0, 1.0));
         for (cmd, (((c, quad), n), t_r)) in self.out.commands.iter_mut().zip(cables) {
-            *cmd = self.joint.command(&c.uav, quad, n, *t_r);
+            if c.uav.yaw.to_bits() != yaw.0.to_bits() {
+                yaw = (c.uav.yaw, c.uav.yaw.sin_cos());
+            }
+            *cmd = self.joint.command_at_yaw(&c.uav, quad, n, *t_r, yaw.1);
         }
         let omega_hmn = reference.omega_hmn(&operator.rpy_rate);
         let x_dot_hmn = Vector6::new(
