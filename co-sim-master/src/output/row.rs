@@ -62,6 +62,8 @@ impl Row {
     /// Strings quoted with `"` doubled.
     pub fn write_line(&self, line: &mut Vec<u8>, time: f64, kinds: &[BaseType]) {
         line.clear();
+        // Room for a row of 17-digit Reals at once, not a capacity check growing it value by value.
+        line.reserve(24 * (self.numbers.len() + 1));
         push_real(line, time);
         let mut texts = self.texts().iter();
         for (x, kind) in self.numbers.iter().zip(kinds) {
