@@ -1,4 +1,4 @@
-//! Reads the number of quadrotors m for this build from `ACTS_QUADROTORS` (default 8, allowed 6..=12)
+//! Reads the number of quadrotors m for this build from `ACTS_QUADROTORS` (default 8, allowed 6..=16)
 //! and writes it as `pub const M: usize` into `$OUT_DIR/quadrotors.rs`.
 //!
 //! FMI 2.0 has no arrays, so every per-quadrotor signal is its own scalar variable: m must be fixed
@@ -11,7 +11,7 @@ use std::process::ExitCode;
 
 const DEFAULT_M: usize = 8;
 const MIN_M: usize = 6;
-const MAX_M: usize = 12;
+const MAX_M: usize = 16;
 
 fn main() -> ExitCode {
     println!("cargo:rerun-if-env-changed=ACTS_QUADROTORS");

@@ -59,13 +59,23 @@ struct Candidate {
 
 impl Candidate {
     fn from_layout(name: &str, layout: &Layout) -> Self {
+        Self::of(name, layout, M)
+    }
+
+    /// `layout` with m cables.
+    fn of(name: &str, layout: &Layout, m: usize) -> Self {
         Candidate {
             name: name.to_string(),
-            b: (0..M)
-                .map(|i| Vector3::from(layout.attachment_point(i, M)))
+            b: (0..m)
+                .map(|i| Vector3::from(layout.attachment_point(i, m)))
                 .collect(),
-            alpha: (0..M).map(|i| layout.azimuth(i, M)).collect(),
+            alpha: (0..m).map(|i| layout.azimuth(i, m)).collect(),
         }
+    }
+
+    /// Number of cables.
+    fn m(&self) -> usize {
+        self.b.len()
     }
 
     /// The cone trap of NOTES.md: attachment points on a circle at one height, every cable
@@ -131,12 +141,13 @@ struct Distribution {
 }
 
 impl Distribution {
-    fn new() -> Self {
+    /// For m cables.
+    fn new(m: usize) -> Self {
         Distribution {
-            solver: TensionDistribution::new(M, Solver::ActiveSet).unwrap(),
-            w: DMatrix::zeros(6, M),
-            t_min: vec![TENSION_MIN; M],
-            t_max: vec![TENSION_MAX; M],
+            solver: TensionDistribution::new(m, Solver::ActiveSet).unwrap(),
+            w: DMatrix::zeros(6, m),
+            t_min: vec![TENSION_MIN; m],
+            t_max: vec![TENSION_MAX; m],
         }
     }
 
@@ -209,7 +220,7 @@ fn tilt_grid() -> Vec<(f64, f64)> {
 }
 
 fn evaluate(c: &Candidate, eta: f64) -> Verdict {
-    let mut dist = Distribution::new();
+    let mut dist = Distribution::new(c.m());
     let hover = Vector6::new(0.0, 0.0, PAYLOAD_MASS * GRAVITY, 0.0, 0.0, 0.0);
     let mut v = Verdict {
         infeasible: 0,
@@ -265,7 +276,7 @@ fn spacing(c: &Candidate, eta_squeezed: f64) -> (f64, f64) {
         let eta = geometry::ELEVATION_MIN
             + (geometry::ELEVATION_MAX - geometry::ELEVATION_MIN) * k as f64 / 45.0;
         let a = c.anchors(eta);
-        for i in 0..M {
+        for i in 0..c.m() {
             for j in 0..i {
                 closest = closest.min((a[i] - a[j]).norm());
             }
@@ -326,7 +337,7 @@ fn candidates() -> Vec<Candidate> {
 
 /// The level payload at elevation `eta` (rad): t_r range (N) and dynamic margin.
 fn level(c: &Candidate, eta: f64) -> (f64, f64, f64) {
-    let mut dist = Distribution::new();
+    let mut dist = Distribution::new(c.m());
     dist.load(c, eta, &Vector3::zeros());
     let hover = Vector6::new(0.0, 0.0, PAYLOAD_MASS * GRAVITY, 0.0, 0.0, 0.0);
     let (lo, hi) = dist.solve(&hover).unwrap_or((f64::NAN, f64::NAN));
@@ -524,11 +535,62 @@ fn cable_gap(c: &Candidate) -> f64 {
         let eta = geometry::ELEVATION_MIN
             + (geometry::ELEVATION_MAX - geometry::ELEVATION_MIN) * k as f64 / 9.0;
         let a = c.anchors(eta);
-        for i in 0..M {
+        for i in 0..c.m() {
             for j in 0..i {
                 best = best.min(segment_distance(&c.b[i], &a[i], &c.b[j], &a[j]));
             }
         }
     }
     best
+}
+
+/// Issue 11's largest formation (m = 16, `geometry::LAYOUT_RINGS`: odd cables on the bottom
+/// edge) beside the layout m = 12 uses, which lets its quadrotors overlap at m = 16: the rings hold
+/// every tilt the 12-cable formation holds (within +-12 deg; `LAYOUT_DENSE`'s limit at m > 8), the
+/// level payload with a sideways reserve at every commanded elevation, and keep quadrotors 0.3 m
+/// and cables 5 cm apart.
+#[test]
+fn sixteen_cables_on_two_rings_hold_the_level_payload_with_reserve() {
+    let m = 16;
+    let rings = Candidate::of("rings, m = 16", &geometry::layout(m), m);
+    let dense = Candidate::of("dense, m = 16", &geometry::LAYOUT_DENSE, m);
+    println!("{HEADER}");
+    let mut verdicts = Vec::new();
+    for c in [&rings, &dense] {
+        let v = evaluate(c, geometry::ELEVATION_NOMINAL);
+        let lv = [level(c, 62f64.to_radians()), level(c, 70f64.to_radians())];
+        let sp = spacing_of(c);
+        println!("{}", row(&c.name, &v, &lv, Some(sp)));
+        verdicts.push((v, sp));
+    }
+    let [(v, sp), (v_dense, sp_dense)] = [verdicts[0], verdicts[1]];
+    assert!(
+        v.t_lo_task >= TENSION_MIN - 1e-9 && v.t_hi_task <= TENSION_MAX,
+        "rings: t_r over the task's tilts {} - {} N",
+        v.t_lo_task,
+        v.t_hi_task
+    );
+    assert!(v.margin_task >= 0.0 && v.sigma_min > v_dense.sigma_min);
+    assert!(sp.closest > 0.3 && sp.cables > 0.05, "rings: {sp:?}");
+    assert!(sp_dense.closest < 0.3, "dense at m = 16: {sp_dense:?}");
+    // The level payload: the sideways reserve shrinks as the formation closes (at 70 deg the
+    // cables' horizontal pull is small); m = 16 keeps 95 % of the 12-cable formation's at every
+    // elevation (at 70 deg: 0.0986 and 0.0991 of the weight) and 20 % at the start.
+    let m12 = Candidate::of("dense, m = 12", &geometry::layout(12), 12);
+    for k in 0..=9 {
+        let eta = geometry::ELEVATION_MIN
+            + (geometry::ELEVATION_MAX - geometry::ELEVATION_MIN) * k as f64 / 9.0;
+        let (lo, hi, margin) = level(&rings, eta);
+        let (_, _, margin_12) = level(&m12, eta);
+        let deg = eta.to_degrees();
+        println!("level at {deg:.0} deg: t_r {lo:.2} - {hi:.2} N, margin {margin:.3} (m = 12: {margin_12:.3})");
+        assert!(
+            lo >= TENSION_MIN + 0.3 && hi <= TENSION_MAX - 0.3,
+            "at {deg} deg"
+        );
+        assert!(margin >= 0.95 * margin_12, "at {deg} deg: margin {margin}");
+        if (eta - geometry::ELEVATION_NOMINAL).abs() < 1e-9 {
+            assert!(margin >= SIDEWAYS_MARGIN, "at the start: margin {margin}");
+        }
+    }
 }

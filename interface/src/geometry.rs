@@ -75,12 +75,36 @@ pub const LAYOUT_DENSE: Layout = Layout {
     heights: [PAYLOAD_SIZE[2] / 2.0, 0.0],
 };
 
-/// The layout of an m-cable formation: [`LAYOUT`] up to [`LAYOUT_MAX_CABLES`], else [`LAYOUT_DENSE`].
+/// The largest formation [`LAYOUT_DENSE`] is used for: at m = 13 its closest quadrotors come
+/// within 0.22 m of each other (0.11 m at m = 16), so larger formations use [`LAYOUT_RINGS`].
+pub const LAYOUT_DENSE_MAX_CABLES: usize = 12;
+
+/// The layout of formations with more than [`LAYOUT_DENSE_MAX_CABLES`] cables (up to m = 16): the
+/// same payload and 1 m cables, the attachment points alternating between the top edge (even
+/// cables, z = +0.1 m) and the bottom edge (odd cables, z = -0.1 m) of the box's sides, so that
+/// neighbouring anchors lie on two rings 0.2 m apart in height at every elevation; 20 deg offsets,
+/// odd cables turning clockwise (the sign of [`LAYOUT_DENSE`]'s flipped, with the gap shift's, so
+/// that each converging pair starts 1.8 spacings apart). At m = 16 the quadrotor centres stay
+/// 0.335 m apart over the commanded 25-70 deg, where LAYOUT_DENSE gives 0.11 m and no layout of
+/// the family with both families on the top edge or one at mid-height reaches 0.3 m
+/// (interface/tests/geometry.rs, docs/formation-layout.md).
+pub const LAYOUT_RINGS: Layout = Layout {
+    azimuth_offset: -20.0 * PI / 180.0,
+    gap_shift: -0.4,
+    heights: [PAYLOAD_SIZE[2] / 2.0, -PAYLOAD_SIZE[2] / 2.0],
+};
+
+/// The layout of an m-cable formation: [`LAYOUT`] up to [`LAYOUT_MAX_CABLES`], [`LAYOUT_DENSE`] up
+/// to [`LAYOUT_DENSE_MAX_CABLES`], else [`LAYOUT_RINGS`]. Each is kept where it is used already (the
+/// bench's figures at m = 6..12 stay comparable); the next one only where the previous one lets
+/// quadrotors come closer than 0.3 m.
 pub fn layout(m: usize) -> Layout {
     if m <= LAYOUT_MAX_CABLES {
         LAYOUT
-    } else {
+    } else if m <= LAYOUT_DENSE_MAX_CABLES {
         LAYOUT_DENSE
+    } else {
+        LAYOUT_RINGS
     }
 }
 
@@ -90,7 +114,8 @@ pub fn layout(m: usize) -> Layout {
 /// beta_i -+ `azimuth_offset` (even cables clockwise, odd ones counter-clockwise).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Layout {
-    /// Azimuth offset of each cable from the radial direction of its attachment point (rad).
+    /// Azimuth offset of each cable from the radial direction of its attachment point (rad);
+    /// negative turns even cables counter-clockwise and odd ones clockwise.
     pub azimuth_offset: f64,
     /// Angular shift of the attachment points, a fraction of the nominal spacing 2 pi / m.
     pub gap_shift: f64,

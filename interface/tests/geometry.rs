@@ -8,7 +8,7 @@
 )]
 
 use acts_interface::geometry::*;
-use acts_interface::{M, M_MAX, M_MIN};
+use acts_interface::{M_MAX, M_MIN};
 use nalgebra::{DMatrix, DVector, Vector3};
 
 /// The 6 x m wrench matrix [n_i; b_i x n_i] of Eq. 21 with the payload at identity attitude.
@@ -88,35 +88,101 @@ fn hover_minimum_norm_tensions_within_bounds() {
     }
 }
 
+/// Closest pair of quadrotor centres (m) of the m-cable default formation with every cable at
+/// elevation `eta` (rad): the anchors, which the controller puts at the centres (Assumption 1).
+fn closest_pair(m: usize, eta: f64) -> f64 {
+    let mut g = Geometry::nominal(m);
+    g.elevations = vec![eta; m];
+    let a = g.anchors_in_payload_frame();
+    let mut closest = f64::INFINITY;
+    for i in 0..m {
+        for j in 0..i {
+            closest = closest.min((Vector3::from(a[i]) - Vector3::from(a[j])).norm());
+        }
+    }
+    closest
+}
+
+/// Two hulls of 0.15 m radius touch when their centres come 0.3 m close.
+const HULLS_APART: f64 = 0.3;
+
 #[test]
 fn quadrotors_keep_apart() {
     for m in M_MIN..=M_MAX {
-        let mut closest = f64::INFINITY;
-        for eta in elevations() {
-            let mut g = Geometry::nominal(m);
-            g.elevations = vec![eta; m];
-            let a = g.anchors_in_payload_frame();
-            for i in 0..m {
-                for j in 0..i {
-                    let d = (Vector3::from(a[i]) - Vector3::from(a[j])).norm();
-                    closest = closest.min(d);
-                }
-            }
-        }
+        let closest = elevations()
+            .map(|eta| closest_pair(m, eta))
+            .fold(f64::INFINITY, f64::min);
         println!("m = {m}: closest quadrotor pair {closest:.3} m");
-        assert!(closest > 0.3, "m = {m}: quadrotors {closest} m apart");
+        assert!(
+            closest > HULLS_APART,
+            "m = {m}: quadrotors {closest} m apart"
+        );
     }
+}
+
+/// Issue 11's largest formation: at the start (the nominal elevation, every cable taut) and at
+/// every commanded elevation sampled every 0.1 deg, every pair of its quadrotors stays 0.3 m apart;
+/// the layout m = 12 uses would let them overlap (the check can fail).
+#[test]
+fn sixteen_quadrotors_keep_apart_at_the_start_and_over_the_commanded_elevations() {
+    let m = 16;
+    assert!(M_MAX >= m, "a build accepts m = {m}");
+    let at_start = closest_pair(m, ELEVATION_NOMINAL);
+    let steps = 450;
+    let over_range = (0..=steps)
+        .map(|k| ELEVATION_MIN + (ELEVATION_MAX - ELEVATION_MIN) * k as f64 / steps as f64)
+        .map(|eta| closest_pair(m, eta))
+        .fold(f64::INFINITY, f64::min);
+    println!(
+        "m = {m}: closest pair {at_start:.3} m at the start, {over_range:.3} m over 25-70 deg"
+    );
+    assert!(at_start > HULLS_APART && over_range > HULLS_APART);
+    assert_eq!(layout(m), LAYOUT_RINGS);
+    let dense = LAYOUT_DENSE.geometry(m, ELEVATION_NOMINAL);
+    let a = dense.anchors_in_payload_frame();
+    let dense_closest = (1..m)
+        .map(|i| (Vector3::from(a[i]) - Vector3::from(a[i - 1])).norm())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        dense_closest < HULLS_APART,
+        "LAYOUT_DENSE at m = {m}: {dense_closest} m"
+    );
 }
 
 #[test]
 fn attachment_points_on_the_box() {
     let [a, b, h] = PAYLOAD_SIZE;
-    for i in 0..M {
-        let p = attachment_point(i, M);
-        let on_x = (p[0].abs() - a / 2.0).abs() < 1e-12 && p[1].abs() <= b / 2.0 + 1e-12;
-        let on_y = (p[1].abs() - b / 2.0).abs() < 1e-12 && p[0].abs() <= a / 2.0 + 1e-12;
-        assert!(on_x || on_y, "b_{i} = {p:?} not on a side face");
-        assert!(p[2] == h / 2.0 || p[2] == 0.0);
+    for m in M_MIN..=M_MAX {
+        for i in 0..m {
+            let p = attachment_point(i, m);
+            let on_x = (p[0].abs() - a / 2.0).abs() < 1e-12 && p[1].abs() <= b / 2.0 + 1e-12;
+            let on_y = (p[1].abs() - b / 2.0).abs() < 1e-12 && p[0].abs() <= a / 2.0 + 1e-12;
+            assert!(on_x || on_y, "m = {m}: b_{i} = {p:?} not on a side face");
+            assert!(p[2] == h / 2.0 || p[2] == 0.0 || p[2] == -h / 2.0);
+        }
+    }
+}
+
+/// No cable runs through the box: every point of it past its attachment point is outside the box
+/// (a cable leaving a side face at mid-height or on the bottom edge must point outwards), for
+/// every m and commanded elevation.
+#[test]
+fn cables_leave_the_box_outwards() {
+    let half = PAYLOAD_SIZE.map(|x| x / 2.0 + 1e-12);
+    let inside = |q: Vector3<f64>| (0..3).all(|k| q[k].abs() < half[k]);
+    for m in M_MIN..=M_MAX {
+        for eta in elevations() {
+            for i in 0..m {
+                let b = Vector3::from(attachment_point(i, m));
+                let n = Vector3::from(cable_direction(eta, nominal_azimuth(i, m)));
+                let cut = (1..=100).any(|k| inside(b + n * (CABLE_LENGTH * k as f64 / 100.0)));
+                assert!(
+                    !cut,
+                    "m = {m}, cable {i} at {:.1} deg cuts the box",
+                    eta.to_degrees()
+                );
+            }
+        }
     }
 }
 
