@@ -10,8 +10,9 @@
 //! - `demo`: dist, then simulate every FMU for 10 s with fmpy and libcosimpy into `results/`.
 //! - `replay RESULT.csv [--world W.json] [--out X.html]`: the 3D replay page of a run (`demo` writes
 //!   `results/<run>.html` for each of its runs).
-//! - `bench`: issue 11's loop-speed benchmark (cosim, libcosim, fmpy side by side; m = 6, 8, 12) into
-//!   `results/bench.json` and the README's "Loop speed" block. Not part of `test`.
+//! - `bench`: issue 11's loop-speed benchmark (cosim, libcosim, fmpy side by side; m = 6, 8, 12, 16)
+//!   into `results/bench.json` and the README's "Loop speed" blocks; `bench --only scaling` the
+//!   growth table alone (results/bench-scaling.json). Not part of `test`.
 //! - `montecarlo`: the paper's Monte Carlo of D3/D4 over 200 seeds, a sweep on Dask (`sweeps/`), into
 //!   `results/montecarlo-d3d4/`. Not part of `demo` or `test`.
 //! - `memcheck`: the closed loop and every FMU's 1000 instantiate/free cycles, two threads and
@@ -55,7 +56,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | memcheck | wheel [--install] | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench [--only scaling] | montecarlo | memcheck | wheel [--install] | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -69,7 +70,8 @@ fn main() -> ExitCode {
         ["demo"] => demo::demo(),
         ["wheel"] => wheel::wheel(false),
         ["wheel", "--install"] => wheel::wheel(true),
-        ["bench"] => bench::bench(),
+        ["bench"] => bench::bench(bench::Part::All),
+        ["bench", "--only", "scaling"] => bench::bench(bench::Part::Scaling),
         ["replay", rest @ ..] => replay::cli(rest),
         ["montecarlo"] => montecarlo::montecarlo(),
         ["memcheck"] => memcheck::memcheck(),

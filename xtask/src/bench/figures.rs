@@ -26,14 +26,57 @@ pub struct Report {
     pub runs: Vec<Run>,
     /// The id of cosim's fastest configuration among those recording the same signals as libcosim.
     pub best_cosim: String,
+    /// The growth table.
+    pub growth: Growth,
+    /// Issue 11's goals at m = 8 (the growth table's is [`Growth::goal`]).
+    pub goals: Vec<Goal>,
+}
+
+/// 2: the growth table's figures moved into [`Growth`].
+pub const SCHEMA: u32 = 2;
+
+/// Issue 11's growth in m: the costs by m, the m not built, and the goal on them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Growth {
     /// The FMUs' step costs and the loop's, by m.
     pub scaling: Vec<Scaling>,
     /// The m of issue 11's table that were not built, and why.
     pub excluded_m: Vec<Excluded>,
-    pub goals: Vec<Goal>,
+    pub goal: Goal,
 }
 
-pub const SCHEMA: u32 = 1;
+/// results/bench-scaling.json (`cargo xtask bench --only scaling`): the growth table alone.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GrowthReport {
+    pub schema: u32,
+    pub stop_time_s: f64,
+    pub step_s: f64,
+    pub rounds: usize,
+    pub machine: Machine,
+    pub growth: Growth,
+}
+
+impl Growth {
+    /// The rows of the scaling contenders among `contenders` (and m = 8's [`c::SIGNALS`]).
+    pub fn new(
+        contenders: &[Contender],
+        samples: &BTreeMap<String, Vec<Sample>>,
+    ) -> Result<Growth, String> {
+        let scaling = scaling(contenders, samples)?;
+        let goal = super::goals::growth(&scaling);
+        Ok(Growth {
+            scaling,
+            excluded_m: super::scaling::EXCLUDED
+                .iter()
+                .map(|(m, why)| Excluded {
+                    m: *m,
+                    why: why.to_string(),
+                })
+                .collect(),
+            goal,
+        })
+    }
+}
 
 /// How many cores the bench had and how loaded they were (other work shares the machine).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -143,7 +186,7 @@ impl Report {
             })
             .map(|r| r.id.clone())
             .ok_or("no candidate for cosim's best configuration")?;
-        let scaling = scaling(contenders, samples)?;
+        let growth = Growth::new(contenders, samples)?;
         let mut report = Report {
             schema: SCHEMA,
             system: system.to_string(),
@@ -153,14 +196,7 @@ impl Report {
             machine,
             runs,
             best_cosim,
-            scaling,
-            excluded_m: super::scaling::EXCLUDED
-                .iter()
-                .map(|(m, why)| Excluded {
-                    m: *m,
-                    why: why.to_string(),
-                })
-                .collect(),
+            growth,
             goals: Vec::new(),
         };
         report.goals = super::goals::check(&report);
@@ -285,13 +321,13 @@ mod tests {
         assert_eq!(defaults.fmu_step_us[PLANT].median, 21.0);
         assert_eq!(defaults.fmu_step_us[PLANT].min, 20.0);
         assert_eq!(r.best_cosim, c::JACOBI_PARALLEL);
-        let ms: Vec<usize> = r.scaling.iter().map(|s| s.m).collect();
+        let ms: Vec<usize> = r.growth.scaling.iter().map(|s| s.m).collect();
         assert_eq!(ms, [8, 12]);
-        let m12 = &r.scaling[1];
+        let m12 = &r.growth.scaling[1];
         assert_eq!(m12.plant_vs_m8.median, 31.0 / 21.0);
         assert_eq!(m12.loop_vs_m8.median, 1.5);
         assert_eq!(m12.loop_step_us.median, 60.0);
-        assert_eq!(r.scaling[0].plant_vs_m8.median, 1.0);
+        assert_eq!(r.growth.scaling[0].plant_vs_m8.median, 1.0);
     }
 
     #[test]
@@ -308,7 +344,8 @@ mod tests {
         assert_eq!(met("11 signals recorded: >= 3x libcosim"), Some(true)); // 0.75 / 0.2
         assert_eq!(met("cosim's best configuration"), Some(false)); // 100x < 150x
         assert_eq!(met("plant step"), Some(false)); // 21 us
-        assert_eq!(met("growth in m"), None);
+        assert_eq!(r.growth.goal.met, None); // m = 12 only: not the goal's m = 16
+        assert!(r.growth.goal.measured.contains("m = 16 not measured"));
     }
 
     #[test]
@@ -326,8 +363,11 @@ mod tests {
         assert_eq!(v["runs"][0]["id"], c::DEFAULTS);
         assert_eq!(v["runs"][0]["real_time_factor"]["median"], 20.0);
         assert_eq!(v["runs"][0]["wall_s"].as_array().unwrap().len(), 3);
-        assert_eq!(v["scaling"][1]["m"], 12);
-        assert!(v["excluded_m"][0]["why"].as_str().unwrap().contains("rank"));
+        assert_eq!(v["growth"]["scaling"][1]["m"], 12);
+        assert!(v["growth"]["excluded_m"][0]["why"]
+            .as_str()
+            .unwrap()
+            .contains("rank"));
     }
 
     fn close(a: &serde_json::Value, b: &serde_json::Value) -> bool {

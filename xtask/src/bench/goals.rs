@@ -1,12 +1,14 @@
 //! Issue 11's goals, checked against the medians of a [`Report`].
 
 use super::contenders as c;
-use super::figures::{Goal, Report};
+use super::figures::{Goal, Report, Scaling};
 use super::stats::Spread;
 
 /// Plant step at m = 8: at least 250x real time (<= 8 us at h = 2 ms); controller <= 5 us.
 const PLANT_STEP_US: f64 = 8.0;
 const CONTROLLER_STEP_US: f64 = 5.0;
+/// The loop's cost at m = 16 over its cost at m = 8.
+const GROWTH_16_OVER_8: f64 = 2.2;
 
 /// "27x (22-30)": a median and its range over the rounds.
 pub fn times(s: &Spread) -> String {
@@ -86,19 +88,33 @@ pub fn check(r: &Report) -> Vec<Goal> {
         h_us / CONTROLLER_STEP_US,
         String::new(),
     );
-    let largest = r.scaling.iter().max_by_key(|s| s.m);
-    goals.push(Goal {
-        goal: "growth in m: loop cost(16) / cost(8) <= 2.2".to_string(),
+    goals
+}
+
+/// Issue 11's growth goal: the loop at m = 16 at most [`GROWTH_16_OVER_8`] times as costly as at
+/// m = 8 (round by round); without an m = 16 row, the largest m measured, not judged.
+pub fn growth(scaling: &[Scaling]) -> Goal {
+    let goal = format!("growth in m: loop cost(16) / cost(8) <= {GROWTH_16_OVER_8}");
+    let at = |m: usize| scaling.iter().find(|s| s.m == m);
+    if let Some(s) = at(16) {
+        return Goal {
+            goal,
+            measured: times(&s.loop_vs_m8),
+            met: Some(s.loop_vs_m8.median <= GROWTH_16_OVER_8),
+        };
+    }
+    let largest = scaling.iter().filter(|s| s.m != 8).max_by_key(|s| s.m);
+    Goal {
+        goal,
         measured: largest.map_or("not measured".to_string(), |s| {
             format!(
-                "m = 16 not buildable; cost({}) / cost(8) = {}",
+                "m = 16 not measured; cost({}) / cost(8) = {}",
                 s.m,
                 times(&s.loop_vs_m8)
             )
         }),
         met: None,
-    });
-    goals
+    }
 }
 
 #[cfg(test)]
@@ -124,5 +140,35 @@ mod tests {
         let rtf = step_rtf(&us, 0.002);
         assert!((rtf.median - 250.0).abs() < 1e-9);
         assert!((rtf.min - 200.0).abs() < 1e-9 && (rtf.max - 500.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_growth_goal_is_judged_at_m_16_only() {
+        let s = |median| Spread {
+            median,
+            min: median - 0.1,
+            max: median + 0.1,
+        };
+        let row = |m, loop_vs_m8| Scaling {
+            m,
+            plant_step_us: s(10.0),
+            controller_step_us: s(10.0),
+            loop_step_us: s(20.0),
+            plant_vs_m8: s(1.0),
+            controller_vs_m8: s(1.0),
+            loop_vs_m8: s(loop_vs_m8),
+        };
+        let g = growth(&[row(8, 1.0), row(12, 1.5)]);
+        assert_eq!(g.met, None);
+        assert_eq!(
+            g.measured,
+            "m = 16 not measured; cost(12) / cost(8) = 1.50x (1.40-1.60)"
+        );
+        assert_eq!(growth(&[row(8, 1.0), row(16, 2.1)]).met, Some(true));
+        let g = growth(&[row(8, 1.0), row(12, 1.5), row(16, 2.3)]);
+        assert_eq!(
+            (g.met, g.measured.as_str()),
+            (Some(false), "2.30x (2.20-2.40)")
+        );
     }
 }

@@ -3,9 +3,12 @@
 //! configurations, libcosim and two fmpy masters ([`contenders`]), and cosim at the other m of the
 //! growth table ([`scaling`]). The rounds interleave every run (each round in another order), so a
 //! noisy minute on the shared machine hits every contender; ratios are taken round by round
-//! ([`figures`]). Writes `results/bench.json` and the README's block ([`readme`]). Not part of
+//! ([`figures`]). Writes `results/bench.json` and the README's blocks ([`readme`]). Not part of
 //! `cargo xtask test`: it measures, it does not check behaviour, except that every master must
-//! end the run where the reference run ends ([`same_loop`]).
+//! end the run where the reference run ends ([`same_loop`]) and every run at another m must hold
+//! the payload at the start ([`scaling::holds_the_start`]). `--only scaling` runs the growth table
+//! alone (m = 8's reference run and every other m), into `results/bench-scaling.json` and the
+//! README's growth block.
 
 mod contenders;
 mod figures;
@@ -34,7 +37,16 @@ const ROUNDS: usize = 5;
 const SAME_POSITION_M: f64 = 1e-3;
 const SAME_TENSION_N: f64 = 0.1;
 
-pub fn bench() -> Result<()> {
+/// Which part of the benchmark runs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Part {
+    /// Everything: the m = 8 table and the growth table.
+    All,
+    /// The growth table only (`--only scaling`).
+    Scaling,
+}
+
+pub fn bench(part: Part) -> Result<()> {
     if acts_interface::M != 8 {
         let m = acts_interface::M;
         return Err(format!(
@@ -48,7 +60,7 @@ pub fn bench() -> Result<()> {
     let cosim = ws.build_cosim()?;
     let venv = Venv::ensure(&ws, true)?;
     let ssd = closed_loop::ssd_path(&ws.dist_dir());
-    let runs = all_contenders(&ws, &ssd)?;
+    let runs = all_contenders(&ws, &ssd, part)?;
     let work = ws.target_dir.join("bench");
     std::fs::create_dir_all(&work)?;
     let tools = Tools {
@@ -64,16 +76,24 @@ pub fn bench() -> Result<()> {
         load_before,
         load_after: load_average(),
     };
+    if part == Part::Scaling {
+        let growth = figures::Growth::new(&runs, &samples)?;
+        return write_growth(&ws, &growth, machine);
+    }
     let relative = ssd.strip_prefix(&ws.root).unwrap_or(&ssd);
     let system = relative.display().to_string();
     let report = figures::Report::new(&system, &runs, &samples, ROUNDS, machine)?;
     write(&ws, &report)
 }
 
-/// Issue 11's table at m = 8 on `ssd`, and the loop at every other m of [`scaling::MEASURED`]
-/// (built first).
-fn all_contenders(ws: &Workspace, ssd: &Path) -> Result<Vec<Contender>> {
+/// Issue 11's table at m = 8 on `ssd` (for [`Part::Scaling`] only its reference run, which the
+/// growth table's m = 8 row is), and the loop at every other m of [`scaling::MEASURED`] (built
+/// first).
+fn all_contenders(ws: &Workspace, ssd: &Path, part: Part) -> Result<Vec<Contender>> {
     let mut runs = contenders::at_m8(ssd);
+    if part == Part::Scaling {
+        runs.retain(|k| k.id == contenders::SIGNALS);
+    }
     for m in scaling::MEASURED {
         if m == acts_interface::M {
             continue;
@@ -86,18 +106,66 @@ fn all_contenders(ws: &Workspace, ssd: &Path) -> Result<Vec<Contender>> {
     Ok(runs)
 }
 
-/// results/bench.json, and the README's block regenerated.
+/// results/bench.json, and the README's blocks regenerated.
 fn write(ws: &Workspace, report: &figures::Report) -> Result<()> {
-    let results = ws.root.join("results");
-    std::fs::create_dir_all(&results)?;
-    let json = results.join("bench.json");
-    std::fs::write(&json, serde_json::to_string_pretty(report)? + "\n")?;
+    let json = write_json(ws, "bench.json", report)?;
     let block = readme::render(report);
-    let readme_path = ws.root.join("README.md");
-    let text = std::fs::read_to_string(&readme_path)?;
-    std::fs::write(&readme_path, readme::splice(&text, &block)?)?;
+    let growth = readme::render_growth(
+        &report.growth,
+        report.stop_time_s,
+        report.step_s,
+        report.rounds,
+        &report.machine,
+    );
+    edit_readme(ws, |text| {
+        readme::splice_growth(&readme::splice(text, &block)?, &growth)
+    })?;
+    println!("{block}\n{growth}");
+    println!("wrote {} and README.md", json.display());
+    Ok(())
+}
+
+/// results/bench-scaling.json, and the README's growth block regenerated.
+fn write_growth(ws: &Workspace, growth: &figures::Growth, machine: figures::Machine) -> Result<()> {
+    let report = figures::GrowthReport {
+        schema: figures::SCHEMA,
+        stop_time_s: contenders::STOP_TIME,
+        step_s: closed_loop::STEP,
+        rounds: ROUNDS,
+        machine,
+        growth: growth.clone(),
+    };
+    let json = write_json(ws, "bench-scaling.json", &report)?;
+    let block = readme::render_growth(
+        growth,
+        report.stop_time_s,
+        report.step_s,
+        report.rounds,
+        &report.machine,
+    );
+    edit_readme(ws, |text| readme::splice_growth(text, &block))?;
     println!("{block}");
     println!("wrote {} and README.md", json.display());
+    Ok(())
+}
+
+/// `results/<name>`, pretty JSON.
+fn write_json(ws: &Workspace, name: &str, x: &impl serde::Serialize) -> Result<std::path::PathBuf> {
+    let results = ws.root.join("results");
+    std::fs::create_dir_all(&results)?;
+    let json = results.join(name);
+    std::fs::write(&json, serde_json::to_string_pretty(x)? + "\n")?;
+    Ok(json)
+}
+
+/// README.md through `edit`.
+fn edit_readme(
+    ws: &Workspace,
+    edit: impl Fn(&str) -> std::result::Result<String, String>,
+) -> Result<()> {
+    let path = ws.root.join("README.md");
+    let text = std::fs::read_to_string(&path)?;
+    std::fs::write(&path, edit(&text)?)?;
     Ok(())
 }
 
@@ -124,6 +192,11 @@ fn rounds(runs: &[Contender], tools: &Tools) -> Result<BTreeMap<String, Vec<Samp
             this_round.insert(k.id.clone(), sample);
         }
         same_loop(runs, &this_round)?;
+        for k in runs.iter().filter(|k| k.m != 8) {
+            if let Some(s) = this_round.get(&k.id) {
+                scaling::holds_the_start(&k.id, k.m, &s.final_values)?;
+            }
+        }
         for (id, s) in this_round {
             samples.entry(id).or_default().push(s);
         }

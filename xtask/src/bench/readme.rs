@@ -1,16 +1,19 @@
-//! The README's "Loop speed (cargo xtask bench)" block: ratios only, rendered from a [`Report`], and
-//! put between its markers.
+//! The README's "Loop speed (cargo xtask bench)" blocks: ratios only, rendered from a [`Report`]
+//! (the m = 8 table) and its [`Growth`] (the growth table, which `--only scaling` renders alone),
+//! each put between its markers.
 
 use std::fmt::Write as _;
 
-use super::figures::{Machine, Report};
+use super::figures::{Growth, Machine, Report};
 use super::goals::{step_rtf, times};
 
 pub const BEGIN: &str =
     "<!-- bench:begin: written by `cargo xtask bench` from results/bench.json; do not edit -->";
 pub const END: &str = "<!-- bench:end -->";
+pub const GROWTH_BEGIN: &str = "<!-- bench-growth:begin: written by `cargo xtask bench` (or `--only scaling`, results/bench-scaling.json); do not edit -->";
+pub const GROWTH_END: &str = "<!-- bench-growth:end -->";
 
-/// The block between the markers (markers included).
+/// The m = 8 block between its markers (markers included).
 pub fn render(r: &Report) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "{BEGIN}");
@@ -57,19 +60,44 @@ pub fn render(r: &Report) -> String {
         };
         let _ = writeln!(s, "| {} | {} | {met} |", g.goal, g.measured);
     }
+    let _ = writeln!(s, "{END}");
+    s
+}
+
+/// The growth block between its markers, from `rounds` rounds of `stop_time_s` at h = `step_s`.
+pub fn render_growth(
+    g: &Growth,
+    stop_time_s: f64,
+    step_s: f64,
+    rounds: usize,
+    m: &Machine,
+) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{GROWTH_BEGIN}");
+    let met = match g.goal.met {
+        Some(true) => "met",
+        Some(false) => "not met",
+        None => "not judged",
+    };
     let _ = writeln!(
         s,
-        "\nGrowth in m (cosim, Gauss-Seidel, payload position and the m tensions recorded): each \
-         FMU's step as real time over its busy time per step (cosim's summary), the loop's real-time \
-         factor, and each cost over m = 8's.\n"
+        "Growth in m (cosim, Gauss-Seidel, payload position and the m tensions recorded; {stop_time_s} s \
+         of each m's closed loop at h = {} ms, {rounds} rounds interleaved, ratios round by round; \
+         every run must end with the payload held at the start): each FMU's step as real time over \
+         its busy time per step (cosim's summary), the loop's real-time factor, and each cost over \
+         m = 8's. {}\n\nGoal (issue 11): {}: {}, {met}.\n",
+        step_s * 1e3,
+        machine(m),
+        g.goal.goal,
+        g.goal.measured,
     );
     let _ = writeln!(
         s,
         "| m | plant step | controller step | loop | plant cost / m = 8 | controller / m = 8 | loop / m = 8 |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
-    for row in &r.scaling {
-        let rtf = |us| times(&step_rtf(us, r.step_s));
+    for row in &g.scaling {
+        let rtf = |us| times(&step_rtf(us, step_s));
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {} | {} | {} |",
@@ -82,10 +110,10 @@ pub fn render(r: &Report) -> String {
             times(&row.loop_vs_m8),
         );
     }
-    for x in &r.excluded_m {
+    for x in &g.excluded_m {
         let _ = writeln!(s, "\nNot built: m = {}: {}.", x.m, x.why);
     }
-    let _ = writeln!(s, "{END}");
+    let _ = writeln!(s, "{GROWTH_END}");
     s
 }
 
@@ -104,14 +132,23 @@ fn machine(m: &Machine) -> String {
 /// `readme` with the text from [`BEGIN`] to [`END`] replaced by `block`; an error when the markers
 /// are missing or out of order (the section is written once by hand, then only regenerated).
 pub fn splice(readme: &str, block: &str) -> Result<String, String> {
+    splice_between(readme, (BEGIN, END), block)
+}
+
+/// [`splice`] for the growth block, between [`GROWTH_BEGIN`] and [`GROWTH_END`].
+pub fn splice_growth(readme: &str, block: &str) -> Result<String, String> {
+    splice_between(readme, (GROWTH_BEGIN, GROWTH_END), block)
+}
+
+fn splice_between(readme: &str, (begin, end): (&str, &str), block: &str) -> Result<String, String> {
     let start = readme
-        .find(BEGIN)
-        .ok_or(format!("README.md has no line {BEGIN}"))?;
+        .find(begin)
+        .ok_or(format!("README.md has no line {begin}"))?;
     let (head, rest) = readme.split_at(start);
     let after = rest
-        .find(END)
-        .map(|i| i + END.len())
-        .ok_or(format!("README.md has no {END} after {BEGIN}"))?;
+        .find(end)
+        .map(|i| i + end.len())
+        .ok_or(format!("README.md has no {end} after {begin}"))?;
     let (_, tail) = rest.split_at(after);
     let tail = tail.strip_prefix('\n').unwrap_or(tail);
     Ok(format!("{head}{block}{tail}"))
@@ -134,14 +171,17 @@ mod tests {
         for g in &r.goals {
             assert!(block.contains(&g.goal), "{}", g.goal);
         }
+        let growth = render_growth(&r.growth, r.stop_time_s, r.step_s, r.rounds, &r.machine);
+        assert!(growth.starts_with(GROWTH_BEGIN) && growth.trim_end().ends_with(GROWTH_END));
         assert!(
-            block.contains("| 12 |") && block.contains("m = 4: ") && block.contains("m = 16: ")
+            growth.contains("| 12 |") && growth.contains("m = 4: "),
+            "{growth}"
         );
+        assert!(growth.contains(&r.growth.goal.goal) && !block.contains("| 12 |"));
         // Seconds and microseconds stay in results/bench.json.
-        assert!(
-            !block.contains(" us |") && !block.contains(" s |"),
-            "{block}"
-        );
+        for b in [&block, &growth] {
+            assert!(!b.contains(" us |") && !b.contains(" s |"), "{b}");
+        }
         // The m = 8 table: the defaults at 20x real time, libcosim's wall 1.5x theirs... (example()).
         assert!(
             block.contains(
@@ -161,6 +201,15 @@ mod tests {
             splice(&out, &format!("{BEGIN}\nnew\n{END}\n")).unwrap(),
             out
         );
+    }
+
+    #[test]
+    fn the_growth_block_is_spliced_alone() {
+        let readme = format!("{BEGIN}\nm8\n{END}\n{GROWTH_BEGIN}\nold\n{GROWTH_END}\n");
+        let block = format!("{GROWTH_BEGIN}\nnew\n{GROWTH_END}\n");
+        let out = splice_growth(&readme, &block).unwrap();
+        assert_eq!(out, format!("{BEGIN}\nm8\n{END}\n{block}"));
+        assert!(splice_growth(&format!("{BEGIN}\n{END}\n"), &block).is_err());
     }
 
     #[test]
