@@ -56,7 +56,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench [--only scaling] | montecarlo | memcheck | wheel [--install] | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench [--only scaling [--m 12,16]] | montecarlo | memcheck | wheel [--install] | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -70,8 +70,7 @@ fn main() -> ExitCode {
         ["demo"] => demo::demo(),
         ["wheel"] => wheel::wheel(false),
         ["wheel", "--install"] => wheel::wheel(true),
-        ["bench"] => bench::bench(bench::Part::All),
-        ["bench", "--only", "scaling"] => bench::bench(bench::Part::Scaling),
+        ["bench", rest @ ..] => bench::Part::parse(rest).and_then(bench::bench),
         ["replay", rest @ ..] => replay::cli(rest),
         ["montecarlo"] => montecarlo::montecarlo(),
         ["memcheck"] => memcheck::memcheck(),

@@ -6,9 +6,9 @@
 //! ([`figures`]). Writes `results/bench.json` and the README's blocks ([`readme`]). Not part of
 //! `cargo xtask test`: it measures, it does not check behaviour, except that every master must
 //! end the run where the reference run ends ([`same_loop`]) and every run at another m must hold
-//! the payload at the start ([`scaling::holds_the_start`]). `--only scaling` runs the growth table
-//! alone (m = 8's reference run and every other m), into `results/bench-scaling.json` and the
-//! README's growth block.
+//! the payload at the start ([`scaling::holds_the_start`]). `--only scaling [--m 12,16]` runs the
+//! growth table alone (m = 8's reference run and every other m, or those listed), into
+//! `results/bench-scaling.json` and the README's growth block.
 
 mod contenders;
 mod figures;
@@ -38,12 +38,35 @@ const SAME_POSITION_M: f64 = 1e-3;
 const SAME_TENSION_N: f64 = 0.1;
 
 /// Which part of the benchmark runs.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Part {
     /// Everything: the m = 8 table and the growth table.
     All,
-    /// The growth table only (`--only scaling`).
-    Scaling,
+    /// The growth table only (`--only scaling [--m 12,16]`): m = 8's reference run and each of
+    /// these m (each must be one of [`scaling::MEASURED`]; all of them when not given), so that
+    /// a new m is measured without building every other.
+    Scaling(Vec<usize>),
+}
+
+impl Part {
+    /// `--only scaling [--m <list>]`, after `bench`.
+    pub fn parse(args: &[&str]) -> Result<Part> {
+        let chosen = match args {
+            [] => return Ok(Part::All),
+            ["--only", "scaling"] => scaling::MEASURED.to_vec(),
+            ["--only", "scaling", "--m", list] => list
+                .split(',')
+                .map(|x| x.trim().parse::<usize>())
+                .collect::<std::result::Result<Vec<_>, _>>()
+                .map_err(|e| format!("--m {list}: {e}"))?,
+            _ => return Err("bench takes [--only scaling [--m <m,m,...>]]".into()),
+        };
+        if let Some(m) = chosen.iter().find(|m| !scaling::MEASURED.contains(m)) {
+            let all = scaling::MEASURED;
+            return Err(format!("--m: {m} is not one of the growth table's {all:?}").into());
+        }
+        Ok(Part::Scaling(chosen))
+    }
 }
 
 pub fn bench(part: Part) -> Result<()> {
@@ -60,7 +83,7 @@ pub fn bench(part: Part) -> Result<()> {
     let cosim = ws.build_cosim()?;
     let venv = Venv::ensure(&ws, true)?;
     let ssd = closed_loop::ssd_path(&ws.dist_dir());
-    let runs = all_contenders(&ws, &ssd, part)?;
+    let runs = all_contenders(&ws, &ssd, &part)?;
     let work = ws.target_dir.join("bench");
     std::fs::create_dir_all(&work)?;
     let tools = Tools {
@@ -76,7 +99,7 @@ pub fn bench(part: Part) -> Result<()> {
         load_before,
         load_after: load_average(),
     };
-    if part == Part::Scaling {
+    if part != Part::All {
         let growth = figures::Growth::new(&runs, &samples)?;
         return write_growth(&ws, &growth, machine);
     }
@@ -89,12 +112,16 @@ pub fn bench(part: Part) -> Result<()> {
 /// Issue 11's table at m = 8 on `ssd` (for [`Part::Scaling`] only its reference run, which the
 /// growth table's m = 8 row is), and the loop at every other m of [`scaling::MEASURED`] (built
 /// first).
-fn all_contenders(ws: &Workspace, ssd: &Path, part: Part) -> Result<Vec<Contender>> {
+fn all_contenders(ws: &Workspace, ssd: &Path, part: &Part) -> Result<Vec<Contender>> {
     let mut runs = contenders::at_m8(ssd);
-    if part == Part::Scaling {
-        runs.retain(|k| k.id == contenders::SIGNALS);
-    }
-    for m in scaling::MEASURED {
+    let chosen = match part {
+        Part::All => scaling::MEASURED.to_vec(),
+        Part::Scaling(chosen) => {
+            runs.retain(|k| k.id == contenders::SIGNALS);
+            chosen.clone()
+        }
+    };
+    for m in chosen {
         if m == acts_interface::M {
             continue;
         }
@@ -236,4 +263,22 @@ fn same_loop(runs: &[Contender], round: &BTreeMap<String, Sample>) -> Result<()>
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_parts_of_the_command_line() {
+        assert_eq!(Part::parse(&[]).unwrap(), Part::All);
+        let all = Part::Scaling(scaling::MEASURED.to_vec());
+        assert_eq!(Part::parse(&["--only", "scaling"]).unwrap(), all);
+        let some = Part::parse(&["--only", "scaling", "--m", "8,16"]).unwrap();
+        assert_eq!(some, Part::Scaling(vec![8, 16]));
+        assert!(Part::parse(&["--only", "scaling", "--m", "4"]).is_err());
+        assert!(Part::parse(&["--only", "scaling", "--m", "x"]).is_err());
+        assert!(Part::parse(&["--only", "m8"]).is_err());
+    }
 }
