@@ -12,6 +12,7 @@
 
 mod common;
 
+use acts_interface::{M_MAX, M_MIN};
 use acts_test_support::alloc::Counting;
 use common::random::{random_wrench_matrix, Rng};
 use fmu_controller::tension::{InputError, Solver, Status, TensionDistribution, DEFAULT_ALPHA};
@@ -123,9 +124,9 @@ fn assert_satisfies_constraints(c: &Case, t: &[f64]) {
 // ---- tests ----
 
 #[test]
-fn every_solver_satisfies_eq_40_to_42_for_m_6_to_12() {
+fn every_solver_satisfies_eq_40_to_42_for_every_m_a_build_accepts() {
     let mut rng = Rng(1);
-    for m in 6..=12 {
+    for m in M_MIN..=M_MAX {
         for solver in SOLVERS {
             let mut td = TensionDistribution::new(m, solver).unwrap();
             for _ in 0..30 {
@@ -155,7 +156,7 @@ fn objective(c: &Case, t: &[f64]) -> f64 {
 fn active_set_matches_clarabel_on_thousands_of_random_problems() {
     let mut rng = Rng(2);
     let make = |s: Solver| -> Vec<TensionDistribution> {
-        (6..=12)
+        (M_MIN..=M_MAX)
             .map(|m| TensionDistribution::new(m, s).unwrap())
             .collect()
     };
@@ -168,7 +169,7 @@ fn active_set_matches_clarabel_on_thousands_of_random_problems() {
     let mut with_active_bounds = 0;
     for k in 0..3500 {
         let idx = k % active.len();
-        let c = random_feasible(&mut rng, 6 + idx);
+        let c = random_feasible(&mut rng, M_MIN + idx);
         let (s_as, t_as) = solve(&mut active[idx], &c);
         let (s_cl, t_cl) = solve(&mut full[idx], &c);
         let (s_rd, t_rd) = solve(&mut reduced[idx], &c);
@@ -250,7 +251,7 @@ fn active_set_answers_satisfy_the_kkt_conditions() {
 #[test]
 fn reduced_form_equals_full_form() {
     let mut rng = Rng(3);
-    for m in 6..=12 {
+    for m in M_MIN..=M_MAX {
         let mut full = TensionDistribution::new(m, Solver::Clarabel).unwrap();
         let mut reduced = TensionDistribution::new(m, Solver::ClarabelReduced).unwrap();
         for _ in 0..50 {
@@ -318,7 +319,7 @@ fn alpha_zero_stays_closest_to_the_lower_bounds() {
 #[test]
 fn all_solvers_report_random_infeasible_problems() {
     let mut rng = Rng(6);
-    for m in 6..=12 {
+    for m in M_MIN..=M_MAX {
         let mut tds: Vec<_> = SOLVERS
             .iter()
             .map(|s| TensionDistribution::new(m, *s).unwrap())

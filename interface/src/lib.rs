@@ -1,7 +1,7 @@
 //! The controller <-> plant interface of the aerial cooperative transportation system (ACTS) of
 //! Masone & Stegagno (JIRS 2021): one source for the controller FMU, the plant FMU and the SSP wiring.
 //!
-//! - [`M`]: the number of quadrotors of this build (`ACTS_QUADROTORS`, default 8, 6..=12).
+//! - [`M`]: the number of quadrotors of this build (`ACTS_QUADROTORS`, default 8, 6..=16).
 //! - [`geometry`]: nominal physical parameters (paper Section 5) and the default cable formation.
 //! - [`signals`]: FMI structured variable names with units and frames of every exchanged signal.
 //! - [`world`]: the obstacle world file format (JSON) and its parser; [`task`]: the operator's
