@@ -263,15 +263,12 @@ fn parameters_rebuild_the_world_before_initialization() {
 
 #[test]
 fn world_file_sets_obstacles_and_start() {
-    let dir = std::env::temp_dir().join(format!("cable-plant-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("s.json");
-    std::fs::write(
-        &path,
+    let (dir, _) = world_file(
+        "test",
+        "s.json",
         r#"{"start": {"position": [1.0, 2.0, 3.0], "yaw": 0.5},
             "obstacles": [{"type": "sphere", "centre": [1.0, 2.0, 0.0], "radius": 0.5}]}"#,
-    )
-    .unwrap();
+    );
     // The FMU's resources ship the interface's worlds: the default is read from there.
     std::fs::write(
         dir.join("default.json"),
@@ -298,6 +295,15 @@ fn world_file_sets_obstacles_and_start() {
         "{e}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A world file `name` holding `json` in a fresh directory of this test (`tag`): (directory, file).
+fn world_file(tag: &str, name: &str, json: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("cable-plant-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, json).unwrap();
+    (dir, path)
 }
 
 /// The level start (`start.hover_attitude` = false, cables taut) held by the reference hover: every
@@ -529,6 +535,88 @@ fn damaged_or_foreign_states_are_refused() {
     // ... and its own state still restores.
     restore(&mut f, &good).unwrap();
     assert_eq!(hover(&mut f, 10, 20), next);
+}
+
+/// The fuzzer's find: a state whose broad-phase tree lists a leaf at a node that does not exist
+/// (the next step panicked in parry). Refused with fmi2Error at fmi2SetFMUstate, and the plant
+/// still restores its own state bit for bit.
+#[test]
+fn a_state_with_a_broken_broad_phase_tree_is_refused() {
+    // The fuzz input: a selector byte, then the state after its header (framed here, as the fuzz
+    // target does, with this build's header and a correct checksum).
+    let find =
+        include_bytes!("../../fuzz/regressions/fmu_state/cableplant-bvh-index-out-of-bounds");
+    let mut f = initialized::<CablePlantFmu>("bvh");
+    hover(&mut f, 0, 10);
+    let good = serialized_state(&mut f);
+    let next = hover(&mut f, 10, 20);
+    let mut bytes = [header(&good), &find[1..]].concat();
+    bytes.extend_from_slice(&fmi_export::fmu_state::checksum(&bytes).to_le_bytes());
+    refused(&mut f, &bytes, "broad phase tree");
+    restore(&mut f, &good).unwrap();
+    assert_eq!(hover(&mut f, 10, 20), next);
+}
+
+/// A world of the system 1 m above a 10 m x 10 m slab.
+const SLAB: &str = r#"{"start": {"position": [0.0, 0.0, 1.0], "yaw": 0.3},
+    "obstacles": [{"type": "box", "centre": [0.0, 0.0, -0.5], "half_extents": [5.0, 5.0, 0.5], "yaw": 0.0}]}"#;
+
+/// The broad-phase check passes every state of a run with contacts (the system falls without
+/// thrust onto a slab and onto itself), and each continues bit for bit as the run that saved it:
+/// the tree is restored as it was, not rebuilt.
+#[test]
+fn states_saved_through_falls_and_contacts_restore_bit_for_bit() {
+    let (dir, world) = world_file("fall", "slab.json", SLAB);
+    let on_slab = |name: &str| {
+        let mut h = Harness::<CablePlantFmu>::instantiate(name, None).unwrap();
+        h.set_string("world", world.to_str().unwrap()).unwrap();
+        h.initialize(0.0, None).unwrap();
+        h
+    };
+    let mut f = on_slab("fall");
+    let (every, steps, after) = (100, 1500, 30);
+    let mut saved = vec![];
+    let mut trace = vec![];
+    for k in (0..steps).step_by(every) {
+        saved.push((k, serialized_state(&mut f)));
+        trace.extend(fall(&mut f, k, every));
+    }
+    let contacts = f.integer("contacts").unwrap();
+    assert!(
+        contacts >= 8,
+        "only {contacts} contacts: the test shows too little"
+    );
+    let width = TRACED.len();
+    for (k, state) in saved {
+        let mut g = on_slab("again");
+        restore(&mut g, &state).unwrap_or_else(|e| panic!("state at step {k}: {e}"));
+        let n = after.min(steps - k);
+        let expected = &trace[k * width..(k + n) * width];
+        assert_eq!(fall(&mut g, k, n), expected, "restored at step {k}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Steps `k0 .. k0 + steps` through the layer without thrust, [`TRACED`] recorded.
+fn fall(f: &mut Harness<CablePlantFmu>, k0: usize, steps: usize) -> Vec<u64> {
+    let mut trace = vec![];
+    for k in k0..k0 + steps {
+        for i in 1..=acts_interface::M {
+            f.set_real(&format!("quad[{i}].thrust"), 0.0).unwrap();
+        }
+        assert_eq!(f.do_step(k as f64 * 0.002, 0.002).unwrap(), Step::Completed);
+        for name in TRACED {
+            trace.push(f.real(name).unwrap().to_bits());
+        }
+    }
+    trace
+}
+
+/// The header of a serialized state: tag (8), version (1), identity and GUID (u32 LE length, bytes).
+fn header(state: &[u8]) -> &[u8] {
+    let len = |at: usize| u32::from_le_bytes(state[at..at + 4].try_into().unwrap()) as usize;
+    let guid_at = 9 + 4 + len(9);
+    &state[..guid_at + 4 + len(guid_at)]
 }
 
 /// Through the layer: fixed parameters set before and in Initialization Mode rebuild the world

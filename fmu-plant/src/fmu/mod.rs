@@ -7,6 +7,7 @@
 //! `update_outputs` has nothing to do. Noise is drawn once per communication point from the seeded
 //! stream, so reading outputs twice gives the same values and a run is reproducible bit for bit.
 
+mod broad_phase;
 mod variables;
 
 use std::path::Path;
@@ -150,6 +151,7 @@ impl Model for CablePlantFmu {
     fn load_state(&mut self, _ctx: &Context, input: &mut StateReader<'_>) -> Result<(), String> {
         let (params, inputs, cfg, state, rng, noise): Snapshot = input.get()?;
         input.at_end()?;
+        broad_phase::check(&state.sets.broad_phase)?;
         let plant = Plant::with_state(cfg, state);
         let mut out = Outputs::default();
         out.update(&plant, &noise)?;

@@ -111,20 +111,3 @@ fn every_target_has_a_test() {
         ]
     );
 }
-
-/// The known, unfixed find (fuzz/known/): it must still panic, or it belongs in regressions/.
-#[test]
-fn the_known_find_is_still_a_panic() {
-    count_panics();
-    let file = fuzz_dir().join("known/fmu_state/cableplant-bvh-index-out-of-bounds");
-    let data = std::fs::read(&file).unwrap();
-    let before = panics();
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        acts_fuzz_entries::run("fmu_state", &data)
-    }));
-    assert!(
-        panics() > before,
-        "{} no longer panics: move it to fuzz/regressions/fmu_state/",
-        file.display()
-    );
-}
