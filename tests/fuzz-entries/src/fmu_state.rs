@@ -14,8 +14,10 @@ use fmi_export::harness::{FmuState, Harness};
 use fmi_export::Model;
 use fmu_controller::blocks::{
     anchor_references::AnchorReferencesFmu, dynamic_input_boundary::DynamicInputBoundaryFmu,
-    haptic_feedback::HapticFeedbackFmu, quadrotor_controller::QuadrotorControllerFmu,
-    task_space_controller::TaskSpaceControllerFmu,
+    haptic_feedback::HapticFeedbackFmu, human_inputs::HumanInputsFmu,
+    internal_motion::InternalMotionFmu, measured_configuration::MeasuredConfigurationFmu,
+    obstacle_avoidance::ObstacleAvoidanceFmu, payload_trajectory::PayloadTrajectoryFmu,
+    quadrotor_controller::QuadrotorControllerFmu, task_space_controller::TaskSpaceControllerFmu,
 };
 use fmu_controller::{
     haptic_device::HapticDeviceFmu, input_shaper::InputShaperFmu, operator::OperatorFmu,
@@ -26,7 +28,8 @@ use std::any::{Any, TypeId};
 use std::cell::RefCell;
 use std::collections::HashMap;
 
-/// The models, in selector order (the names of their FMUs).
+/// The models, in selector order (the names of their FMUs): every FMU of dist/. New ones go at
+/// the end, so that the selectors of the committed corpus keep their models.
 pub const MODELS: &[&str] = &[
     "CablePlant",
     "SharedController",
@@ -40,6 +43,11 @@ pub const MODELS: &[&str] = &[
     "HapticFeedback",
     "InputShaper",
     "PassivityLayer",
+    "HumanInputs",
+    "ObstacleAvoidance",
+    "InternalMotion",
+    "PayloadTrajectory",
+    "MeasuredConfiguration",
 ];
 
 /// The checksum's length at the end of a framed state.
@@ -65,6 +73,10 @@ pub fn state_seeds() -> Result<Vec<(String, Vec<u8>)>, String> {
     let mut out = Vec::new();
     for (k, name) in MODELS.iter().enumerate() {
         let index = u8::try_from(k).map_err(|e| e.to_string())?;
+        let model = dispatch(k, |live| Ok(live.model_name()))?;
+        if model != *name {
+            return Err(format!("selector {k} is {model}, listed as {name}"));
+        }
         let (payload, whole) =
             dispatch(k, |live| live.seed()).map_err(|e| format!("{name}: {e}"))?;
         out.push((name.to_string(), [&[index][..], &payload].concat()));
@@ -78,6 +90,8 @@ trait Restore {
     fn restore(&mut self, state: &[u8], raw: bool) -> Result<(), String>;
     /// (payload after the header, whole buffer) of a state after a few steps.
     fn seed(&mut self) -> Result<(Vec<u8>, Vec<u8>), String>;
+    /// The model's `modelName`.
+    fn model_name(&self) -> String;
 }
 
 struct Live<M: Model> {
@@ -153,6 +167,10 @@ impl<M: Model> Restore for Live<M> {
             .to_vec();
         Ok((payload, whole))
     }
+
+    fn model_name(&self) -> String {
+        M::info().model_name
+    }
 }
 
 /// The header of a framed state (fmi_export::fmu_state's table): tag (8), version (1), identity
@@ -195,6 +213,11 @@ fn dispatch<T>(
         9 => with::<HapticFeedbackFmu, T>(f),
         10 => with::<InputShaperFmu, T>(f),
         11 => with::<PassivityLayerFmu, T>(f),
+        12 => with::<HumanInputsFmu, T>(f),
+        13 => with::<ObstacleAvoidanceFmu, T>(f),
+        14 => with::<InternalMotionFmu, T>(f),
+        15 => with::<PayloadTrajectoryFmu, T>(f),
+        16 => with::<MeasuredConfigurationFmu, T>(f),
         _ => Err(format!("no model {k}")),
     }
 }

@@ -2,7 +2,12 @@
 //! `fuzz/corpus/<target>/*` (the minimised corpora) and `fuzz/regressions/<target>/*` (the inputs
 //! that once failed). A panic or a broken property names the file; a panic counts even where the
 //! export layer catches it at the C boundary (the fuzzer's panic hook aborts on it too).
-#![allow(clippy::unwrap_used, clippy::expect_used, clippy::print_stdout)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::print_stdout,
+    clippy::indexing_slicing
+)]
 
 use std::cell::Cell;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -109,5 +114,29 @@ fn every_target_has_a_test() {
             "archive",
             "fmu_state"
         ]
+    );
+}
+
+/// The `fmu_state` corpus reaches every model, framed by the target (selector high bit clear) and
+/// as whole buffers (set), so the replay above restores a state of each.
+#[test]
+fn fmu_state_corpus_covers_every_model() {
+    let models = acts_fuzz_entries::MODELS;
+    let mut seen = vec![[false; 2]; models.len()];
+    for file in inputs(&fuzz_dir().join("corpus/fmu_state")) {
+        if let Some(&selector) = std::fs::read(&file).unwrap().first() {
+            let model = usize::from(selector & 0x7f) % models.len();
+            seen[model][usize::from(selector >> 7)] = true;
+        }
+    }
+    let missing: Vec<&str> = models
+        .iter()
+        .zip(&seen)
+        .filter(|(_, s)| !(s[0] && s[1]))
+        .map(|(m, _)| *m)
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "no framed or no raw input for {missing:?}"
     );
 }
