@@ -53,7 +53,12 @@ pub struct StateWriter<'a> {
     out: &'a mut Vec<u8>,
 }
 
-impl StateWriter<'_> {
+impl<'a> StateWriter<'a> {
+    /// A writer appending the model's values to `out`, without a frame.
+    pub(crate) fn unframed(out: &'a mut Vec<u8>) -> Self {
+        StateWriter { out }
+    }
+
     /// Appends `value` (bincode). Allocation-free once the buffer has grown to a state's size.
     pub fn put<T: Serialize + ?Sized>(&mut self, value: &T) -> Result<(), String> {
         bincode::serialize_into(&mut *self.out, value).map_err(|e| format!("saving the state: {e}"))
@@ -65,7 +70,12 @@ pub struct StateReader<'a> {
     rest: &'a [u8],
 }
 
-impl StateReader<'_> {
+impl<'a> StateReader<'a> {
+    /// A reader of values written by [`StateWriter::unframed`].
+    pub(crate) fn unframed(rest: &'a [u8]) -> Self {
+        StateReader { rest }
+    }
+
     /// Reads the next value written by [`StateWriter::put`]. A length in the bytes larger than
     /// what is left is refused before anything is allocated (the fuzzer's find: bincode sized a
     /// string's buffer from its length prefix, and a state claiming 4 EiB aborted the importer).

@@ -9,7 +9,7 @@ use model_description::{Causality, Initial, Variability};
 
 use crate::describe;
 use crate::ffi::{Fmi2CallbackFunctions, Fmi2Status};
-use crate::fmu_state::{self, Frame};
+use crate::fmu_state::{self, Frame, StateReader, StateWriter};
 use crate::model::{Context, LogLevel, Model, StepOutcome};
 use crate::set_rules::{Effect, RealRules};
 use crate::state::{Clock, Mode, Modes};
@@ -112,6 +112,9 @@ pub struct Instance<M: Model> {
     identity: String,
     /// Strings handed out by the last fmi2GetString (valid until the next call).
     strings: Vec<CString>,
+    /// The model's values before the last fmi2SetFMUstate, put back if the layer refuses the
+    /// state after the model read it (kept to reuse its capacity).
+    undo: Vec<u8>,
 }
 
 pub(crate) type Result<T> = std::result::Result<T, String>;
@@ -172,6 +175,7 @@ impl<M: Model> Instance<M> {
             retune_pending: false,
             identity: crate::fmu_state::identity::<M>(),
             strings: Vec::new(),
+            undo: Vec::new(),
         })
     }
 
@@ -602,9 +606,29 @@ impl<M: Model> Instance<M> {
         }
         let (frame, mut reader) =
             fmu_state::read(bytes, &self.identity, &self.guid).map_err(|e| format!("{F}: {e}"))?;
-        self.with_model(|m, ctx| m.load_state(ctx, &mut reader))
-            .and_then(|()| reader.finish())
-            .map_err(|e| format!("{F}: {e}"))?;
+        // Bytes left after the model's last value show only once the model has taken its values
+        // (`Model::load_state` commits when its reads succeed): so that a refused state changes
+        // nothing, the model's own values are kept first and put back then.
+        let mut undo = std::mem::take(&mut self.undo);
+        undo.clear();
+        let kept = self.model.save_state(&mut StateWriter::unframed(&mut undo));
+        let loaded = kept
+            .and_then(|()| self.with_model(|m, ctx| m.load_state(ctx, &mut reader)))
+            .map(|()| reader.finish());
+        let restored = match loaded {
+            Ok(Err(leftover)) => {
+                let mut back = StateReader::unframed(&undo);
+                let put_back = self.with_model(|m, ctx| m.load_state(ctx, &mut back));
+                Err(match put_back {
+                    Ok(()) => leftover,
+                    Err(e) => format!("{leftover}; and the model's own values did not return: {e}"),
+                })
+            }
+            Ok(Ok(())) => Ok(()),
+            Err(e) => Err(e),
+        };
+        self.undo = undo;
+        restored.map_err(|e| format!("{F}: {e}"))?;
         self.clock = frame.clock;
         self.dirty = frame.dirty;
         self.rebuild_pending = frame.rebuild_pending;

@@ -482,11 +482,8 @@ fn model_errors_and_panics_become_fmi2_error() {
 #[test]
 fn fmu_state_round_trips_in_memory_and_serialized() {
     let _serial = serial();
-    let c = instantiate("state");
+    let c = stepped_once("state");
     unsafe {
-        init(c);
-        assert_eq!(abi::set_real::<M>(c, &U, 1, &1.0), Fmi2Status::Ok);
-        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
         let mut s: Fmi2FmuState = std::ptr::null_mut();
         assert_eq!(abi::get_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
         for k in 1..4 {
@@ -632,6 +629,17 @@ fn parameters_are_taken_in_once_when_needed() {
     }
 }
 
+/// An instance initialized and stepped once from 0 to 0.1 s with u = 1.
+fn stepped_once(name: &str) -> Fmi2Component {
+    let c = instantiate(name);
+    unsafe {
+        init(c);
+        assert_eq!(abi::set_real::<M>(c, &U, 1, &1.0), Fmi2Status::Ok);
+        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
+    }
+    c
+}
+
 /// A saved, serialized state of a fresh instance after one step.
 unsafe fn serialized_state(c: Fmi2Component) -> Vec<c_char> {
     unsafe {
@@ -655,11 +663,8 @@ unsafe fn serialized_state(c: Fmi2Component) -> Vec<c_char> {
 #[test]
 fn damaged_or_foreign_states_are_refused_by_name() {
     let _serial = serial();
-    let c = instantiate("damaged");
+    let c = stepped_once("damaged");
     unsafe {
-        init(c);
-        assert_eq!(abi::set_real::<M>(c, &U, 1, &1.0), Fmi2Status::Ok);
-        assert_eq!(abi::do_step::<M>(c, 0.0, 0.1, 1), Fmi2Status::Ok);
         let good = serialized_state(c);
         let refused = |bytes: &[c_char], needle: &str| {
             let mut s: Fmi2FmuState = std::ptr::null_mut();
@@ -704,6 +709,40 @@ fn damaged_or_foreign_states_are_refused_by_name() {
         assert_eq!(abi::set_fmu_state::<M>(c, s), Fmi2Status::Ok);
         assert!((get_real(c, Y) - 0.1).abs() < 1e-12);
         assert_eq!(abi::free_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        abi::free_instance::<M>(c);
+    }
+}
+
+/// A well-framed state with a byte after the model's values: the model takes its values before the
+/// layer sees the byte left over, and the state is refused, so the layer puts the model's own values
+/// back (the fuzzer's find: the instance had taken the refused state, while its clock had not).
+#[test]
+fn a_state_refused_after_the_model_read_it_changes_nothing() {
+    let _serial = serial();
+    let c = stepped_once("leftover");
+    unsafe {
+        let mut older: Vec<u8> = serialized_state(c).iter().map(|b| *b as u8).collect();
+        assert_eq!(abi::do_step::<M>(c, 0.1, 0.1, 1), Fmi2Status::Ok);
+        let now = serialized_state(c);
+        let n = older.len() - 8;
+        older.insert(n, 0);
+        let sum = fmi_export::fmu_state::checksum(&older[..=n]);
+        older[n + 1..].copy_from_slice(&sum.to_le_bytes());
+        let older: Vec<c_char> = older.iter().map(|b| *b as c_char).collect();
+        let mut s: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(
+            abi::deserialize_fmu_state::<M>(c, older.as_ptr(), older.len(), &mut s),
+            Fmi2Status::Ok
+        );
+        let (st, log) = logged(|| abi::set_fmu_state::<M>(c, s));
+        assert_error(st, &log, "fmi2SetFMUstate", "did not read");
+        assert_eq!(abi::free_fmu_state::<M>(c, &mut s), Fmi2Status::Ok);
+        assert!((get_real(c, Y) - 0.2).abs() < 1e-12);
+        assert_eq!(
+            serialized_state(c),
+            now,
+            "the refused state changed the instance"
+        );
         abi::free_instance::<M>(c);
     }
 }
