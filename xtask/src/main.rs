@@ -16,7 +16,8 @@
 //!   `results/montecarlo-d3d4/`. Not part of `demo` or `test`.
 //! - `memcheck`: the closed loop and every FMU's 1000 instantiate/free cycles, two threads and
 //!   misplaced states under valgrind's memcheck (0 errors, 0 bytes definitely lost) into
-//!   `results/memcheck.txt`. Not part of `test`.
+//!   `results/memcheck.txt`. Not part of `test`. `memcheck NAME...`: the FMU cases of those
+//!   FMUs of dist/ only.
 //! - `describe <library>`: print the modelDescription.xml a built FMU library serves (to diff an
 //!   FMU's interface before and after a change without packaging everything).
 
@@ -55,7 +56,7 @@ use std::process::ExitCode;
 pub type Result<T> = std::result::Result<T, Box<dyn std::error::Error>>;
 
 const USAGE: &str =
-    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | memcheck | wheel [--install] | describe <library.so>>";
+    "usage: cargo xtask <dist [--out <dir>] | test [--fast] | demo | replay RESULT.csv [--world W.json] [--out X.html] | bench | montecarlo | memcheck [FMU...] | wheel [--install] | describe <library.so>>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -72,7 +73,7 @@ fn main() -> ExitCode {
         ["bench"] => bench::bench(),
         ["replay", rest @ ..] => replay::cli(rest),
         ["montecarlo"] => montecarlo::montecarlo(),
-        ["memcheck"] => memcheck::memcheck(),
+        ["memcheck", only @ ..] => memcheck::memcheck(only),
         ["describe", library] => describe::model_description_xml(std::path::Path::new(library))
             .map(|xml| print!("{xml}")),
         ["-h" | "--help" | "help"] => {

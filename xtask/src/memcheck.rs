@@ -5,6 +5,8 @@
 //! end with 0 errors (invalid reads and writes, uses of uninitialised values, bad frees) and 0
 //! bytes definitely lost. Builds dist/ first, writes `results/memcheck.txt` (each run's summary).
 //! Not part of `cargo xtask test`: about 15 minutes on this 2-core machine.
+//! `cargo xtask memcheck NAME...` runs the FMU cases of the named FMUs of dist/ only (no loop), to
+//! check FMUs added since a full run.
 
 use std::path::Path;
 use std::process::Command;
@@ -33,7 +35,8 @@ struct Verdict {
     exit_ok: bool,
 }
 
-pub fn memcheck() -> Result<()> {
+/// Everything, or with `only` the cases of the FMUs of dist/ of those names.
+pub fn memcheck(only: &[&str]) -> Result<()> {
     let ws = Workspace::load()?;
     crate::dist::dist(&ws)?;
     let cosim = ws.build_cosim()?;
@@ -49,27 +52,40 @@ pub fn memcheck() -> Result<()> {
     let logs = ws.target_dir.join("memcheck");
     std::fs::create_dir_all(&logs)?;
     let mut verdicts = Vec::new();
-    phase("memcheck: the closed loop through cosim");
-    let out = logs.join("closed-loop.csv");
-    let mut c = Command::new(&cosim);
-    c.arg("run")
-        .arg(ws.dist_dir().join("ClosedLoop").join("ClosedLoop.ssd"))
-        .args(["--stop-time", LOOP_SECONDS, "--output"])
-        .arg(&out);
-    verdicts.push(under_valgrind(
-        c,
-        "cosim run ClosedLoop.ssd",
-        &logs.join("closed-loop.log"),
-    )?);
-    for fmu in crate::files::with_extension(&ws.dist_dir(), "fmu")? {
-        let name = fmu
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
+    if only.is_empty() {
+        phase("memcheck: the closed loop through cosim");
+        let out = logs.join("closed-loop.csv");
+        let mut c = Command::new(&cosim);
+        c.arg("run")
+            .arg(ws.dist_dir().join("ClosedLoop").join("ClosedLoop.ssd"))
+            .args(["--stop-time", LOOP_SECONDS, "--output"])
+            .arg(&out);
+        verdicts.push(under_valgrind(
+            c,
+            "cosim run ClosedLoop.ssd",
+            &logs.join("closed-loop.log"),
+        )?);
+    }
+    let fmus = crate::files::with_extension(&ws.dist_dir(), "fmu")?;
+    let names: Vec<String> = fmus
+        .iter()
+        .map(|f| {
+            f.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        })
+        .collect();
+    if let Some(unknown) = only.iter().find(|n| !names.iter().any(|m| m == *n)) {
+        return Err(format!("no {unknown}.fmu in {}", ws.dist_dir().display()).into());
+    }
+    for (fmu, name) in fmus.iter().zip(&names) {
+        if !only.is_empty() && !only.contains(&name.as_str()) {
+            continue;
+        }
         phase(&format!("memcheck: {name}"));
         for case in CASES {
             let mut c = Command::new(&driver);
-            c.arg(&fmu).arg(case);
+            c.arg(fmu).arg(case);
             let log = logs.join(format!("{name}-{}.log", case.replace(':', "-")));
             verdicts.push(under_valgrind(c, &format!("{name} {case}"), &log)?);
         }

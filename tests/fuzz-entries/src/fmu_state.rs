@@ -98,8 +98,15 @@ struct Live<M: Model> {
     harness: Harness<M>,
     /// TAG, version, identity and GUID of this build's states.
     header: Vec<u8>,
-    /// The state right after initialization, set again before each execution (determinism).
+    /// The state right after initialization, where each execution starts (determinism).
     initial: FmuState,
+    /// `initial` serialized: what the instance must still hold after a refused state.
+    initial_bytes: Vec<u8>,
+    /// The instance took a state (and stepped) since it was last set to `initial`. Only then is it
+    /// set again: restoring the initial world (bincode of rapier's sets for the plant) was half of
+    /// an execution, and most inputs are refused, which by `Model::load_state`'s contract changes
+    /// nothing (checked here).
+    changed: bool,
     /// The model's own step (s).
     step: f64,
 }
@@ -109,8 +116,8 @@ impl<M: Model> Live<M> {
         let mut harness = Harness::<M>::instantiate("fuzz", None)?;
         harness.initialize(0.0, None)?;
         let initial = harness.get_state()?;
-        let bytes = harness.serialize_state(&initial)?;
-        let header = header(&bytes)?.to_vec();
+        let initial_bytes = harness.serialize_state(&initial)?;
+        let header = header(&initial_bytes)?.to_vec();
         let step = fmi_export::describe::model_description::<M>()?
             .default_experiment
             .and_then(|d| d.step_size)
@@ -120,15 +127,42 @@ impl<M: Model> Live<M> {
             harness,
             header,
             initial,
+            initial_bytes,
+            changed: false,
             step,
         })
+    }
+
+    /// Sets the instance to `initial` if it took a state since.
+    fn start(&mut self) -> Result<(), String> {
+        if self.changed {
+            self.harness.set_state(&self.initial)?;
+            self.changed = false;
+        }
+        Ok(())
+    }
+
+    /// `Err` if the instance no longer holds `initial` (a refused state changed it).
+    fn check_unchanged(&mut self) -> Result<(), String> {
+        let h = &mut self.harness;
+        let now = h.get_state()?;
+        let bytes = h.serialize_state(&now);
+        h.free_state(now)?;
+        if bytes? == self.initial_bytes {
+            Ok(())
+        } else {
+            Err(
+                "a refused state changed the instance (Model::load_state: nothing may change \
+                 unless the whole state is acceptable)"
+                    .into(),
+            )
+        }
     }
 }
 
 impl<M: Model> Restore for Live<M> {
     fn restore(&mut self, state: &[u8], raw: bool) -> Result<(), String> {
-        let h = &mut self.harness;
-        h.set_state(&self.initial)?;
+        self.start()?;
         let bytes = if raw {
             state.to_vec()
         } else {
@@ -138,21 +172,28 @@ impl<M: Model> Restore for Live<M> {
             b
         };
         // A refusal is an answer; the layer checked it came with fmi2Error and a message.
+        let h = &mut self.harness;
         if let Ok(restored) = h.deserialize_state(&bytes) {
-            if h.set_state(&restored).is_ok() {
+            let taken = h.set_state(&restored).is_ok();
+            if taken {
+                self.changed = true;
                 if let Ok(t) = h.last_successful_time() {
                     let _ = h.do_step(t, self.step);
                 }
             }
             h.free_state(restored)?;
+            if !taken {
+                self.check_unchanged()?;
+            }
         }
-        let _ = h.take_log();
+        let _ = self.harness.take_log();
         Ok(())
     }
 
     fn seed(&mut self) -> Result<(Vec<u8>, Vec<u8>), String> {
+        self.start()?;
+        self.changed = true;
         let h = &mut self.harness;
-        h.set_state(&self.initial)?;
         let mut t = h.last_successful_time()?;
         for _ in 0..5 {
             let _ = h.do_step(t, self.step)?;
