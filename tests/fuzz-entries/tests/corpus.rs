@@ -140,3 +140,22 @@ fn fmu_state_corpus_covers_every_model() {
         "no framed or no raw input for {missing:?}"
     );
 }
+
+/// The known, unfixed finds (`fuzz/known/<target>/`): each must still panic, or it belongs in
+/// `regressions/`.
+#[test]
+fn the_known_finds_still_panic() {
+    count_panics();
+    for target in acts_fuzz_entries::TARGETS {
+        for file in inputs(&fuzz_dir().join("known").join(target)) {
+            let data = std::fs::read(&file).unwrap();
+            let before = panics();
+            let _ = catch_unwind(AssertUnwindSafe(|| acts_fuzz_entries::run(target, &data)));
+            assert!(
+                panics() > before,
+                "{} no longer panics: move it to fuzz/regressions/{target}/",
+                file.display()
+            );
+        }
+    }
+}
