@@ -14,8 +14,10 @@ use fmi_export::harness::{FmuState, Harness};
 use fmi_export::Model;
 use fmu_controller::blocks::{
     anchor_references::AnchorReferencesFmu, dynamic_input_boundary::DynamicInputBoundaryFmu,
-    haptic_feedback::HapticFeedbackFmu, quadrotor_controller::QuadrotorControllerFmu,
-    task_space_controller::TaskSpaceControllerFmu,
+    haptic_feedback::HapticFeedbackFmu, human_inputs::HumanInputsFmu,
+    internal_motion::InternalMotionFmu, measured_configuration::MeasuredConfigurationFmu,
+    obstacle_avoidance::ObstacleAvoidanceFmu, payload_trajectory::PayloadTrajectoryFmu,
+    quadrotor_controller::QuadrotorControllerFmu, task_space_controller::TaskSpaceControllerFmu,
 };
 use fmu_controller::{
     haptic_device::HapticDeviceFmu, input_shaper::InputShaperFmu, operator::OperatorFmu,
@@ -26,7 +28,8 @@ use std::any::{Any, TypeId};
 use std::cell::RefCell;
 use std::collections::HashMap;
 
-/// The models, in selector order (the names of their FMUs).
+/// The models, in selector order (the names of their FMUs): every FMU of dist/. New ones go at
+/// the end, so that the selectors of the committed corpus keep their models.
 pub const MODELS: &[&str] = &[
     "CablePlant",
     "SharedController",
@@ -40,6 +43,11 @@ pub const MODELS: &[&str] = &[
     "HapticFeedback",
     "InputShaper",
     "PassivityLayer",
+    "HumanInputs",
+    "ObstacleAvoidance",
+    "InternalMotion",
+    "PayloadTrajectory",
+    "MeasuredConfiguration",
 ];
 
 /// The checksum's length at the end of a framed state.
@@ -65,6 +73,10 @@ pub fn state_seeds() -> Result<Vec<(String, Vec<u8>)>, String> {
     let mut out = Vec::new();
     for (k, name) in MODELS.iter().enumerate() {
         let index = u8::try_from(k).map_err(|e| e.to_string())?;
+        let model = dispatch(k, |live| Ok(live.model_name()))?;
+        if model != *name {
+            return Err(format!("selector {k} is {model}, listed as {name}"));
+        }
         let (payload, whole) =
             dispatch(k, |live| live.seed()).map_err(|e| format!("{name}: {e}"))?;
         out.push((name.to_string(), [&[index][..], &payload].concat()));
@@ -78,14 +90,23 @@ trait Restore {
     fn restore(&mut self, state: &[u8], raw: bool) -> Result<(), String>;
     /// (payload after the header, whole buffer) of a state after a few steps.
     fn seed(&mut self) -> Result<(Vec<u8>, Vec<u8>), String>;
+    /// The model's `modelName`.
+    fn model_name(&self) -> String;
 }
 
 struct Live<M: Model> {
     harness: Harness<M>,
     /// TAG, version, identity and GUID of this build's states.
     header: Vec<u8>,
-    /// The state right after initialization, set again before each execution (determinism).
+    /// The state right after initialization, where each execution starts (determinism).
     initial: FmuState,
+    /// `initial` serialized: what the instance must still hold after a refused state.
+    initial_bytes: Vec<u8>,
+    /// The instance took a state (and stepped) since it was last set to `initial`. Only then is it
+    /// set again: restoring the initial world (bincode of rapier's sets for the plant) was half of
+    /// an execution, and most inputs are refused, which by `Model::load_state`'s contract changes
+    /// nothing (checked here).
+    changed: bool,
     /// The model's own step (s).
     step: f64,
 }
@@ -95,8 +116,8 @@ impl<M: Model> Live<M> {
         let mut harness = Harness::<M>::instantiate("fuzz", None)?;
         harness.initialize(0.0, None)?;
         let initial = harness.get_state()?;
-        let bytes = harness.serialize_state(&initial)?;
-        let header = header(&bytes)?.to_vec();
+        let initial_bytes = harness.serialize_state(&initial)?;
+        let header = header(&initial_bytes)?.to_vec();
         let step = fmi_export::describe::model_description::<M>()?
             .default_experiment
             .and_then(|d| d.step_size)
@@ -106,15 +127,42 @@ impl<M: Model> Live<M> {
             harness,
             header,
             initial,
+            initial_bytes,
+            changed: false,
             step,
         })
+    }
+
+    /// Sets the instance to `initial` if it took a state since.
+    fn start(&mut self) -> Result<(), String> {
+        if self.changed {
+            self.harness.set_state(&self.initial)?;
+            self.changed = false;
+        }
+        Ok(())
+    }
+
+    /// `Err` if the instance no longer holds `initial` (a refused state changed it).
+    fn check_unchanged(&mut self) -> Result<(), String> {
+        let h = &mut self.harness;
+        let now = h.get_state()?;
+        let bytes = h.serialize_state(&now);
+        h.free_state(now)?;
+        if bytes? == self.initial_bytes {
+            Ok(())
+        } else {
+            Err(
+                "a refused state changed the instance (Model::load_state: nothing may change \
+                 unless the whole state is acceptable)"
+                    .into(),
+            )
+        }
     }
 }
 
 impl<M: Model> Restore for Live<M> {
     fn restore(&mut self, state: &[u8], raw: bool) -> Result<(), String> {
-        let h = &mut self.harness;
-        h.set_state(&self.initial)?;
+        self.start()?;
         let bytes = if raw {
             state.to_vec()
         } else {
@@ -124,21 +172,28 @@ impl<M: Model> Restore for Live<M> {
             b
         };
         // A refusal is an answer; the layer checked it came with fmi2Error and a message.
+        let h = &mut self.harness;
         if let Ok(restored) = h.deserialize_state(&bytes) {
-            if h.set_state(&restored).is_ok() {
+            let taken = h.set_state(&restored).is_ok();
+            if taken {
+                self.changed = true;
                 if let Ok(t) = h.last_successful_time() {
                     let _ = h.do_step(t, self.step);
                 }
             }
             h.free_state(restored)?;
+            if !taken {
+                self.check_unchanged()?;
+            }
         }
-        let _ = h.take_log();
+        let _ = self.harness.take_log();
         Ok(())
     }
 
     fn seed(&mut self) -> Result<(Vec<u8>, Vec<u8>), String> {
+        self.start()?;
+        self.changed = true;
         let h = &mut self.harness;
-        h.set_state(&self.initial)?;
         let mut t = h.last_successful_time()?;
         for _ in 0..5 {
             let _ = h.do_step(t, self.step)?;
@@ -152,6 +207,10 @@ impl<M: Model> Restore for Live<M> {
             .ok_or("a state shorter than its header")?
             .to_vec();
         Ok((payload, whole))
+    }
+
+    fn model_name(&self) -> String {
+        M::info().model_name
     }
 }
 
@@ -195,6 +254,11 @@ fn dispatch<T>(
         9 => with::<HapticFeedbackFmu, T>(f),
         10 => with::<InputShaperFmu, T>(f),
         11 => with::<PassivityLayerFmu, T>(f),
+        12 => with::<HumanInputsFmu, T>(f),
+        13 => with::<ObstacleAvoidanceFmu, T>(f),
+        14 => with::<InternalMotionFmu, T>(f),
+        15 => with::<PayloadTrajectoryFmu, T>(f),
+        16 => with::<MeasuredConfigurationFmu, T>(f),
         _ => Err(format!("no model {k}")),
     }
 }
