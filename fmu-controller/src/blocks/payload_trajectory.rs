@@ -189,8 +189,12 @@ impl SampledBlock for PayloadTrajectoryBlock {
         let (p_0, q_0): (Vector3<f64>, [f64; 4]) = input.get()?;
         let (p_dot_dib, omega_dib) = input.get()?;
         let memory: PayloadTrajectory = input.get()?;
-        // The saved parameters must build the shapers (the memory itself is the shapers' state).
-        Self::at_rest(&params, p_0, q_0)?;
+        // The saved parameters must build the shapers, and the memory be a state of those shapers.
+        memory.check_restored(&Self::at_rest(&params, p_0, q_0)?)?;
+        let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
+        if !(finite(&p_dot_dib) && finite(&omega_dib)) {
+            return Err("payload trajectory: the state's DIB output is not finite".into());
+        }
         (self.params, self.p_0, self.q_0) = (params, p_0, q_0);
         (self.p_dot_dib, self.omega_dib, self.memory) = (p_dot_dib, omega_dib, memory);
         Ok(())

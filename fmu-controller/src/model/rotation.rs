@@ -31,9 +31,29 @@ pub fn rotation_from_quaternion(q: [f64; 4]) -> Matrix3<f64> {
         .into_inner()
 }
 
+/// Iterations after which [`nearest_rotation`] gives up: nalgebra's `from_matrix` has no limit
+/// (it never ends on a matrix with a NaN, e.g. one read from a corrupt FMU state); a rotation
+/// matrix up to round-off converges in a handful, any finite matrix in far fewer than this.
+pub const NEAREST_ROTATION_MAX_ITER: usize = 1000;
+
+/// The rotation nearest to `m`, as nalgebra's `Rotation3::from_matrix` computes it (the same
+/// epsilon and identity guess, so bit for bit its result), but with at most
+/// [`NEAREST_ROTATION_MAX_ITER`] iterations: the identity for a matrix that is not finite.
+pub fn nearest_rotation(m: &Matrix3<f64>) -> Rotation3<f64> {
+    if !m.iter().all(|x| x.is_finite()) {
+        return Rotation3::identity();
+    }
+    Rotation3::from_matrix_eps(
+        m,
+        f64::EPSILON,
+        NEAREST_ROTATION_MAX_ITER,
+        Rotation3::identity(),
+    )
+}
+
 /// The (w, x, y, z) quaternion of a rotation matrix.
 pub fn quaternion_from_rotation(r: &Matrix3<f64>) -> [f64; 4] {
-    let q = UnitQuaternion::from_matrix(r);
+    let q = UnitQuaternion::from_rotation_matrix(&nearest_rotation(r));
     [q.w, q.i, q.j, q.k]
 }
 

@@ -11,13 +11,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector6};
 
 use crate::input_shaper::{
     limit_tilt, project_tilt, Saturation, TiltActivity, TiltParams, Tracker, TrackingParams,
     TrackingState,
 };
-use crate::model::rotation::rpy_from_rotation;
+use crate::model::rotation::{nearest_rotation, rpy_from_rotation};
 
 /// The two shapers' parameters (the rotation one in rad units) and the roll/pitch limits.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -87,8 +87,13 @@ impl PayloadTrajectory {
             return Err("payload trajectory: both shapers need the same sample time".into());
         }
         params.tilt.validate()?;
+        if !(r_0.iter().all(|x| x.is_finite()) && p_0.iter().all(|x| x.is_finite())) {
+            return Err(format!(
+                "payload trajectory: p_0 and R_0 must be finite, got {p_0} and {r_0}"
+            ));
+        }
         // One-off projection of r_0 onto SO(3) (it may come from measured, noisy data).
-        let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&r_0));
+        let q = UnitQuaternion::from_rotation_matrix(&nearest_rotation(&r_0));
         Ok(PayloadTrajectory {
             translation: Tracker::new(params.translation, TrackingState::at_rest(p_0))?,
             rotation: Tracker::new(params.rotation, TrackingState::at_rest(Vector3::zeros()))?,
@@ -98,6 +103,43 @@ impl PayloadTrajectory {
             r: q.to_rotation_matrix().into_inner(),
             t_s: params.translation.t_s,
         })
+    }
+
+    /// Whether a generator read back (from an FMU state) is one that `built` (made from the same
+    /// parameters) could have become: the same shapers, limits and T, finite shaper states, and
+    /// an attitude that is a rotation (q unit, R orthonormal with det 1, both to 1e-9). A corrupt
+    /// state fails here instead of at a later sample (`f64::clamp` on crossed limits panics).
+    pub fn check_restored(&self, built: &PayloadTrajectory) -> Result<(), String> {
+        let same_shaper = |a: &Tracker, b: &Tracker| {
+            a.params() == b.params() && Tracker::new(*a.params(), *a.state()).ok() == Some(*a)
+        };
+        if !(same_shaper(&self.translation, &built.translation)
+            && same_shaper(&self.rotation, &built.rotation)
+            && self.tilt == built.tilt
+            && self.t_s == built.t_s)
+        {
+            return Err("payload trajectory: the state's shapers are not its parameters'".into());
+        }
+        let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
+        let states = [self.translation.state(), self.rotation.state()];
+        if !states.iter().all(|s| {
+            [s.filter.v_lp, s.filter.v_dot_lp, s.x_ref, s.v_ref]
+                .iter()
+                .all(finite)
+        }) {
+            return Err("payload trajectory: a shaper state is not finite".into());
+        }
+        let q = self.q.quaternion();
+        let r_is_rotation = self.r.iter().all(|x| x.is_finite())
+            && (self.r.transpose() * self.r - Matrix3::identity()).amax() <= 1e-9
+            && (self.r.determinant() - 1.0).abs() <= 1e-9;
+        if !(q.coords.iter().all(|x| x.is_finite())
+            && (q.norm() - 1.0).abs() <= 1e-9
+            && r_is_rotation)
+        {
+            return Err("payload trajectory: the state's attitude is not a rotation".into());
+        }
+        Ok(())
     }
 
     /// W R_P,ref of the next sample.
@@ -149,7 +191,7 @@ impl PayloadTrajectory {
         self.q = UnitQuaternion::new_normalize((step * self.q).into_inner());
         self.r = self.q.to_rotation_matrix().into_inner();
         if project_tilt(&self.tilt, &mut self.r) {
-            self.q = UnitQuaternion::from_matrix(&self.r);
+            self.q = UnitQuaternion::from_rotation_matrix(&nearest_rotation(&self.r));
         }
         out
     }
