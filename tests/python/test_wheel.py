@@ -155,4 +155,4 @@ def test_ctrl_c_stops_a_run():
     ssd = pathlib.Path(env("ACTS_DIST")) / "ClosedLoop" / "ClosedLoop.ssd"
     i = json.loads(in_wheel_venv("interrupt", ssd))
     assert i["outcome"] == "KeyboardInterrupt", i
-    assert i["wall"] < 5.0, i  # the whole run takes about 10 s here
+    assert i["wall"] < 5.0, i  # the whole run takes about 10 s here (1000 s at about 110x)

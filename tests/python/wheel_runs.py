@@ -12,7 +12,7 @@ venv that holds only the wheel and numpy (ACTS_WHEEL_PYTHON): this file imports 
 import csv
 import json
 import os
-import signal
+import subprocess
 import sys
 import threading
 import time
@@ -110,11 +110,15 @@ def gil(ssd):
 
 
 def interrupt(ssd):
-    """Ctrl-C (a real SIGINT to this process) 0.3 s into a run of 200 s simulated (about 10 s)."""
-    threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    """Ctrl-C (a real SIGINT to this process) 0.3 s into a run of 1000 s simulated (about 10 s at 110x).
+
+    The signal comes from another process, as a terminal's does: a Python timer thread would need
+    the GIL to send it, and the run takes it back every 100 rows (to look for signals) faster than
+    a starved thread on a loaded machine wakes up to take it."""
+    subprocess.Popen(["sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
     started = time.perf_counter()
     try:
-        acts_cosim.simulate_system(ssd, stop_time=200.0, output=["plant.truth.payload.p[1]"])
+        acts_cosim.simulate_system(ssd, stop_time=1000.0, output=["plant.truth.payload.p[1]"])
         outcome = "completed"
     except KeyboardInterrupt:
         outcome = "KeyboardInterrupt"
