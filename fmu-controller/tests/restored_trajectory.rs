@@ -81,3 +81,19 @@ fn nearest_rotation_ends_on_any_matrix_and_is_nalgebras_where_that_ends() {
         assert_eq!(nearest_rotation(&m), Rotation3::from_matrix(&m), "k = {k}");
     }
 }
+
+/// The cable spheres' count read from an ObstacleAvoidance state is bounded (a fuzzed state with
+/// a count near 2^40 made one restore take minutes: fuzz/regressions/fmu_state/obstacleavoidance-*).
+#[test]
+fn the_sphere_count_per_cable_is_bounded() {
+    use fmu_controller::inputs::spheres::{SphereModel, SphereParams, MAX_SPHERES_PER_CABLE};
+    let at = |k| {
+        SphereModel::new(SphereParams {
+            spheres_per_cable: k,
+            ..SphereParams::default()
+        })
+    };
+    assert!(at(MAX_SPHERES_PER_CABLE).is_ok());
+    assert!(at(MAX_SPHERES_PER_CABLE + 1).is_err());
+    assert!(at(1 << 40).is_err());
+}

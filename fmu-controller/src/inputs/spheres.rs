@@ -50,6 +50,12 @@ pub struct CableSphere {
     pub lever: f64,
 }
 
+/// The most cable spheres per cable [`SphereModel::new`] takes: the default 4 cover a 1 m cable with
+/// 5 cm spheres every 20 cm; 64 would space them 1.5 cm apart. The count only comes from code or an
+/// FMU state (it is no FMU parameter), and every sample visits every sphere of every cable for every
+/// obstacle: an unbounded count read from a corrupt state made one restore take minutes.
+pub const MAX_SPHERES_PER_CABLE: usize = 64;
+
 /// The sphere model with validated sizes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SphereModel {
@@ -65,6 +71,12 @@ impl SphereModel {
         ];
         if !radii.iter().all(|r| r.is_finite() && *r >= 0.0) {
             return Err("spheres: radii must be finite and >= 0".into());
+        }
+        if params.spheres_per_cable > MAX_SPHERES_PER_CABLE {
+            return Err(format!(
+                "spheres: at most {MAX_SPHERES_PER_CABLE} spheres per cable, got {}",
+                params.spheres_per_cable
+            ));
         }
         Ok(SphereModel { params })
     }
