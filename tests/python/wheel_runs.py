@@ -12,6 +12,7 @@ venv that holds only the wheel and numpy (ACTS_WHEEL_PYTHON): this file imports 
 import csv
 import json
 import os
+import signal
 import subprocess
 import sys
 import threading
@@ -112,9 +113,10 @@ def gil(ssd):
 def interrupt(ssd):
     """Ctrl-C (a real SIGINT to this process) 0.3 s into a run of 1000 s simulated (about 10 s at 110x).
 
-    The signal comes from another process, as a terminal's does: a Python timer thread would need
-    the GIL to send it, and the run takes it back every 100 rows (to look for signals) faster than
-    a starved thread on a loaded machine wakes up to take it."""
+    The signal comes from another process, as a terminal's does. Python's own handler is put back
+    first: a process started as a background job of a non-interactive shell (`.ci/run &`) inherits
+    SIGINT ignored, and Python then installs no KeyboardInterrupt handler at all."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     subprocess.Popen(["sh", "-c", f"sleep 0.3; kill -INT {os.getpid()}"])
     started = time.perf_counter()
     try:
