@@ -211,6 +211,18 @@ impl StaticBlock for QuadrotorController {
     }
 
     fn check(&self) -> Result<(), String> {
+        // The parameter table's rules (finite, `joint.max_tilt` >= 0), again for a restored state:
+        // a NaN limit made the tilt clamp panic (fuzz/regressions/fmu_state/quadrotorcontroller-*).
+        let g = &self.gains;
+        if !([g.k1, g.k2, g.kp, g.kd, g.max_tilt]
+            .iter()
+            .all(|x| x.is_finite())
+            && g.max_tilt >= 0.0)
+        {
+            return Err(format!(
+                "Eq. 43-44 need finite gains and joint.max_tilt >= 0, got {g:?}"
+            ));
+        }
         let m = self.quad.mass;
         if m > 0.0 && self.quad.inertia.iter().all(|j| *j > 0.0) {
             Ok(())
